@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(ewhflex VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(EWHFLEX_WERROR "Treat warnings as errors (CI)" OFF)
+option(EWHFLEX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(EWHFLEX_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+# Debian's xsimd config links a non-existent "xtl" target (TOOLCHAIN.md G1).
+find_package(xsimd 8.1 REQUIRED)
+set_target_properties(xsimd PROPERTIES INTERFACE_LINK_LIBRARIES "")
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB 2021 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(Boost 1.74 REQUIRED CONFIG)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+add_library(Random123 INTERFACE)
+target_include_directories(Random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
+
+# Flags every target shares. -ffp-contract=off: no silent a*b+c fusion, so the scalar
+# reference and the SIMD kernels round every operation the same way (bit-identity).
+add_library(ewhflex_flags INTERFACE)
+target_compile_options(ewhflex_flags INTERFACE -Wall -Wextra -ffp-contract=off
+                       $<$<BOOL:${EWHFLEX_WERROR}>:-Werror>)
+target_compile_definitions(ewhflex_flags INTERFACE
+  EWHFLEX_VERSION="${PROJECT_VERSION}"
+  EWHFLEX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(EWHFLEX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EWHFLEX_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

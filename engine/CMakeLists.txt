@@ -1,0 +1,20 @@
+# Orchestration, data loading and outputs; baseline flags only.
+add_library(ewhflex_engine STATIC
+  block_inputs.cpp
+  csv_table.cpp
+  draw_model.cpp
+  flexibility.cpp
+  input_error.cpp
+  inputs.cpp
+  model_run.cpp
+  output_dir.cpp
+  result_tables.cpp
+  scenario.cpp
+  sha256.cpp
+  simulation.cpp
+  suggest.cpp
+  t0min.cpp)
+target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ewhflex_engine
+  PUBLIC ewhflex_flags ewhflex_kernels Eigen3::Eigen TBB::tbb Random123 xsimd
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Boost::headers)

@@ -1,0 +1,49 @@
+// The random inputs of one SoA block of heaters: households (Sec. II.C, SPEC.md section 3)
+// and the minute-by-minute mixed flows of each simulated day (Sec. II.D).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
+
+#include "draw_model.hpp"
+#include "heater_block.hpp"
+#include "scenario.hpp"
+
+namespace ewhflex {
+
+struct BlockId {
+    std::uint32_t seed;
+    std::uint32_t type_id;
+    long first_heater;
+    int active_heaters;  // <= BLOCK_HEATERS
+};
+
+// Room thresholds and cooling per household, plus the initial state theta_0 = -Delta + 2
+// Delta u and q_0 ~ Bernoulli(1/2), which the three operating conditions share.
+void sample_households(const Scenario& s, const BlockId& id, kernels::HouseholdBlock& households,
+                       kernels::ThermalBlock& initial);
+
+// Mixed flows of a block, minute-major, with room after midnight for draws that run into the
+// next day (SPEC.md section 3).
+class FlowRows {
+public:
+    explicit FlowRows(int max_duration_min);
+
+    // Adds the draws of `day` to the rows of today; what earlier days left past midnight is
+    // already there.
+    void add_day(const DrawModel& model, const BlockId& id, std::uint32_t day);
+    // Moves what ran past midnight to the start of the next day and clears the rest.
+    void next_day();
+    // Zero flows everywhere, for the next block.
+    void clear();
+
+    const float* data() const { return rows_.data(); }
+
+private:
+    int tail_rows_;
+    std::vector<float, xsimd::aligned_allocator<float, 64>> rows_;
+};
+
+}  // namespace ewhflex

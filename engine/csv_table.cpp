@@ -1,0 +1,160 @@
+#include "csv_table.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "input_error.hpp"
+
+namespace ewhflex {
+namespace {
+
+std::string_view trim(std::string_view s) {
+    const auto first = s.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return {};
+    const auto last = s.find_last_not_of(" \t");
+    return s.substr(first, last - first + 1);
+}
+
+std::vector<std::string> split_cells(std::string_view line) {
+    std::vector<std::string> cells;
+    std::size_t begin = 0;
+    while (true) {
+        const auto comma = line.find(',', begin);
+        cells.emplace_back(trim(line.substr(begin, comma - begin)));
+        if (comma == std::string_view::npos) break;
+        begin = comma + 1;
+    }
+    return cells;
+}
+
+std::string join(std::span<const std::string_view> names) {
+    std::string s;
+    for (auto n : names) s += (s.empty() ? "" : ",") + std::string(n);
+    return s;
+}
+
+std::string join(std::span<const std::string> names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
+    return s;
+}
+
+}  // namespace
+
+CsvTable CsvTable::read(const std::filesystem::path& path) {
+    CsvTable t;
+    t.path_ = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) t.fail_file("file not found");
+    if (std::filesystem::is_directory(path, ec)) t.fail_file("is a directory, expected a CSV file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) t.fail_file("cannot be opened for reading");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
+    if (text.find('\0') != std::string::npos) t.fail_file("contains NUL bytes: not a text CSV file");
+
+    std::istringstream lines(text);
+    std::string line;
+    int number = 0;
+    int blank_line = 0;
+    while (std::getline(lines, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (trim(line).empty()) {
+            if (blank_line == 0) blank_line = number;
+            continue;
+        }
+        if (t.header_.empty() && line.front() == '#') continue;
+        if (blank_line != 0)
+            throw InputError(t.path_, blank_line, 0,
+                             "blank line inside the table; expected one row per line");
+        if (t.header_.empty()) {
+            t.header_line_ = number;
+            t.header_ = split_cells(line);
+            continue;
+        }
+        CsvRow row{number, split_cells(line)};
+        if (row.cells.size() != t.header_.size())
+            throw InputError(t.path_, number, 0,
+                             "row has " + std::to_string(row.cells.size()) + " cells, expected " +
+                                 std::to_string(t.header_.size()) + " as in the header '" +
+                                 join(t.header_) + "'");
+        t.rows_.push_back(std::move(row));
+    }
+    if (t.header_.empty()) t.fail_file("is empty; expected a header line and data rows");
+    if (t.rows_.empty())
+        throw InputError(t.path_, t.header_line_, 0, "has a header but no data rows");
+    return t;
+}
+
+void CsvTable::expect_header(std::span<const std::string_view> expected) const {
+    bool same = header_.size() == expected.size();
+    for (std::size_t i = 0; same && i < expected.size(); ++i) same = header_[i] == expected[i];
+    if (!same)
+        throw InputError(path_, header_line_, 0,
+                         "header '" + join(header_) + "', expected '" + join(expected) + "'");
+}
+
+std::vector<std::string> CsvTable::header_after(std::span<const std::string_view> prefix) const {
+    bool same = header_.size() > prefix.size();
+    for (std::size_t i = 0; same && i < prefix.size(); ++i) same = header_[i] == prefix[i];
+    if (!same)
+        throw InputError(path_, header_line_, 0,
+                         "header '" + join(header_) + "', expected '" + join(prefix) +
+                             "' followed by one or more column names");
+    return {header_.begin() + std::ptrdiff_t(prefix.size()), header_.end()};
+}
+
+const std::string& CsvTable::text(const CsvRow& row, std::size_t column) const {
+    if (row.cells[column].empty()) fail(row, column, "empty cell, expected a value");
+    return row.cells[column];
+}
+
+double CsvTable::number(const CsvRow& row, std::size_t column) const {
+    const std::string& cell = text(row, column);
+    double value = 0.0;
+    const char* end = cell.data() + cell.size();
+    const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+    if (ec != std::errc{} || ptr != end)
+        fail(row, column, "value '" + cell + "' is not a number");
+    if (!std::isfinite(value)) fail(row, column, "value '" + cell + "' is not a finite number");
+    return value;
+}
+
+double CsvTable::number_in(const CsvRow& row, std::size_t column, double lo, double hi) const {
+    const double value = number(row, column);
+    if (value < lo || value > hi) {
+        std::ostringstream msg;
+        msg << "value '" << row.cells[column] << "' is out of range, expected " << lo << " to "
+            << hi;
+        fail(row, column, msg.str());
+    }
+    return value;
+}
+
+int CsvTable::integer_in(const CsvRow& row, std::size_t column, int lo, int hi) const {
+    const std::string& cell = text(row, column);
+    int value = 0;
+    const char* end = cell.data() + cell.size();
+    const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+    if (ec != std::errc{} || ptr != end)
+        fail(row, column, "value '" + cell + "' is not a whole number");
+    if (value < lo || value > hi)
+        fail(row, column,
+             "value '" + cell + "' is out of range, expected " + std::to_string(lo) + " to " +
+                 std::to_string(hi));
+    return value;
+}
+
+void CsvTable::fail(const CsvRow& row, std::size_t column, const std::string& msg) const {
+    throw InputError(path_, row.line, int(column) + 1,
+                     "column '" + header_[column] + "': " + msg);
+}
+
+void CsvTable::fail_file(const std::string& msg) const { throw InputError(path_, 0, 0, msg); }
+
+}  // namespace ewhflex

@@ -1,0 +1,52 @@
+#include "draw_model.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "input_error.hpp"
+
+namespace ewhflex {
+
+DrawModel::DrawModel(const Scenario& s, const HourlyProfile& share_percent)
+    : min_duration_(s.draw_min_duration_min),
+      max_duration_(s.draw_max_duration_min),
+      min_flow_(float(s.draw_min_flow_lpm)),
+      flow_span_(float(s.draw_max_flow_lpm - s.draw_min_flow_lpm)) {
+    const double per_draw = (s.draw_min_duration_min + s.draw_max_duration_min) *
+                            (s.draw_min_flow_lpm + s.draw_max_flow_lpm) / 4.0;
+    for (int h = 0; h < 24; ++h) {
+        const double lambda = s.daily_volume_l * share_percent[h] / 100.0 / per_draw;
+        mean_draws_[h] = lambda;
+        // Cumulative Poisson probabilities; the tail beyond the slot budget must be negligible.
+        double p = std::exp(-lambda), cumulative = 0.0;
+        for (int k = 0; k < MAX_DRAWS_PER_HOUR; ++k) {
+            cumulative += p;
+            cdf_[h].push_back(cumulative);
+            if (1.0 - cumulative < 1e-15) break;
+            p *= lambda / (k + 1);
+        }
+        if (1.0 - cdf_[h].back() > 1e-12) {
+            std::ostringstream m;
+            m << "hour " << h << " would need a mean of " << lambda
+              << " draws (eq. 5), more than the engine's " << MAX_DRAWS_PER_HOUR
+              << " draws per hour can represent; expected a smaller demand.daily_volume_l";
+            throw InputError(s.file.string(), 0, 0, m.str());
+        }
+    }
+}
+
+int DrawModel::poisson(std::uint32_t word, int hour) const {
+    const double u = uniform01_double(word);
+    const std::vector<double>& cdf = cdf_[hour];
+    int k = 0;
+    while (k + 1 < int(cdf.size()) && u >= cdf[k]) ++k;
+    return k;
+}
+
+Draw DrawModel::draw(const PhiloxWords& w, int hour) const {
+    return {60 * hour + uniform_below(w[0], 60),
+            min_duration_ + uniform_below(w[1], max_duration_ - min_duration_ + 1),
+            min_flow_ + flow_span_ * uniform01(w[2])};
+}
+
+}  // namespace ewhflex

@@ -1,0 +1,23 @@
+#include "flexibility.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace ewhflex {
+
+std::vector<FlexPoint> window_flexibility(std::span<const double> margin_mw,
+                                          std::span<const int> windows_min, int start_step_min) {
+    const int minutes = int(margin_mw.size());
+    std::vector<FlexPoint> points;
+    for (int window : windows_min) {
+        for (int start = 0; start < minutes; start += start_step_min) {
+            double lowest = std::numeric_limits<double>::infinity();
+            for (int t = start; t < start + window; ++t)
+                lowest = std::min(lowest, margin_mw[std::size_t(t % minutes)]);
+            points.push_back({window, start, std::max(0.0, lowest), lowest});
+        }
+    }
+    return points;
+}
+
+}  // namespace ewhflex

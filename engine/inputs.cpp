@@ -1,0 +1,226 @@
+#include "inputs.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "csv_table.hpp"
+#include "input_error.hpp"
+#include "sha256.hpp"
+#include "suggest.hpp"
+
+namespace ewhflex {
+namespace {
+
+// Shares of a profile that should sum to 100 % may be off by rounding of the printed values;
+// beyond this they are a mistake in the file.
+constexpr double SHARE_SUM_TOLERANCE_PERCENT = 0.5;
+
+std::vector<EwhClass> load_classes(const CsvTable& t) {
+    static constexpr std::array<std::string_view, 8> header{
+        "class", "model", "capacity_l", "power_kw", "standing_loss_kwh_per_day",
+        "loss_test_water_c", "loss_test_ambient_c", "diffusion_percent"};
+    t.expect_header(header);
+    std::vector<EwhClass> classes;
+    std::set<std::string> seen;
+    double diffusion_sum = 0.0;
+    for (const CsvRow& row : t.rows()) {
+        EwhClass c;
+        c.name = t.text(row, 0);
+        if (!seen.insert(c.name).second) t.fail(row, 0, "class '" + c.name + "' appears twice");
+        c.model = row.cells[1];
+        c.capacity_l = t.number_in(row, 2, 1.0, 10000.0);
+        c.power_w = t.number_in(row, 3, 0.01, 100.0) * 1000.0;
+        const double loss_kwh_day = t.number_in(row, 4, 1e-3, 100.0);
+        const double water_c = t.number_in(row, 5, 0.0, 100.0);
+        const double room_c = t.number_in(row, 6, -30.0, 60.0);
+        if (water_c <= room_c)
+            t.fail(row, 5, "standing-loss test water temperature must be above the test room "
+                           "temperature");
+        // SPEC.md section 1: R from the standing loss measured at 65 degC in a 20 degC room.
+        c.shell_resistance_c_per_w = (water_c - room_c) / (loss_kwh_day * 1000.0 / 24.0);
+        c.diffusion_percent = t.number_in(row, 7, 0.0, 100.0);
+        diffusion_sum += c.diffusion_percent;
+        classes.push_back(c);
+    }
+    if (std::abs(diffusion_sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT) {
+        std::ostringstream m;
+        m << "diffusion_percent sums to " << diffusion_sum << ", expected 100 (within "
+          << SHARE_SUM_TOLERANCE_PERCENT << ")";
+        t.fail_file(m.str());
+    }
+    return classes;
+}
+
+void load_areas(const CsvTable& t, Inputs& in) {
+    static constexpr std::array<std::string_view, 2> prefix{"area", "installed_mw"};
+    in.zones = t.header_after(prefix);
+    std::set<std::string> zone_set;
+    for (const auto& z : in.zones)
+        if (z.empty() || !zone_set.insert(z).second)
+            t.fail_file("zone column '" + z + "' is empty or appears twice in the header");
+    std::set<std::string> seen;
+    for (const CsvRow& row : t.rows()) {
+        Area a;
+        a.name = t.text(row, 0);
+        if (!seen.insert(a.name).second) t.fail(row, 0, "area '" + a.name + "' appears twice");
+        a.installed_mw = t.number_in(row, 1, 0.0, 1e7);
+        double sum = 0.0;
+        for (std::size_t z = 0; z < in.zones.size(); ++z) {
+            a.zone_percent.push_back(t.number_in(row, 2 + z, 0.0, 100.0));
+            sum += a.zone_percent.back();
+        }
+        if (sum > 100.0 + SHARE_SUM_TOLERANCE_PERCENT || sum <= 0.0) {
+            std::ostringstream m;
+            m << "zone shares of '" << a.name << "' sum to " << sum
+              << ", expected more than 0 and at most 100 (percent of the installed power)";
+            t.fail(row, 2, m.str());
+        }
+        in.areas.push_back(a);
+    }
+}
+
+void load_ambient(const CsvTable& t, Inputs& in) {
+    static constexpr std::array<std::string_view, 4> header{"zone", "month", "hour", "temp_c"};
+    t.expect_header(header);
+    std::map<std::string, std::array<std::array<int, 24>, 12>> seen_line;
+    for (const CsvRow& row : t.rows()) {
+        const std::string& zone = t.text(row, 0);
+        const int month = t.integer_in(row, 1, 1, 12);
+        const int hour = t.integer_in(row, 2, 0, 23);
+        const double temp = t.number_in(row, 3, -60.0, 60.0);
+        int& first = seen_line[zone][month - 1][hour];
+        if (first != 0)
+            t.fail(row, 0,
+                   "zone " + zone + ", month " + std::to_string(month) + ", hour " +
+                       std::to_string(hour) + " appears twice (first on line " +
+                       std::to_string(first) + ")");
+        first = row.line;
+        in.ambient_c[zone][month - 1][hour] = temp;
+    }
+    for (const auto& [zone, months] : seen_line)
+        for (int m = 0; m < 12; ++m)
+            for (int h = 0; h < 24; ++h)
+                if (months[m][h] == 0)
+                    t.fail_file("zone " + zone + " has no row for month " + std::to_string(m + 1) +
+                                ", hour " + std::to_string(h) +
+                                "; expected 24 hours for each of the 12 months");
+}
+
+void load_cold_water(const CsvTable& t, Inputs& in) {
+    static constexpr std::array<std::string_view, 2> header{"month", "cold_water_c"};
+    t.expect_header(header);
+    std::array<int, 12> seen{};
+    for (const CsvRow& row : t.rows()) {
+        const int month = t.integer_in(row, 0, 1, 12);
+        if (seen[month - 1] != 0)
+            t.fail(row, 0, "month " + std::to_string(month) + " appears twice (first on line " +
+                               std::to_string(seen[month - 1]) + ")");
+        seen[month - 1] = row.line;
+        in.cold_water_c[month - 1] = t.number_in(row, 1, 0.0, 60.0);
+    }
+    for (int m = 0; m < 12; ++m)
+        if (seen[m] == 0)
+            t.fail_file("no row for month " + std::to_string(m + 1) + "; expected months 1..12");
+}
+
+void load_hot_water(const CsvTable& t, Inputs& in) {
+    static constexpr std::array<std::string_view, 2> header{"hour", "share_percent"};
+    t.expect_header(header);
+    std::array<int, 24> seen{};
+    double sum = 0.0;
+    for (const CsvRow& row : t.rows()) {
+        const int hour = t.integer_in(row, 0, 0, 23);
+        if (seen[hour] != 0)
+            t.fail(row, 0, "hour " + std::to_string(hour) + " appears twice (first on line " +
+                               std::to_string(seen[hour]) + ")");
+        seen[hour] = row.line;
+        in.hot_water_share_percent[hour] = t.number_in(row, 1, 0.0, 100.0);
+        sum += in.hot_water_share_percent[hour];
+    }
+    for (int h = 0; h < 24; ++h)
+        if (seen[h] == 0)
+            t.fail_file("no row for hour " + std::to_string(h) + "; expected hours 0..23");
+    if (std::abs(sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT) {
+        std::ostringstream m;
+        m << "shares sum to " << sum << " %, expected 100 (within "
+          << SHARE_SUM_TOLERANCE_PERCENT << ")";
+        t.fail_file(m.str());
+    }
+    for (double& s : in.hot_water_share_percent) s *= 100.0 / sum;
+}
+
+}  // namespace
+
+const Area& Inputs::area(const std::string& name) const {
+    for (const Area& a : areas)
+        if (a.name == name) return a;
+    throw std::out_of_range("no area " + name);
+}
+
+Inputs load_inputs(const Scenario& s) {
+    Inputs in;
+    auto read = [&](const char* role, const std::filesystem::path& p) {
+        CsvTable t = CsvTable::read(p);
+        in.checksums.push_back({role, p.string(), sha256_file_hex(p)});
+        return t;
+    };
+    in.classes = load_classes(read("classes", s.classes_csv));
+    load_areas(read("areas", s.areas_csv), in);
+    load_ambient(read("ambient", s.ambient_csv), in);
+    load_cold_water(read("cold_water", s.cold_water_csv), in);
+    load_hot_water(read("hot_water_share", s.hot_water_share_csv), in);
+
+    const std::string scenario_name = s.file.empty() ? "scenario" : s.file.string();
+    std::vector<std::string> area_names;
+    for (const Area& a : in.areas) area_names.push_back(a.name);
+    for (const std::string& name : s.areas) {
+        const auto it = std::find(area_names.begin(), area_names.end(), name);
+        if (it == area_names.end())
+            throw InputError(scenario_name, 0, 0,
+                             "unknown area '" + name + "'" + did_you_mean(name, area_names) +
+                                 "; the areas table " + s.areas_csv.string() + " has: " +
+                                 [&] {
+                                     std::string l;
+                                     for (auto& n : area_names) l += (l.empty() ? "" : ", ") + n;
+                                     return l;
+                                 }());
+        const Area& a = in.area(name);
+        for (std::size_t z = 0; z < in.zones.size(); ++z)
+            if (a.zone_percent[z] > 0.0 && !in.ambient_c.contains(in.zones[z]))
+                throw InputError(s.ambient_csv.string(), 0, 0,
+                                 "no ambient temperatures for zone '" + in.zones[z] +
+                                     "', which area '" + name + "' uses");
+    }
+    // Physical guards (SPEC.md section 2): the mixing rule (6) needs T_o < T* < T_max.
+    for (int month : s.months) {
+        const double cold = in.cold_water_c[month - 1];
+        if (cold >= s.desired_temp_c) {
+            std::ostringstream m;
+            m << "cold water of month " << month << " is " << cold
+              << " degC, at or above T* = " << s.desired_temp_c
+              << " degC: users would need no hot water; expected T_o < T*";
+            throw InputError(s.cold_water_csv.string(), 0, 0, m.str());
+        }
+    }
+    // Explicit Euler with t_s = 60 s drains at most w_max/V of the tank per minute per draw;
+    // at or above 1 the step overshoots T_o and the model stops making sense.
+    for (const EwhClass& c : in.classes) {
+        if (s.draw_max_flow_lpm * s.step_s / 60.0 >= c.capacity_l) {
+            std::ostringstream m;
+            m << "class " << c.name << " (" << c.capacity_l << " l): a draw of "
+              << s.draw_max_flow_lpm
+              << " l/min replaces the whole tank within one minute, so the one-minute Euler "
+                 "step overshoots the cold-water temperature; expected capacity_l > "
+                 "demand.draw_flow_lpm[1]";
+            throw InputError(s.classes_csv.string(), 0, 0, m.str());
+        }
+    }
+    return in;
+}
+
+}  // namespace ewhflex

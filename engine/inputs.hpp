@@ -1,0 +1,52 @@
+// The data tables a scenario points to, loaded and validated before any simulation.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace ewhflex {
+
+struct EwhClass {
+    std::string name;   // e.g. "80l"
+    std::string model;  // Table I
+    double capacity_l = 0.0;
+    double power_w = 0.0;
+    double shell_resistance_c_per_w = 0.0;  // R = (T_test - T_room) / (E * 1000 / 24)
+    double diffusion_percent = 0.0;
+};
+
+struct Area {
+    std::string name;
+    double installed_mw = 0.0;
+    std::vector<double> zone_percent;  // per Inputs::zones, as printed (Table II)
+};
+
+using HourlyProfile = std::array<double, 24>;
+
+struct Inputs {
+    std::vector<EwhClass> classes;
+    std::vector<std::string> zones;  // from the areas table header
+    std::vector<Area> areas;         // every row of the areas table
+    std::map<std::string, std::array<HourlyProfile, 12>> ambient_c;  // zone -> month -> hour
+    std::array<double, 12> cold_water_c{};                           // per month
+    HourlyProfile hot_water_share_percent{};  // renormalised to sum exactly 100
+
+    struct Checksum {
+        std::string role;
+        std::string path;
+        std::string sha256;
+    };
+    std::vector<Checksum> checksums;
+
+    const Area& area(const std::string& name) const;
+};
+
+// Loads every table of the scenario and checks it against the scenario: the selected areas
+// exist, their zones have ambient data, T* lies between cold water and T_max.
+Inputs load_inputs(const Scenario& scenario);
+
+}  // namespace ewhflex

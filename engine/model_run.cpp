@@ -1,0 +1,144 @@
+#include "model_run.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace ewhflex {
+
+using kernels::MINUTES_PER_DAY;
+
+kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, double cold_c,
+                                     const HourlyProfile& ambient_c, double setpoint_c) {
+    // eq. (1) with V in litres and rho in kg/l; the coefficients are formed in double and
+    // rounded once to float.
+    const double heat_capacity = s.water_specific_heat * c.capacity_l * s.water_density;
+    kernels::StepParams p{};
+    p.loss_per_min = float(s.step_s / (c.shell_resistance_c_per_w * heat_capacity));
+    p.draw_per_lpm = float(s.step_s / (60.0 * c.capacity_l));
+    p.heat_c_per_min = float(s.step_s * c.power_w / heat_capacity);
+    p.half_band_c = float(s.half_band_c());
+    p.cold_offset_c = float(setpoint_c - cold_c);
+    p.desired_offset_c = float(s.desired_temp_c - setpoint_c);
+    p.desired_minus_cold_c = float(s.desired_temp_c - cold_c);
+    p.setpoint_c = float(setpoint_c);
+    for (int h = 0; h < 24; ++h) p.ambient_c[h] = float(ambient_c[h]);
+    return p;
+}
+
+double mean_duty(const SimulationTally& t, int oc, const Scenario& s) {
+    std::int64_t on = 0;
+    for (std::int64_t v : t.on[oc]) on += v;
+    return double(on) / (double(s.heaters) * s.measured_days * MINUTES_PER_DAY);
+}
+
+double cold_share(const SimulationTally& t, int oc) {
+    return t.episodes[oc] == 0 ? 0.0 : double(t.cold_episodes[oc]) / double(t.episodes[oc]);
+}
+
+namespace {
+
+std::vector<SubaggregateType> expand_types(const Scenario& s, const Inputs& in) {
+    std::vector<SubaggregateType> types;
+    for (std::size_t z = 0; z < in.zones.size(); ++z) {
+        const bool used = std::any_of(s.areas.begin(), s.areas.end(), [&](const std::string& a) {
+            return in.area(a).zone_percent[z] > 0.0;
+        });
+        if (!used) continue;
+        for (std::size_t c = 0; c < in.classes.size(); ++c)
+            if (in.classes[c].diffusion_percent > 0.0)
+                types.push_back({z, c, subaggregate_type_id(in.zones[z], in.classes[c].name)});
+    }
+    return types;
+}
+
+}  // namespace
+
+ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
+                   const Progress& progress) {
+    ModelRun r;
+    r.types = expand_types(s, in);
+    const DrawModel draws(s, in.hot_water_share_percent);
+    const double delta = s.half_band_c();
+    const std::size_t months = s.months.size();
+
+    r.quarter_p99_l = quarter_volume_p99_l(draws, s.seed, s.t0min_profiles);
+    for (const EwhClass& c : in.classes) {
+        std::vector<SetPoints> per_month;
+        for (int month : s.months) {
+            SetPoints sp{};
+            sp.t0min_c = t0min_c(r.quarter_p99_l, c.capacity_l, in.cold_water_c[month - 1],
+                                 s.desired_temp_c);
+            sp.min_unclamped_c = sp.t0min_c + delta;
+            sp.base_c = s.base_setpoint_c;
+            sp.min_c = std::min(sp.min_unclamped_c, sp.base_c);
+            sp.max_c = s.max_temp_c - delta;
+            per_month.push_back(sp);
+        }
+        r.set_points.push_back(per_month);
+    }
+
+    // Every (type, month) is an independent simulation; TBB runs them and, nested, their
+    // heater blocks. Each writes only its own slot.
+    const int total = int(r.types.size() * months);
+    r.tallies.assign(r.types.size(), std::vector<SimulationTally>(months));
+    std::atomic<int> done{0};
+    tbb::parallel_for(0, total, [&](int job) {
+        const SubaggregateType& type = r.types[std::size_t(job) / months];
+        const std::size_t mi = std::size_t(job) % months;
+        const int month = s.months[mi];
+        const EwhClass& c = in.classes[type.ewh_class];
+        const SetPoints& sp = r.set_points[type.ewh_class][mi];
+        const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
+        const double cold = in.cold_water_c[month - 1];
+        SimulationSetup setup{type.type_id,
+                              {make_step_params(s, c, cold, ambient, sp.base_c),
+                               make_step_params(s, c, cold, ambient, sp.max_c),
+                               make_step_params(s, c, cold, ambient, sp.min_c)}};
+        r.tallies[std::size_t(job) / months][mi] = simulate(s, draws, setup, kernel);
+        const int finished = ++done;
+        if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
+    });
+
+    // eq. (3)-(4) as one product per (month, OC): area profiles = nominal powers (areas x
+    // types) times duty profiles (types x minutes).
+    r.nominal_mw = Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
+    for (std::size_t a = 0; a < s.areas.size(); ++a) {
+        const Area& area = in.area(s.areas[a]);
+        for (std::size_t t = 0; t < r.types.size(); ++t)
+            r.nominal_mw(Eigen::Index(a), Eigen::Index(t)) =
+                area.installed_mw * area.zone_percent[r.types[t].zone] / 100.0 *
+                in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
+    }
+    const double samples = double(s.heaters) * s.measured_days;
+    std::vector<std::array<Eigen::MatrixXd, OPERATING_CONDITIONS>> area_profiles(months);
+    for (std::size_t mi = 0; mi < months; ++mi) {
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+            Eigen::MatrixXd duty(Eigen::Index(r.types.size()), MINUTES_PER_DAY);
+            for (std::size_t t = 0; t < r.types.size(); ++t)
+                for (int m = 0; m < MINUTES_PER_DAY; ++m)
+                    duty(Eigen::Index(t), m) = double(r.tallies[t][mi].on[oc][m]) / samples;
+            area_profiles[mi][oc] = r.nominal_mw * duty;
+        }
+    }
+    for (std::size_t a = 0; a < s.areas.size(); ++a) {
+        for (std::size_t mi = 0; mi < months; ++mi) {
+            AreaMonth am{a, s.months[mi], {}, {}, {}};
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                const auto row = area_profiles[mi][oc].row(Eigen::Index(a));
+                am.profile_mw[oc].assign(row.begin(), row.end());
+            }
+            std::vector<double> up(MINUTES_PER_DAY), down(MINUTES_PER_DAY);
+            for (int m = 0; m < MINUTES_PER_DAY; ++m) {
+                up[m] = am.profile_mw[MAX][m] - am.profile_mw[BASE][m];
+                down[m] = am.profile_mw[BASE][m] - am.profile_mw[MIN][m];
+            }
+            am.up = window_flexibility(up, s.windows_min, s.start_step_min);
+            am.down = window_flexibility(down, s.windows_min, s.start_step_min);
+            r.area_months.push_back(std::move(am));
+        }
+    }
+    return r;
+}
+
+}  // namespace ewhflex

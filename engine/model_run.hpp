@@ -1,0 +1,72 @@
+// The whole method for one scenario: sub-aggregate expansion, T_0^min, the operating
+// conditions, one simulation per (type, month), aggregation into areas and flexibility.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "flexibility.hpp"
+#include "inputs.hpp"
+#include "kernel_table.hpp"
+#include "scenario.hpp"
+#include "simulation.hpp"
+#include "t0min.hpp"
+
+namespace ewhflex {
+
+// A sub-aggregate type (climate zone, EWH class) that at least one selected area contains.
+struct SubaggregateType {
+    std::size_t zone;       // index into Inputs::zones
+    std::size_t ewh_class;  // index into Inputs::classes
+    std::uint32_t type_id;
+};
+
+struct SetPoints {
+    double t0min_c;
+    double min_unclamped_c;  // T_0^min + Delta
+    double min_c;            // clamped to at most the base set-point
+    double base_c;
+    double max_c;            // T_max - Delta
+};
+
+struct AreaMonth {
+    std::size_t area;  // index into Scenario::areas
+    int month;
+    std::array<std::vector<double>, OPERATING_CONDITIONS> profile_mw;  // 1440 minutes each
+    std::vector<FlexPoint> up, down;
+};
+
+struct ModelRun {
+    std::vector<SubaggregateType> types;
+    QuarterVolumes quarter_p99_l{};
+    // [class][month index]
+    std::vector<std::vector<SetPoints>> set_points;
+    // [type][month index]
+    std::vector<std::vector<SimulationTally>> tallies;
+    // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
+    Eigen::MatrixXd nominal_mw;
+    std::vector<AreaMonth> area_months;  // ordered by area, then month
+};
+
+struct Progress {
+    std::function<void(int done, int total)> on_simulation_done;
+};
+
+ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
+                   const Progress& progress = {});
+
+// Duty of one (type, month, OC): mean thermostat state over heaters and measured days.
+double mean_duty(const SimulationTally& t, int oc, const Scenario& s);
+// Share of withdrawal episodes that started at or below T*.
+double cold_share(const SimulationTally& t, int oc);
+
+// The constants of eq. (1)-(2) for one class, month (cold water, ambient) and set-point.
+kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, double cold_c,
+                                     const HourlyProfile& ambient_c, double setpoint_c);
+
+}  // namespace ewhflex

@@ -1,0 +1,128 @@
+#include "result_tables.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+namespace ewhflex {
+namespace {
+
+std::string clock(int minute) { return fmt::format("{:02d}:{:02d}", minute / 60, minute % 60); }
+
+}  // namespace
+
+std::string profiles_csv(const Scenario& s, const ModelRun& r) {
+    std::string out = "area,month,minute,base_mw,max_mw,min_mw\n";
+    for (const AreaMonth& am : r.area_months)
+        for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m)
+            out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f}\n", s.areas[am.area], am.month, m,
+                               am.profile_mw[BASE][m], am.profile_mw[MAX][m],
+                               am.profile_mw[MIN][m]);
+    return out;
+}
+
+std::string flexibility_csv(const Scenario& s, const ModelRun& r) {
+    std::string out = "area,month,direction,window_min,start_min,flex_mw,raw_min_mw\n";
+    for (const AreaMonth& am : r.area_months)
+        for (const auto& [direction, points] : {std::pair{"up", &am.up}, {"down", &am.down}})
+            for (const FlexPoint& p : *points)
+                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
+                                   direction, p.window_min, p.start_min, p.flex_mw, p.raw_min_mw);
+    return out;
+}
+
+std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
+    std::string out =
+        "area,zone,class,month,nominal_mw,t0min_c,tsp_min_unclamped_c,tsp_min_c,duty_base,"
+        "duty_max,duty_min,cold_share_base,cold_share_max,cold_share_min\n";
+    for (std::size_t a = 0; a < s.areas.size(); ++a)
+        for (std::size_t t = 0; t < r.types.size(); ++t) {
+            const double nominal = r.nominal_mw(Eigen::Index(a), Eigen::Index(t));
+            if (nominal <= 0.0) continue;  // the area has no heaters of this zone
+            const SubaggregateType& type = r.types[t];
+            for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+                const SetPoints& sp = r.set_points[type.ewh_class][mi];
+                const SimulationTally& tally = r.tallies[t][mi];
+                out += fmt::format(
+                    "{},{},{},{},{:.6f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
+                    "{:.6f}\n",
+                    s.areas[a], in.zones[type.zone], in.classes[type.ewh_class].name,
+                    s.months[mi], nominal, sp.t0min_c, sp.min_unclamped_c, sp.min_c,
+                    mean_duty(tally, BASE, s), mean_duty(tally, MAX, s), mean_duty(tally, MIN, s),
+                    cold_share(tally, BASE), cold_share(tally, MAX), cold_share(tally, MIN));
+            }
+        }
+    return out;
+}
+
+std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info) {
+    nlohmann::ordered_json j;
+    j["version"] = EWHFLEX_VERSION;
+    j["seed"] = s.seed;
+    j["heaters"] = s.heaters;
+    j["threads"] = info.threads;
+    j["kernel"] = info.kernel;
+    j["wall_seconds"] = info.wall_seconds;
+    nlohmann::ordered_json sc;
+    sc["file"] = s.file.string();
+    sc["run"] = {{"seed", s.seed},
+                 {"heaters", s.heaters},
+                 {"t0min_profiles", s.t0min_profiles},
+                 {"warmup_days", s.warmup_days},
+                 {"measured_days", s.measured_days},
+                 {"months", s.months},
+                 {"areas", s.areas}};
+    sc["thermal"] = {{"desired_temp_c", s.desired_temp_c},
+                     {"base_setpoint_c", s.base_setpoint_c},
+                     {"max_temp_c", s.max_temp_c},
+                     {"deadband_c", s.deadband_c}};
+    sc["demand"] = {{"daily_volume_l", s.daily_volume_l},
+                    {"draw_duration_min", {s.draw_min_duration_min, s.draw_max_duration_min}},
+                    {"draw_flow_lpm", {s.draw_min_flow_lpm, s.draw_max_flow_lpm}}};
+    sc["room"] = {{"cooled_share", s.cooled_share},
+                  {"min_temp_c", {s.room_min_c.lo, s.room_min_c.hi}},
+                  {"max_temp_c", {s.room_max_c.lo, s.room_max_c.hi}}};
+    sc["flexibility"] = {{"windows_min", s.windows_min}, {"start_step_min", s.start_step_min}};
+    sc["constants"] = {{"step_s", s.step_s},
+                       {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
+                       {"water_density_kg_per_l", s.water_density}};
+    j["scenario"] = sc;
+    nlohmann::ordered_json classes = nlohmann::ordered_json::array();
+    for (const EwhClass& c : in.classes)
+        classes.push_back({{"class", c.name},
+                           {"capacity_l", c.capacity_l},
+                           {"power_w", c.power_w},
+                           {"shell_resistance_c_per_w", c.shell_resistance_c_per_w},
+                           {"diffusion_percent", c.diffusion_percent}});
+    j["classes"] = classes;
+    j["quarter_volume_p99_l"] = r.quarter_p99_l;
+    nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+    for (const auto& c : in.checksums)
+        inputs.push_back({{"role", c.role}, {"path", c.path}, {"sha256", c.sha256}});
+    j["inputs"] = inputs;
+    return j.dump(2) + "\n";
+}
+
+std::string run_summary(const Scenario& s, const ModelRun& r) {
+    std::string out;
+    out += fmt::format("{:<12} {:>5} {:>12} {:>22} {:>22}\n", "area", "month", "mean base MW",
+                       "peak up MW (start)", "peak down MW (start)");
+    for (const AreaMonth& am : r.area_months) {
+        double mean = 0.0;
+        for (double v : am.profile_mw[BASE]) mean += v;
+        mean /= kernels::MINUTES_PER_DAY;
+        // Peaks for the shortest window, the most favourable case of Figs. 3-6.
+        auto peak = [&](const std::vector<FlexPoint>& pts) {
+            const int shortest = *std::min_element(s.windows_min.begin(), s.windows_min.end());
+            const FlexPoint* best = nullptr;
+            for (const FlexPoint& p : pts)
+                if (p.window_min == shortest && (!best || p.flex_mw > best->flex_mw)) best = &p;
+            return fmt::format("{:.1f} ({})", best->flex_mw, clock(best->start_min));
+        };
+        out += fmt::format("{:<12} {:>5} {:>12.1f} {:>22} {:>22}\n", s.areas[am.area], am.month,
+                           mean, peak(am.up), peak(am.down));
+    }
+    return out;
+}
+
+}  // namespace ewhflex

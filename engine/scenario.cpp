@@ -1,0 +1,283 @@
+#include "scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "input_error.hpp"
+#include "suggest.hpp"
+
+namespace ewhflex {
+namespace {
+
+// The schema: every table and key a scenario may contain.
+const std::map<std::string, std::vector<std::string>>& schema() {
+    static const std::map<std::string, std::vector<std::string>> s{
+        {"run",
+         {"seed", "heaters", "t0min_profiles", "warmup_days", "measured_days", "months", "areas"}},
+        {"thermal", {"desired_temp_c", "base_setpoint_c", "max_temp_c", "deadband_c"}},
+        {"demand", {"daily_volume_l", "draw_duration_min", "draw_flow_lpm"}},
+        {"room", {"cooled_share", "min_temp_c", "max_temp_c"}},
+        {"flexibility", {"windows_min", "start_step_min"}},
+        {"data", {"classes", "areas", "ambient", "cold_water", "hot_water_share"}},
+    };
+    return s;
+}
+
+class Reader {
+public:
+    Reader(std::string file, const toml::table& root) : file_(std::move(file)), root_(root) {}
+
+    void check_keys() const {
+        for (const auto& [table_key, node] : root_) {
+            const std::string table(table_key.str());
+            const auto it = schema().find(table);
+            std::vector<std::string> tables;
+            for (const auto& [name, keys] : schema()) tables.push_back(name);
+            if (it == schema().end())
+                fail(node, "unknown table '" + table + "'" + did_you_mean(table, tables) +
+                               "; expected one of: " + join(tables));
+            if (!node.is_table()) fail(node, "'" + table + "' must be a table ([" + table + "])");
+            for (const auto& [key, value] : *node.as_table()) {
+                const std::string k(key.str());
+                if (std::find(it->second.begin(), it->second.end(), k) == it->second.end())
+                    fail(value, "unknown key '" + table + "." + k + "'" +
+                                    did_you_mean(k, it->second) +
+                                    "; expected one of: " + join(it->second));
+            }
+        }
+    }
+
+    template <class Int>
+    void integer(const char* table, const char* key, Int& out, long long lo, long long hi) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        const auto v = n->value<std::int64_t>();
+        if (!n->is_integer() || !v) fail(*n, name(table, key) + " must be a whole number");
+        if (*v < lo || *v > hi)
+            fail(*n, name(table, key) + " = " + std::to_string(*v) + " is out of range, expected " +
+                         std::to_string(lo) + " to " + std::to_string(hi));
+        out = Int(*v);
+    }
+
+    void real(const char* table, const char* key, double& out, double lo, double hi) const {
+        const toml::node* n = find(table, key);
+        if (n) out = real_value(*n, name(table, key), lo, hi);
+    }
+
+    void range(const char* table, const char* key, Range& out, double lo, double hi) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        const toml::array* a = n->as_array();
+        if (!a || a->size() != 2)
+            fail(*n, name(table, key) + " must be a pair [low, high]");
+        out = {real_value(*a->get(0), name(table, key) + "[0]", lo, hi),
+               real_value(*a->get(1), name(table, key) + "[1]", lo, hi)};
+        if (out.lo > out.hi) fail(*n, name(table, key) + ": low is above high");
+    }
+
+    void int_range(const char* table, const char* key, int& lo_out, int& hi_out, int lo,
+                   int hi) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        const std::vector<int> v = ints(*n, name(table, key), lo, hi);
+        if (v.size() != 2) fail(*n, name(table, key) + " must be a pair [low, high]");
+        if (v[0] > v[1]) fail(*n, name(table, key) + ": low is above high");
+        lo_out = v[0];
+        hi_out = v[1];
+    }
+
+    void int_list(const char* table, const char* key, std::vector<int>& out, int lo,
+                  int hi) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        out = ints(*n, name(table, key), lo, hi);
+        if (out.empty()) fail(*n, name(table, key) + " must not be empty");
+        if (std::set<int>(out.begin(), out.end()).size() != out.size())
+            fail(*n, name(table, key) + " lists a value twice");
+    }
+
+    void string_list(const char* table, const char* key, std::vector<std::string>& out) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        const toml::array* a = n->as_array();
+        if (!a) fail(*n, name(table, key) + " must be an array of strings");
+        out.clear();
+        for (const toml::node& e : *a) {
+            if (!e.is_string()) fail(e, name(table, key) + " must contain only strings");
+            out.push_back(*e.value<std::string>());
+        }
+        if (out.empty()) fail(*n, name(table, key) + " must not be empty");
+        if (std::set<std::string>(out.begin(), out.end()).size() != out.size())
+            fail(*n, name(table, key) + " lists a value twice");
+    }
+
+    void path(const char* table, const char* key, std::filesystem::path& out,
+              const std::filesystem::path& dir) const {
+        const toml::node* n = find(table, key);
+        if (!n) return;
+        if (!n->is_string()) fail(*n, name(table, key) + " must be a string (a file path)");
+        const std::filesystem::path p = dir / *n->value<std::string>();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(p, ec))
+            fail(*n, name(table, key) + " = '" + *n->value<std::string>() +
+                         "': file not found (resolved to " + p.lexically_normal().string() + ")");
+        out = p.lexically_normal();
+    }
+
+private:
+    static std::string name(const char* table, const char* key) {
+        return std::string(table) + "." + key;
+    }
+    static std::string join(const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+        return s;
+    }
+
+    const toml::node* find(const char* table, const char* key) const {
+        const toml::table* t = root_[table].as_table();
+        return t ? t->get(key) : nullptr;
+    }
+
+    double real_value(const toml::node& n, const std::string& what, double lo, double hi) const {
+        const auto v = n.value<double>();  // accepts integers too
+        if (!(n.is_floating_point() || n.is_integer()) || !v)
+            fail(n, what + " must be a number");
+        if (!std::isfinite(*v)) fail(n, what + " must be a finite number");
+        if (*v < lo || *v > hi) {
+            std::ostringstream msg;
+            msg << what << " = " << *v << " is out of range, expected " << lo << " to " << hi;
+            fail(n, msg.str());
+        }
+        return *v;
+    }
+
+    std::vector<int> ints(const toml::node& n, const std::string& what, int lo, int hi) const {
+        const toml::array* a = n.as_array();
+        if (!a) fail(n, what + " must be an array of whole numbers");
+        std::vector<int> out;
+        for (const toml::node& e : *a) {
+            const auto v = e.value<std::int64_t>();
+            if (!e.is_integer() || !v) fail(e, what + " must contain only whole numbers");
+            if (*v < lo || *v > hi)
+                fail(e, what + " contains " + std::to_string(*v) + ", expected " +
+                            std::to_string(lo) + " to " + std::to_string(hi));
+            out.push_back(int(*v));
+        }
+        return out;
+    }
+
+    [[noreturn]] void fail(const toml::node& n, const std::string& msg) const {
+        const auto& src = n.source();
+        throw InputError(file_, int(src.begin.line), int(src.begin.column), msg);
+    }
+
+    std::string file_;
+    const toml::table& root_;
+};
+
+}  // namespace
+
+std::filesystem::path default_scenario_path() {
+    return std::filesystem::path(EWHFLEX_DATA_DIR) / "scenarios" / "paper.toml";
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw InputError(name, 0, 0, "scenario file not found");
+    toml::table root;
+    try {
+        root = toml::parse_file(name);
+    } catch (const toml::parse_error& e) {
+        throw InputError(name, int(e.source().begin.line), int(e.source().begin.column),
+                         "not valid TOML: " + std::string(e.description()));
+    }
+    Reader r(name, root);
+    r.check_keys();
+
+    Scenario s;
+    s.file = file;
+    const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+    const std::filesystem::path data = std::filesystem::path(EWHFLEX_DATA_DIR);
+    s.classes_csv = data / "ewh_classes.csv";
+    s.areas_csv = data / "areas.csv";
+    s.ambient_csv = data / "ambient_zone_month_hour.csv";
+    s.cold_water_csv = data / "cold_water_monthly.csv";
+    s.hot_water_share_csv = data / "hot_water" / "en12831_3_zero_01_05.csv";
+
+    r.integer("run", "seed", s.seed, 0, 4294967295LL);
+    r.integer("run", "heaters", s.heaters, 1, 100000000);
+    r.integer("run", "t0min_profiles", s.t0min_profiles, 100, 10000000);
+    r.integer("run", "warmup_days", s.warmup_days, 0, 60);
+    r.integer("run", "measured_days", s.measured_days, 1, 60);
+    r.int_list("run", "months", s.months, 1, 12);
+    r.string_list("run", "areas", s.areas);
+
+    r.real("thermal", "desired_temp_c", s.desired_temp_c, 1.0, 99.0);
+    r.real("thermal", "base_setpoint_c", s.base_setpoint_c, 1.0, 99.0);
+    r.real("thermal", "max_temp_c", s.max_temp_c, 1.0, 99.0);
+    r.real("thermal", "deadband_c", s.deadband_c, 0.1, 20.0);
+
+    r.real("demand", "daily_volume_l", s.daily_volume_l, 0.0, 2000.0);
+    r.int_range("demand", "draw_duration_min", s.draw_min_duration_min, s.draw_max_duration_min,
+                1, 120);
+    Range flow{s.draw_min_flow_lpm, s.draw_max_flow_lpm};
+    r.range("demand", "draw_flow_lpm", flow, 0.01, 100.0);
+    s.draw_min_flow_lpm = flow.lo;
+    s.draw_max_flow_lpm = flow.hi;
+
+    r.real("room", "cooled_share", s.cooled_share, 0.0, 1.0);
+    r.range("room", "min_temp_c", s.room_min_c, -30.0, 60.0);
+    r.range("room", "max_temp_c", s.room_max_c, -30.0, 60.0);
+
+    r.int_list("flexibility", "windows_min", s.windows_min, 1, 180);
+    r.integer("flexibility", "start_step_min", s.start_step_min, 1, 1440);
+
+    r.path("data", "classes", s.classes_csv, dir);
+    r.path("data", "areas", s.areas_csv, dir);
+    r.path("data", "ambient", s.ambient_csv, dir);
+    r.path("data", "cold_water", s.cold_water_csv, dir);
+    r.path("data", "hot_water_share", s.hot_water_share_csv, dir);
+
+    validate_scenario(s, name);
+    return s;
+}
+
+void validate_scenario(const Scenario& s, const std::string& origin) {
+    auto fail = [&](const std::string& msg) { throw InputError(origin, 0, 0, msg); };
+    const double delta = s.half_band_c();
+    if (s.base_setpoint_c > s.max_temp_c - delta) {
+        std::ostringstream m;
+        m << "thermal.base_setpoint_c = " << s.base_setpoint_c
+          << " is above the max-OC set-point T_max - deadband/2 = " << s.max_temp_c - delta
+          << "; expected base_setpoint_c <= max_temp_c - deadband_c/2";
+        fail(m.str());
+    }
+    if (s.desired_temp_c >= s.base_setpoint_c - delta) {
+        std::ostringstream m;
+        m << "thermal.desired_temp_c = " << s.desired_temp_c
+          << " is not below the base-OC lower threshold " << s.base_setpoint_c - delta
+          << "; expected T* < base_setpoint_c - deadband_c/2";
+        fail(m.str());
+    }
+    if (s.room_min_c.hi > s.room_max_c.lo)
+        fail("room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
+             "max_temp_c[0]");
+    if (1440 % s.start_step_min != 0)
+        fail("flexibility.start_step_min = " + std::to_string(s.start_step_min) +
+             " does not divide the 1440 minutes of a day");
+    for (int m : s.months)
+        if (m < 1 || m > 12) fail("month " + std::to_string(m) + " is not in 1..12");
+    for (int w : s.windows_min)
+        if (w < 1 || w > 180) fail("window " + std::to_string(w) + " min is not in 1..180");
+    if (s.heaters < 1 || s.heaters > 100000000)
+        fail("heaters = " + std::to_string(s.heaters) + " is out of range, expected 1 to 10^8");
+}
+
+}  // namespace ewhflex

@@ -1,0 +1,77 @@
+// Every parameter of the method, with the paper's values as defaults, read from a TOML
+// scenario file. Data paths are resolved against the scenario file's own folder.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ewhflex {
+
+struct Range {
+    double lo = 0.0;
+    double hi = 0.0;
+};
+
+struct Scenario {
+    std::filesystem::path file;  // empty for the built-in defaults
+
+    // [run]
+    std::uint32_t seed = 20200101;
+    long heaters = 100000;           // N, Sec. II.A
+    long t0min_profiles = 500000;    // L, Sec. II.E
+    int warmup_days = 2;
+    int measured_days = 1;
+    std::vector<int> months{2, 5, 8, 11};
+    std::vector<std::string> areas{"Sicily", "Italy"};
+
+    // [thermal]
+    double desired_temp_c = 40.0;   // T*, Sec. II.A g)
+    double base_setpoint_c = 65.0;  // base-OC, Sec. II.B
+    double max_temp_c = 75.0;       // T_max, Table I
+    double deadband_c = 5.0;        // 2 Delta, Table I
+
+    // [demand]
+    double daily_volume_l = 142.0;  // mean daily mixed volume, Sec. III.F
+    int draw_min_duration_min = 1;  // tau_short, Sec. II.D
+    int draw_max_duration_min = 10; // tau_long
+    double draw_min_flow_lpm = 4.0; // w_min
+    double draw_max_flow_lpm = 12.0;// w_max
+
+    // [room]
+    double cooled_share = 0.30;          // p_c, ISTAT 2013 (data/SOURCES.md)
+    Range room_min_c{18.0, 20.0};        // T_e,min ~ U[18,20], Sec. II.C
+    Range room_max_c{24.0, 26.0};        // T_e,max ~ U[24,26] (the paper's "[26,24]" is a typo)
+
+    // [flexibility]
+    std::vector<int> windows_min{15, 30, 45, 60};
+    int start_step_min = 15;
+
+    // [data]
+    std::filesystem::path classes_csv;
+    std::filesystem::path areas_csv;
+    std::filesystem::path ambient_csv;
+    std::filesystem::path cold_water_csv;
+    std::filesystem::path hot_water_share_csv;
+
+    // Physical constants of eq. (1), SPEC.md section 1.
+    double step_s = 60.0;
+    double water_specific_heat = 4186.0;  // S_w, J/(kg degC)
+    double water_density = 1.0;           // rho, kg/l
+
+    double half_band_c() const { return deadband_c / 2.0; }
+};
+
+// The built-in scenario: data/scenarios/paper.toml of the source tree.
+std::filesystem::path default_scenario_path();
+
+// Reads and validates a scenario file; throws InputError naming the file, line and key.
+Scenario load_scenario(const std::filesystem::path& file);
+
+// Checks the cross-parameter rules (called after command-line overrides too); `origin`
+// names where the values came from in messages.
+void validate_scenario(const Scenario& s, const std::string& origin);
+
+}  // namespace ewhflex

@@ -1,0 +1,65 @@
+// Structure-of-arrays state of one block of heaters and the parameters of one minute step.
+// This header is the interface between the engine (baseline flags) and the kernels (one
+// translation unit per instruction set); it holds plain data only.
+#pragma once
+
+#include <cstdint>
+
+namespace ewhflex::kernels {
+
+// Heaters per SoA block: four AVX-512 registers, eight AVX2 registers. Every array below is
+// 64-byte aligned so that each lane group loads with aligned vector loads.
+inline constexpr int BLOCK_HEATERS = 64;
+inline constexpr int MINUTES_PER_DAY = 1440;
+inline constexpr int HOURS_PER_DAY = 24;
+
+// What a household brings that does not depend on the set-point: its room-temperature
+// thresholds (Sec. II.C) and whether it has air cooling.
+struct alignas(64) HouseholdBlock {
+    float room_min_c[BLOCK_HEATERS];
+    float room_max_c[BLOCK_HEATERS];
+    float cooled[BLOCK_HEATERS];  // 1 = air-cooled house, 0 = not
+    int active_heaters = BLOCK_HEATERS;  // the last block of a simulation may be partial
+};
+
+// Thermal state of a block under one operating condition. The tank temperature is stored as
+// the deviation from the set-point, theta = T - T_sp: near the thermostat thresholds a
+// float then resolves 2.4e-7 K instead of 7.6e-6 K at 65 degC, which keeps the standing loss
+// of one minute (about 1e-4 K) accurate to better than 0.3 % per step.
+struct alignas(64) ThermalBlock {
+    float theta_c[BLOCK_HEATERS];
+    float on[BLOCK_HEATERS];            // thermostat state q, 0 or 1
+    float hot_fraction[BLOCK_HEATERS];  // f of eq. (6), held for the whole episode
+    float prev_flow_lpm[BLOCK_HEATERS]; // mixed flow of the previous minute
+    float episodes[BLOCK_HEATERS];      // withdrawal episodes started in measured minutes
+    float cold_episodes[BLOCK_HEATERS]; // of which started at or below T*
+};
+
+// Constants of one (class, month, operating condition), already divided through so that the
+// step is a handful of multiplies and adds. All temperatures are relative to T_sp.
+struct StepParams {
+    float loss_per_min;         // t_s / (R S_w V rho)              eq. (1), shell loss
+    float draw_per_lpm;         // t_s / (60 V)                      eq. (1), withdrawal
+    float heat_c_per_min;       // t_s P^n / (S_w V rho)             eq. (1), heating
+    float half_band_c;          // Delta, eq. (2)
+    float cold_offset_c;        // T_sp - T_o
+    float desired_offset_c;     // T* - T_sp
+    float desired_minus_cold_c; // T* - T_o
+    float setpoint_c;           // T_sp
+    float ambient_c[HOURS_PER_DAY];  // mean outside temperature per hour of this zone-month
+};
+
+// Minutes [begin, end) of one day. on_count, when not null, receives per minute the number of
+// heaters that were on during that minute (added), and episodes are counted: these are the
+// measured minutes. A null on_count is warm-up.
+struct MinuteSpan {
+    int begin = 0;
+    int end = MINUTES_PER_DAY;
+    std::int32_t* on_count = nullptr;
+};
+
+// flow_rows: minute-major mixed flows of the block, flow_rows[m * BLOCK_HEATERS + heater].
+using StepBlockFn = void (*)(const StepParams&, const HouseholdBlock&, ThermalBlock&,
+                             const float* flow_rows, MinuteSpan);
+
+}  // namespace ewhflex::kernels

@@ -1,0 +1,13 @@
+// AVX2 kernel: this TU alone is compiled with -march=x86-64-v3. Four 8-lane groups (32
+// heaters) stay in registers across the minutes.
+#include "kernels.hpp"
+#include "minute_step.hpp"
+
+namespace ewhflex::kernels {
+
+void step_block_avx2(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
+                     const float* flow_rows, MinuteSpan span) {
+    step_block<xsimd::batch<float, xsimd::avx2>, 4>(p, hh, st, flow_rows, span);
+}
+
+}  // namespace ewhflex::kernels

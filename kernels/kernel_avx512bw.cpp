@@ -1,0 +1,13 @@
+// AVX-512 kernel: this TU alone is compiled with -march=x86-64-v4. Four 16-lane groups (the
+// whole 64-heater block) stay in registers across the minutes.
+#include "kernels.hpp"
+#include "minute_step.hpp"
+
+namespace ewhflex::kernels {
+
+void step_block_avx512bw(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
+                         const float* flow_rows, MinuteSpan span) {
+    step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(p, hh, st, flow_rows, span);
+}
+
+}  // namespace ewhflex::kernels

@@ -1,0 +1,16 @@
+// Entry points of the per-instruction-set kernels. Each is defined in its own translation
+// unit, compiled with that instruction set's flags; kernel_table.hpp chooses among them.
+#pragma once
+
+#include "heater_block.hpp"
+
+namespace ewhflex::kernels {
+
+void step_block_reference(const StepParams&, const HouseholdBlock&, ThermalBlock&,
+                          const float* flow_rows, MinuteSpan);
+void step_block_avx2(const StepParams&, const HouseholdBlock&, ThermalBlock&,
+                     const float* flow_rows, MinuteSpan);
+void step_block_avx512bw(const StepParams&, const HouseholdBlock&, ThermalBlock&,
+                         const float* flow_rows, MinuteSpan);
+
+}  // namespace ewhflex::kernels

@@ -1,0 +1,82 @@
+// The overload set that lets one template body run on a float (the scalar reference) or on
+// an xsimd batch. Everything here has internal linkage or is a template, so no function is
+// shared between translation units compiled for different instruction sets (TOOLCHAIN G8).
+// Only exactly rounded operations appear: the scalar and vector results are bit-identical.
+#pragma once
+
+#include <xsimd/xsimd.hpp>
+
+namespace ewhflex::kernels {
+namespace {
+
+template <class F>
+using Mask = decltype(std::declval<F>() > std::declval<F>());
+
+template <class F>
+inline constexpr int LANES = 1;
+template <class A>
+inline constexpr int LANES<xsimd::batch<float, A>> = int(xsimd::batch<float, A>::size);
+
+// ---- scalar: float lanes, bool masks ------------------------------------------------------
+inline float load_lanes(const float* p, float) { return *p; }
+inline void store_lanes(float* p, float v) { *p = v; }
+inline float select(bool m, float a, float b) { return m ? a : b; }
+inline bool mask_and(bool a, bool b) { return a && b; }
+inline bool mask_or(bool a, bool b) { return a || b; }
+inline bool mask_not(bool a) { return !a; }
+inline bool any_lane(bool m) { return m; }
+inline unsigned lane_bits(bool m) { return m ? 1u : 0u; }
+
+// ---- batches --------------------------------------------------------------------------------
+template <class A>
+inline xsimd::batch<float, A> load_lanes(const float* p, xsimd::batch<float, A>) {
+    return xsimd::batch<float, A>::load_aligned(p);  // member form: the free one ignores A (G3)
+}
+template <class A>
+inline void store_lanes(float* p, xsimd::batch<float, A> v) {
+    v.store_aligned(p);
+}
+template <class A>
+inline xsimd::batch<float, A> select(xsimd::batch_bool<float, A> m, xsimd::batch<float, A> a,
+                                     xsimd::batch<float, A> b) {
+    return xsimd::select(m, a, b);
+}
+template <class A>
+inline xsimd::batch_bool<float, A> mask_and(xsimd::batch_bool<float, A> a,
+                                            xsimd::batch_bool<float, A> b) {
+    return a & b;
+}
+template <class A>
+inline xsimd::batch_bool<float, A> mask_or(xsimd::batch_bool<float, A> a,
+                                           xsimd::batch_bool<float, A> b) {
+    return a | b;
+}
+template <class A>
+inline xsimd::batch_bool<float, A> mask_not(xsimd::batch_bool<float, A> a) {
+    return !a;
+}
+template <class A>
+inline bool any_lane(xsimd::batch_bool<float, A> m) {
+    return xsimd::any(m);
+}
+
+// One bit per lane, lane 0 in bit 0. xsimd 8.1 has no mask(), so read the register.
+#if XSIMD_WITH_AVX512F
+template <class A>
+inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::avx512f) {
+    return unsigned(__mmask16(m));
+}
+#endif
+#if XSIMD_WITH_AVX
+template <class A>
+inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::avx) {
+    return unsigned(_mm256_movemask_ps(m));
+}
+#endif
+template <class A>
+inline unsigned lane_bits(xsimd::batch_bool<float, A> m) {
+    return lane_bits_tag(m, A{});
+}
+
+}  // namespace
+}  // namespace ewhflex::kernels

@@ -1,0 +1,223 @@
+// The ewhflex command line: run the method on a scenario, or describe the build and machine.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <optional>
+
+#include "input_error.hpp"
+#include "inputs.hpp"
+#include "kernel_table.hpp"
+#include "model_run.hpp"
+#include "output_dir.hpp"
+#include "result_tables.hpp"
+#include "scenario.hpp"
+
+namespace {
+
+using namespace ewhflex;
+
+constexpr int EXIT_BAD_INPUT = 2;
+constexpr int EXIT_INTERNAL = 1;
+
+struct RunOptions {
+    std::string scenario;
+    std::string areas;
+    std::string months;
+    std::optional<long> heaters;
+    std::optional<long long> seed;
+    int threads = 0;
+    std::string arch;
+    std::string out;
+    bool quiet = false;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> items;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+        const auto comma = text.find(',', begin);
+        const std::string item = text.substr(begin, comma - begin);
+        if (!item.empty()) items.push_back(item);
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+    }
+    return items;
+}
+
+void apply_overrides(const RunOptions& o, Scenario& s) {
+    if (!o.areas.empty()) {
+        s.areas = split_list(o.areas);
+        if (s.areas.empty())
+            throw InputError("--areas", 0, 0, "'" + o.areas + "' names no area; expected A,B");
+    }
+    if (!o.months.empty()) {
+        s.months.clear();
+        for (const std::string& item : split_list(o.months)) {
+            int month = 0;
+            const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
+            if (ec != std::errc{} || ptr != item.data() + item.size() || month < 1 || month > 12)
+                throw InputError("--months", 0, 0,
+                                 "'" + item + "' is not a month; expected numbers 1..12 "
+                                 "separated by commas, e.g. --months 2,8");
+            if (std::find(s.months.begin(), s.months.end(), month) != s.months.end())
+                throw InputError("--months", 0, 0, "month " + item + " is listed twice");
+            s.months.push_back(month);
+        }
+        if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
+    }
+    if (o.heaters) s.heaters = *o.heaters;
+    if (o.seed) s.seed = std::uint32_t(*o.seed);
+    validate_scenario(s, "command line");
+}
+
+// Progress on stderr: an updating line on a terminal, a line per tenth otherwise.
+class ProgressPrinter {
+public:
+    explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO)) {}
+    void operator()(int done, int total) {
+        if (quiet_) return;
+        std::lock_guard lock(mutex_);
+        const double elapsed = seconds_since(start_);
+        const double remaining = elapsed / done * (total - done);
+        if (tty_) {
+            std::fprintf(stderr, "\rsimulations %d/%d, %.1f s elapsed, ~%.0f s left   ", done,
+                         total, elapsed, remaining);
+            if (done == total) std::fputc('\n', stderr);
+        } else if (done * 10 / total != (done - 1) * 10 / total || done == total) {
+            std::fprintf(stderr, "simulations %d/%d, %.1f s elapsed, ~%.0f s left\n", done, total,
+                         elapsed, remaining);
+        }
+    }
+    static double seconds_since(std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    }
+
+private:
+    bool quiet_, tty_;
+    std::mutex mutex_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+int command_run(const RunOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::filesystem::path scenario_path =
+        o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+    Scenario s = load_scenario(scenario_path);
+    apply_overrides(o, s);
+    const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
+    const Inputs in = load_inputs(s);
+    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+
+    if (!o.quiet)
+        std::fprintf(stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads\n",
+                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(),
+                     threads);
+    ProgressPrinter printer(o.quiet);
+    Progress progress{[&printer](int done, int total) { printer(done, total); }};
+    const ModelRun r = run_model(s, in, kernel, progress);
+    const double wall = ProgressPrinter::seconds_since(start);
+
+    OutputDir out(o.out);
+    out.stage("profiles.csv", profiles_csv(s, r));
+    out.stage("flexibility.csv", flexibility_csv(s, r));
+    out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
+    out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
+    out.commit();
+    if (!o.quiet) {
+        std::cout << run_summary(s, r);
+        std::cout << "wrote " << out.path().string() << "/{profiles,flexibility,subaggregates}.csv"
+                  << " and run.json in " << wall << " s\n";
+    }
+    return 0;
+}
+
+int command_info() {
+    std::cout << "ewhflex " << EWHFLEX_VERSION << "\n";
+    std::cout << "kernels (best first):\n";
+    const kernels::Kernel& best = kernels::select_kernel("best");
+    for (const kernels::Kernel& k : kernels::kernel_table())
+        std::cout << "  " << k.name << ": compiled, " << k.lanes << " lanes, "
+                  << (k.available() ? "available" : "not available on this CPU/OS")
+                  << (k.name == best.name ? "  <- best" : "") << "\n";
+    try {
+        const kernels::Kernel& selected = kernels::select_kernel("");
+        std::cout << "selected: " << selected.name
+                  << (std::getenv("EWHFLEX_ARCH") ? " (from EWHFLEX_ARCH)" : " (best available)")
+                  << "\n";
+    } catch (const std::invalid_argument& e) {
+        std::cout << "selected: none: EWHFLEX_ARCH: " << e.what() << "\n";
+    }
+    std::cout << "threads: " << tbb::info::default_concurrency() << " (default; --threads N)\n";
+    std::cout << "data: " << EWHFLEX_DATA_DIR << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "ewhflex: how much a fleet of domestic electric water heaters can raise or lower its\n"
+        "power, for how long, at what time of day, per month and area (Monte Carlo method of\n"
+        "Conte et al., 'Flexibility Evaluation of Domestic Electric Water Heater Aggregates').\n"};
+    app.require_subcommand(1);
+    app.footer("Exit codes: 0 success, 2 bad input (the message names file, line and value), "
+               "1 internal failure.\nRun 'ewhflex <command> --help' for the options of a command.");
+
+    RunOptions o;
+    CLI::App* run = app.add_subcommand(
+        "run",
+        "Simulate a scenario and write profiles.csv, flexibility.csv, subaggregates.csv and\n"
+        "run.json into --out. Without SCENARIO, the paper's case (data/scenarios/paper.toml)\n"
+        "is run. Options given here override the scenario file.");
+    run->add_option("scenario", o.scenario, "Scenario file (TOML); default: the paper's case");
+    run->add_option("--areas", o.areas, "Areas to evaluate, comma separated, e.g. Sicily,Italy");
+    run->add_option("--months", o.months, "Months 1..12, comma separated, e.g. 2,8");
+    run->add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
+        ->check(CLI::Range(1L, 100000000L));
+    run->add_option("--seed", o.seed, "Random seed (0..4294967295)")
+        ->check(CLI::Range(0LL, 4294967295LL));
+    run->add_option("--threads", o.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    run->add_option("--arch", o.arch,
+                    "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
+                    "the EWHFLEX_ARCH environment variable)");
+    run->add_option("--out", o.out, "Output folder (created; files replaced only on success)")
+        ->required();
+    run->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
+
+    CLI::App* info = app.add_subcommand("info", "Print compiled, available and selected kernels, "
+                                                "threads and version");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return EXIT_BAD_INPUT;
+    }
+    try {
+        if (*run) return command_run(o);
+        if (*info) return command_info();
+    } catch (const InputError& e) {
+        std::cerr << "ewhflex: error: " << e.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const std::invalid_argument& e) {  // e.g. an unknown or unavailable --arch
+        std::cerr << "ewhflex: error: " << e.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const std::exception& e) {
+        std::cerr << "ewhflex: internal error: " << e.what() << "\n";
+        return EXIT_INTERNAL;
+    }
+    return EXIT_INTERNAL;
+}
