@@ -22,8 +22,9 @@ struct BlockId {
 
 // Room thresholds and cooling per household, plus the initial state theta_0 = -Delta + 2
 // Delta u and q_0 ~ Bernoulli(1/2), which the three operating conditions share.
-void sample_households(const Scenario& s, const BlockId& id, kernels::HouseholdBlock& households,
-                       kernels::ThermalBlock& initial);
+// `philox` is the kernel's vectorised generator; every arch gives the same words.
+void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBlockFn philox,
+                       kernels::HouseholdBlock& households, kernels::ThermalBlock& initial);
 
 // Mixed flows of a block, minute-major, with room after midnight for draws that run into the
 // next day (SPEC.md section 3).
@@ -33,7 +34,8 @@ public:
 
     // Adds the draws of `day` to the rows of today; what earlier days left past midnight is
     // already there.
-    void add_day(const DrawModel& model, const BlockId& id, std::uint32_t day);
+    void add_day(const DrawModel& model, const BlockId& id, std::uint32_t day,
+                 kernels::PhiloxBlockFn philox);
     // Moves what ran past midnight to the start of the next day and clears the rest.
     void next_day();
     // Zero flows everywhere, for the next block.

@@ -19,13 +19,14 @@ DrawModel::DrawModel(const Scenario& s, const HourlyProfile& share_percent)
         mean_draws_[h] = lambda;
         // Cumulative Poisson probabilities; the tail beyond the slot budget must be negligible.
         double p = std::exp(-lambda), cumulative = 0.0;
-        for (int k = 0; k < MAX_DRAWS_PER_HOUR; ++k) {
+        for (int k = 0; k + 1 < MAX_DRAWS_PER_HOUR; ++k) {
             cumulative += p;
-            cdf_[h].push_back(cumulative);
+            // (x + 0.5) 2^-32 >= c  <=>  x >= ceil(c 2^32 - 0.5); both steps are exact.
+            thresholds_[h].push_back(std::uint64_t(std::ceil(std::ldexp(cumulative, 32) - 0.5)));
             if (1.0 - cumulative < 1e-15) break;
             p *= lambda / (k + 1);
         }
-        if (1.0 - cdf_[h].back() > 1e-12) {
+        if (1.0 - cumulative > 1e-12) {
             std::ostringstream m;
             m << "hour " << h << " would need a mean of " << lambda
               << " draws (eq. 5), more than the engine's " << MAX_DRAWS_PER_HOUR
@@ -33,14 +34,6 @@ DrawModel::DrawModel(const Scenario& s, const HourlyProfile& share_percent)
             throw InputError(s.file.string(), 0, 0, m.str());
         }
     }
-}
-
-int DrawModel::poisson(std::uint32_t word, int hour) const {
-    const double u = uniform01_double(word);
-    const std::vector<double>& cdf = cdf_[hour];
-    int k = 0;
-    while (k + 1 < int(cdf.size()) && u >= cdf[k]) ++k;
-    return k;
 }
 
 Draw DrawModel::draw(const PhiloxWords& w, int hour) const {

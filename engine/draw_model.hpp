@@ -42,13 +42,21 @@ public:
         }
     }
 
-    // Poisson inversion of one 32-bit word against the hour's cumulative distribution.
-    int poisson(std::uint32_t word, int hour) const;
+    // Poisson inversion of one 32-bit word: the number of k with u >= P(n <= k), u the word
+    // as a uniform in (0,1). Compared as integers, so the common case "no draw" is one compare.
+    int poisson(std::uint32_t word, int hour) const {
+        const std::vector<std::uint64_t>& t = thresholds_[hour];
+        int k = 0;
+        while (k < int(t.size()) && word >= t[k]) ++k;
+        return k;
+    }
     Draw draw(const PhiloxWords& words, int hour) const;
 
 private:
     std::array<double, 24> mean_draws_{};
-    std::array<std::vector<double>, 24> cdf_;  // P(n <= k), k < MAX_DRAWS_PER_HOUR
+    // thresholds_[h][k]: the least word x with uniform01_double(x) >= P(n <= k); a word at or
+    // above it means more than k draws. The last k of the table is the slot budget.
+    std::array<std::vector<std::uint64_t>, 24> thresholds_;
     int min_duration_, max_duration_;
     float min_flow_, flow_span_;
 };

@@ -35,13 +35,13 @@ struct Workspace {
 
 void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                     const kernels::Kernel& kernel, const BlockId& id, Workspace& w) {
-    sample_households(s, id, w.households, w.initial);
+    sample_households(s, id, kernel.philox_block, w.households, w.initial);
     w.state.fill(w.initial);
     for (auto& c : w.on_count) c.fill(0);
     w.flows.clear();
     const int days = s.warmup_days + s.measured_days;
     for (int day = 0; day < days; ++day) {
-        w.flows.add_day(draws, id, std::uint32_t(day));
+        w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_block);
         const bool measured = day >= s.warmup_days;
         for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
             kernels::MinuteSpan span{0, MINUTES_PER_DAY,

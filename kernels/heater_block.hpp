@@ -30,7 +30,7 @@ struct alignas(64) ThermalBlock {
     float theta_c[BLOCK_HEATERS];
     float on[BLOCK_HEATERS];            // thermostat state q, 0 or 1
     float hot_fraction[BLOCK_HEATERS];  // f of eq. (6), held for the whole episode
-    float prev_flow_lpm[BLOCK_HEATERS]; // mixed flow of the previous minute
+    float was_drawing[BLOCK_HEATERS];   // 1 if the previous minute had a draw
     float episodes[BLOCK_HEATERS];      // withdrawal episodes started in measured minutes
     float cold_episodes[BLOCK_HEATERS]; // of which started at or below T*
 };
@@ -57,6 +57,17 @@ struct MinuteSpan {
     int end = MINUTES_PER_DAY;
     std::int32_t* on_count = nullptr;
 };
+
+// Philox4x32-10 outputs for the counters {c0, first_index + i, c2, c3}, i < BLOCK_HEATERS, with
+// key {k0, k1}: word[w][i] is output word w of heater i of the block.
+struct alignas(64) PhiloxBlockWords {
+    std::uint32_t word[4][BLOCK_HEATERS];
+};
+struct PhiloxBlockCounter {
+    std::uint32_t k0, k1;  // key
+    std::uint32_t c0, first_index, c2, c3;
+};
+using PhiloxBlockFn = void (*)(const PhiloxBlockCounter&, PhiloxBlockWords&);
 
 // flow_rows: minute-major mixed flows of the block, flow_rows[m * BLOCK_HEATERS + heater].
 using StepBlockFn = void (*)(const StepParams&, const HouseholdBlock&, ThermalBlock&,

@@ -2,12 +2,17 @@
 // heaters) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
+#include "philox_block.hpp"
 
 namespace ewhflex::kernels {
 
 void step_block_avx2(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
                      const float* flow_rows, MinuteSpan span) {
     step_block<xsimd::batch<float, xsimd::avx2>, 4>(p, hh, st, flow_rows, span);
+}
+
+void philox_block_avx2(const PhiloxBlockCounter& c, PhiloxBlockWords& out) {
+    philox_block<xsimd::batch<std::uint32_t, xsimd::avx2>>(c, out);
 }
 
 }  // namespace ewhflex::kernels

@@ -2,12 +2,17 @@
 // whole 64-heater block) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
+#include "philox_block.hpp"
 
 namespace ewhflex::kernels {
 
 void step_block_avx512bw(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
                          const float* flow_rows, MinuteSpan span) {
     step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(p, hh, st, flow_rows, span);
+}
+
+void philox_block_avx512bw(const PhiloxBlockCounter& c, PhiloxBlockWords& out) {
+    philox_block<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(c, out);
 }
 
 }  // namespace ewhflex::kernels

@@ -30,7 +30,7 @@ template <class F>
 struct LaneGroup {
     F theta_c;
     F hot_fraction;
-    F prev_flow_lpm;
+    Mask<F> was_drawing;  // the previous minute had a draw
     F room_offset_c;
     Mask<F> on;
 };
@@ -42,7 +42,7 @@ inline void minute_step(const StepParams& p, LaneGroup<F>& g, F flow_lpm, Therma
                         int first_heater) {
     const F zero(0.0f);
     const Mask<F> drawing = flow_lpm > zero;
-    const Mask<F> start = mask_and(drawing, mask_not(g.prev_flow_lpm > zero));
+    const Mask<F> start = mask_and(drawing, mask_not(g.was_drawing));
     if (any_lane(start)) {
         // eq. (6): the mix is set by the tank temperature at the episode's first minute; a
         // tank at or below T* delivers undiluted water and the episode counts as cold.
@@ -58,13 +58,14 @@ inline void minute_step(const StepParams& p, LaneGroup<F>& g, F flow_lpm, Therma
                                   select(mask_and(start, mask_not(hot_enough)), one, zero));
         }
     }
-    g.prev_flow_lpm = flow_lpm;
-    // eq. (1), explicit Euler over t_s = 60 s, in the order of SPEC.md: loss, draw, heating.
+    g.was_drawing = drawing;
+    // eq. (1), explicit Euler over t_s = 60 s. heat - (loss + drain) is, bit for bit, SPEC.md's
+    // (-loss - drain) + heat (negation is exact), with one dependent operation fewer.
     const F hot_flow_lpm = g.hot_fraction * flow_lpm;
     const F loss = (g.theta_c + g.room_offset_c) * F(p.loss_per_min);
     const F drain = (hot_flow_lpm * F(p.draw_per_lpm)) * (g.theta_c + F(p.cold_offset_c));
     const F heat = select(g.on, F(p.heat_c_per_min), zero);
-    g.theta_c = g.theta_c + ((zero - loss - drain) + heat);
+    g.theta_c = g.theta_c + (heat - (loss + drain));
     // eq. (2), hysteresis on the new temperature.
     const F band(p.half_band_c);
     g.on = mask_or(g.theta_c < zero - band, mask_and(g.on, mask_not(g.theta_c > band)));
@@ -82,7 +83,7 @@ inline void step_lane_groups(const StepParams& p, const HouseholdBlock& hh, Ther
         const int h = first_heater + k * W;
         g[k].theta_c = load_lanes(st.theta_c + h, F{});
         g[k].hot_fraction = load_lanes(st.hot_fraction + h, F{});
-        g[k].prev_flow_lpm = load_lanes(st.prev_flow_lpm + h, F{});
+        g[k].was_drawing = load_lanes(st.was_drawing + h, F{}) > F(0.0f);
         g[k].on = load_lanes(st.on + h, F{}) > F(0.5f);
         const int active = hh.active_heaters - h;
         active_bits[k] = active >= W ? (W == 32 ? ~0u : (1u << W) - 1u)
@@ -109,7 +110,7 @@ inline void step_lane_groups(const StepParams& p, const HouseholdBlock& hh, Ther
         const int h = first_heater + k * W;
         store_lanes(st.theta_c + h, g[k].theta_c);
         store_lanes(st.hot_fraction + h, g[k].hot_fraction);
-        store_lanes(st.prev_flow_lpm + h, g[k].prev_flow_lpm);
+        store_lanes(st.was_drawing + h, select(g[k].was_drawing, F(1.0f), F(0.0f)));
         store_lanes(st.on + h, select(g[k].on, F(1.0f), F(0.0f)));
     }
 }

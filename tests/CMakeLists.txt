@@ -1,1 +1,20 @@
+# The GoogleTest suite: one executable, one file per topic (test_<topic>.cpp).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(ewhflex_tests
+  test_minute_step.cpp
+  test_inputs.cpp
+  test_room_temperature.cpp
+  test_draws.cpp
+  test_t0min.cpp
+  test_flexibility.cpp
+  test_philox.cpp
+  test_reproducibility.cpp
+  test_kernel_bitwise.cpp
+  test_end_to_end.cpp
+  test_scenario.cpp)
+target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# ewhflex_flags brings -ffp-contract=off and EWHFLEX_DATA_DIR (the source tree's data/).
+target_link_libraries(ewhflex_tests PRIVATE ewhflex_flags ewhflex_engine GTest::gtest_main TBB::tbb)
+gtest_discover_tests(ewhflex_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,81 @@
+// The minute step per kernel and random-number generation alone, on real scenario data.
+#include <benchmark/benchmark.h>
+
+#include <array>
+
+#include "bench_fixture.hpp"
+
+namespace {
+
+using namespace ewhflex;
+
+// One block of 64 heaters through one day (1440 minutes) under one operating condition,
+// the measured variant (per-minute power counts and episode counts).
+void BM_step_day(benchmark::State& state, std::string_view arch) {
+    const kernels::Kernel& kernel = kernels::kernel_table()[std::size_t(state.range(0))];
+    if (!kernel.available()) {
+        state.SkipWithError("kernel not available on this CPU");
+        return;
+    }
+    (void)arch;
+    bench::PaperBlock& b = bench::PaperBlock::get();
+    kernels::ThermalBlock st = b.initial;
+    std::array<std::int32_t, kernels::MINUTES_PER_DAY> on{};
+    for (auto _ : state) {
+        kernel.step_block(b.params, b.households, st, b.flows.data(),
+                          {0, kernels::MINUTES_PER_DAY, on.data()});
+        benchmark::DoNotOptimize(st);
+    }
+    const double heater_minutes = double(kernels::BLOCK_HEATERS) * kernels::MINUTES_PER_DAY;
+    state.counters["heater_minutes_per_s"] = benchmark::Counter(
+        double(state.iterations()) * heater_minutes, benchmark::Counter::kIsRate);
+    state.counters["ns_per_heater_minute"] = benchmark::Counter(
+        double(state.iterations()) * heater_minutes,
+        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetLabel(std::string(kernel.name));
+}
+
+// Households and one day of draws for a block: the random inputs of 64 heater-days.
+void BM_generate_day(benchmark::State& state) {
+    const kernels::Kernel& kernel = kernels::kernel_table()[std::size_t(state.range(0))];
+    if (!kernel.available()) {
+        state.SkipWithError("kernel not available on this CPU");
+        return;
+    }
+    bench::PaperBlock& b = bench::PaperBlock::get();
+    FlowRows flows(b.draws.max_duration_min());
+    kernels::HouseholdBlock hh;
+    kernels::ThermalBlock initial;
+    std::uint32_t day = 0;
+    for (auto _ : state) {
+        sample_households(b.scenario, b.id, kernel.philox_block, hh, initial);
+        flows.add_day(b.draws, b.id, day++, kernel.philox_block);
+        flows.next_day();
+        benchmark::DoNotOptimize(flows.data());
+    }
+    state.counters["ns_per_heater_day"] =
+        benchmark::Counter(double(state.iterations()) * kernels::BLOCK_HEATERS,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetLabel(std::string(kernel.name));
+}
+
+void register_all() {
+    const auto table = kernels::kernel_table();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const std::string name(table[i].name);
+        benchmark::RegisterBenchmark(("step_day/" + name).c_str(), BM_step_day, table[i].name)
+            ->Arg(long(i));
+        benchmark::RegisterBenchmark(("generate_day/" + name).c_str(), BM_generate_day)
+            ->Arg(long(i));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

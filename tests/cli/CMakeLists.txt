@@ -1,0 +1,6 @@
+# The bad-input table of the command line (docs/robustness.md): python3, standard library only.
+# Wired by the top level with add_subdirectory(tests/cli) after enable_testing().
+add_test(NAME cli_bad_inputs
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py
+                 $<TARGET_FILE:ewhflex> ${PROJECT_SOURCE_DIR}/data)
+set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 600 LABELS cli)

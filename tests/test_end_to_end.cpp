@@ -1,0 +1,167 @@
+// The whole method on the paper scenario (Sec. IV-V sanity of SPEC.md section 6): daily energy
+// P^min <= P^b <= P^max, shorter windows offer at least as much flexibility, the min-OC keeps
+// cold episodes near or below 1 %, and the set-points follow section 5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model_run.hpp"
+#include "t0min.hpp"
+#include "test_support.hpp"
+
+namespace ewhflex {
+namespace {
+
+using kernels::MINUTES_PER_DAY;
+
+constexpr double Z = 4.5;  // standard errors allowed for statistical comparisons
+
+const Scenario& scenario() {
+    static const Scenario s = [] {
+        Scenario x = test::paper_scenario();
+        x.heaters = 2000;
+        x.t0min_profiles = 20000;
+        x.months = {2, 8};
+        return x;
+    }();
+    return s;
+}
+
+const ModelRun& run() {
+    static const ModelRun r = run_model(scenario(), test::paper_inputs(), kernels::select_kernel(""));
+    return r;
+}
+
+std::size_t month_index(int month) {
+    const auto& m = scenario().months;
+    return std::size_t(std::find(m.begin(), m.end(), month) - m.begin());
+}
+
+TEST(EndToEnd, ShapesOfTheResult) {
+    const ModelRun& r = run();
+    const Scenario& s = scenario();
+    EXPECT_EQ(r.types.size(), 15u);  // zones B..F (Italy uses all five) x 3 classes
+    EXPECT_EQ(r.area_months.size(), s.areas.size() * s.months.size());
+    for (const AreaMonth& am : r.area_months) {
+        for (const auto& p : am.profile_mw) EXPECT_EQ(p.size(), std::size_t(MINUTES_PER_DAY));
+        EXPECT_EQ(am.up.size(), s.windows_min.size() * 96);
+        EXPECT_EQ(am.down.size(), s.windows_min.size() * 96);
+    }
+    // Nominal powers: P_area * zone% * class%; classes sum to 100 %, so a row sums to
+    // P_area times the area's zone shares (Sicily's sum to 99).
+    const Inputs& in = test::paper_inputs();
+    for (std::size_t a = 0; a < s.areas.size(); ++a) {
+        const Area& area = in.area(s.areas[a]);
+        double zones = 0;
+        for (double z : area.zone_percent) zones += z;
+        EXPECT_NEAR(r.nominal_mw.row(Eigen::Index(a)).sum(), area.installed_mw * zones / 100.0,
+                    1e-9 * area.installed_mw);
+    }
+}
+
+TEST(EndToEnd, DailyEnergyOrderedMinBaseMax) {
+    const ModelRun& r = run();
+    const Scenario& s = scenario();
+    const double samples = double(s.heaters) * s.measured_days;
+    for (const AreaMonth& am : r.area_months) {
+        SCOPED_TRACE(testing::Message() << s.areas[am.area] << ", month " << am.month);
+        const std::size_t mi = month_index(am.month);
+        double energy[3] = {0, 0, 0}, se[3] = {0, 0, 0};
+        for (int oc = 0; oc < 3; ++oc) {
+            for (double p : am.profile_mw[oc]) energy[oc] += p;  // MW min
+            // A heater's daily mean state lies in [0, 1] with mean d, so its variance is at
+            // most d(1 - d): SE of the sub-aggregate duty <= sqrt(d(1 - d)/N), scaled by the
+            // nominal power and the 1440 minutes.
+            double var = 0;
+            for (std::size_t t = 0; t < r.types.size(); ++t) {
+                const double d = mean_duty(r.tallies[t][mi], oc, s);
+                const double nominal = r.nominal_mw(Eigen::Index(am.area), Eigen::Index(t));
+                var += nominal * nominal * d * (1 - d) / samples;
+            }
+            se[oc] = MINUTES_PER_DAY * std::sqrt(var);
+        }
+        EXPECT_LE(energy[MIN], energy[BASE] + Z * std::hypot(se[MIN], se[BASE]))
+            << "min " << energy[MIN] << ", base " << energy[BASE];
+        EXPECT_LE(energy[BASE], energy[MAX] + Z * std::hypot(se[BASE], se[MAX]))
+            << "base " << energy[BASE] << ", max " << energy[MAX];
+        EXPECT_GT(energy[BASE], 0.0);
+    }
+}
+
+TEST(EndToEnd, ShortWindowsOfferAtLeastAsMuchAsLongOnes) {
+    const ModelRun& r = run();
+    const Scenario& s = scenario();
+    const auto& w = s.windows_min;
+    const std::size_t i15 = std::size_t(std::find(w.begin(), w.end(), 15) - w.begin());
+    const std::size_t i60 = std::size_t(std::find(w.begin(), w.end(), 60) - w.begin());
+    ASSERT_LT(i15, w.size());
+    ASSERT_LT(i60, w.size());
+    for (const AreaMonth& am : r.area_months)
+        for (const auto* points : {&am.up, &am.down})
+            for (std::size_t q = 0; q < 96; ++q) {
+                const FlexPoint& a = (*points)[i15 * 96 + q];
+                const FlexPoint& b = (*points)[i60 * 96 + q];
+                ASSERT_EQ(a.start_min, b.start_min);
+                ASSERT_EQ(a.window_min, 15);
+                ASSERT_EQ(b.window_min, 60);
+                EXPECT_GE(a.flex_mw, b.flex_mw) << "start " << a.start_min;
+                EXPECT_GE(a.raw_min_mw, b.raw_min_mw) << "start " << a.start_min;
+            }
+}
+
+TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
+    const ModelRun& r = run();
+    const Inputs& in = test::paper_inputs();
+    constexpr double P = 0.01;
+    std::int64_t all = 0, all_cold = 0;
+    for (std::size_t t = 0; t < r.types.size(); ++t)
+        for (std::size_t mi = 0; mi < r.tallies[t].size(); ++mi) {
+            const SimulationTally& tally = r.tallies[t][mi];
+            const std::int64_t n = tally.episodes[MIN];
+            ASSERT_GT(n, 0);
+            all += n;
+            all_cold += tally.cold_episodes[MIN];
+            // One-sided binomial bound: share <= 1 % + Z SE at p = 1 %.
+            EXPECT_LE(cold_share(tally, MIN), P + Z * std::sqrt(P * (1 - P) / double(n)))
+                << in.zones[r.types[t].zone] << "/" << in.classes[r.types[t].ewh_class].name
+                << ", month " << scenario().months[mi] << ": " << tally.cold_episodes[MIN]
+                << " of " << n;
+            // The base- and max-OC are warmer still.
+            EXPECT_LE(tally.cold_episodes[BASE], tally.cold_episodes[MIN]);
+            EXPECT_LE(tally.cold_episodes[MAX], tally.cold_episodes[BASE]);
+        }
+    EXPECT_LE(double(all_cold) / double(all), P + Z * std::sqrt(P * (1 - P) / double(all)));
+}
+
+TEST(EndToEnd, SetPoints) {
+    const ModelRun& r = run();
+    const Scenario& s = scenario();
+    const Inputs& in = test::paper_inputs();
+    const double delta = s.half_band_c();
+    ASSERT_EQ(r.set_points.size(), in.classes.size());
+    for (std::size_t c = 0; c < in.classes.size(); ++c)
+        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+            SCOPED_TRACE(testing::Message() << in.classes[c].name << ", month " << s.months[mi]);
+            const SetPoints& sp = r.set_points[c][mi];
+            const double t0min = t0min_c(r.quarter_p99_l, in.classes[c].capacity_l,
+                                         in.cold_water_c[s.months[mi] - 1], s.desired_temp_c);
+            EXPECT_EQ(sp.t0min_c, t0min);
+            EXPECT_GE(sp.t0min_c, s.desired_temp_c);
+            EXPECT_EQ(sp.min_unclamped_c, sp.t0min_c + delta);
+            EXPECT_EQ(sp.min_c, std::min(sp.min_unclamped_c, s.base_setpoint_c));
+            EXPECT_EQ(sp.base_c, 65.0);
+            EXPECT_EQ(sp.max_c, 72.5);
+            EXPECT_LE(sp.min_c, sp.base_c);
+            EXPECT_LE(sp.base_c, sp.max_c);
+        }
+    // A bigger tank needs a lower initial temperature for the same draws; warmer mains water
+    // (August) too.
+    for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+        EXPECT_GE(r.set_points[0][mi].t0min_c, r.set_points[1][mi].t0min_c);  // 50 l vs 80 l
+        EXPECT_GE(r.set_points[1][mi].t0min_c, r.set_points[2][mi].t0min_c);  // 80 l vs 100 l
+    }
+    EXPECT_GE(r.set_points[1][month_index(2)].t0min_c, r.set_points[1][month_index(8)].t0min_c);
+}
+
+}  // namespace
+}  // namespace ewhflex

@@ -1,0 +1,163 @@
+// Common random numbers and bit-reproducibility (SPEC.md section 4): run_model gives the same
+// bits for any thread count and any kernel, and a sub-aggregate type is the same households in
+// every area that contains its zone.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <cstring>
+#include <map>
+
+#include "model_run.hpp"
+#include "test_support.hpp"
+
+namespace ewhflex {
+namespace {
+
+Scenario small_scenario() {
+    Scenario s = test::paper_scenario();
+    s.heaters = 300;  // four full blocks and a partial one of 44
+    s.t0min_profiles = 2000;
+    s.months = {2, 8};
+    return s;
+}
+
+ModelRun run_with(const Scenario& s, const kernels::Kernel& k, int threads) {
+    // The global limit allows `threads`; the arena makes that many run even above the cores.
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    tbb::task_arena arena(threads);
+    ModelRun r;
+    arena.execute([&] { r = run_model(s, test::paper_inputs(), k); });
+    return r;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void expect_identical(const ModelRun& a, const ModelRun& b) {
+    ASSERT_EQ(a.types.size(), b.types.size());
+    for (std::size_t t = 0; t < a.types.size(); ++t) EXPECT_EQ(a.types[t].type_id, b.types[t].type_id);
+    EXPECT_EQ(std::memcmp(a.quarter_p99_l.data(), b.quarter_p99_l.data(),
+                          sizeof(a.quarter_p99_l)),
+              0);
+    ASSERT_EQ(a.set_points.size(), b.set_points.size());
+    for (std::size_t c = 0; c < a.set_points.size(); ++c)
+        for (std::size_t m = 0; m < a.set_points[c].size(); ++m)
+            EXPECT_EQ(std::memcmp(&a.set_points[c][m], &b.set_points[c][m], sizeof(SetPoints)), 0);
+    ASSERT_EQ(a.tallies.size(), b.tallies.size());
+    for (std::size_t t = 0; t < a.tallies.size(); ++t)
+        for (std::size_t m = 0; m < a.tallies[t].size(); ++m) {
+            SCOPED_TRACE(testing::Message() << "type " << t << ", month index " << m);
+            EXPECT_EQ(a.tallies[t][m].on, b.tallies[t][m].on);
+            EXPECT_EQ(a.tallies[t][m].episodes, b.tallies[t][m].episodes);
+            EXPECT_EQ(a.tallies[t][m].cold_episodes, b.tallies[t][m].cold_episodes);
+        }
+    EXPECT_TRUE(a.nominal_mw == b.nominal_mw);
+    ASSERT_EQ(a.area_months.size(), b.area_months.size());
+    for (std::size_t i = 0; i < a.area_months.size(); ++i) {
+        const AreaMonth &x = a.area_months[i], &y = b.area_months[i];
+        EXPECT_EQ(x.area, y.area);
+        EXPECT_EQ(x.month, y.month);
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+            EXPECT_TRUE(same_bits(x.profile_mw[oc], y.profile_mw[oc]))
+                << "area-month " << i << ", " << OC_NAMES[oc];
+        ASSERT_EQ(x.up.size(), y.up.size());
+        ASSERT_EQ(x.down.size(), y.down.size());
+        for (std::size_t k = 0; k < x.up.size(); ++k) {
+            EXPECT_EQ(std::memcmp(&x.up[k], &y.up[k], sizeof(FlexPoint)), 0);
+            EXPECT_EQ(std::memcmp(&x.down[k], &y.down[k], sizeof(FlexPoint)), 0);
+        }
+    }
+}
+
+const kernels::Kernel& reference_kernel() { return kernels::select_kernel("reference"); }
+
+const ModelRun& reference_one_thread() {
+    static const ModelRun r = run_with(small_scenario(), reference_kernel(), 1);
+    return r;
+}
+
+class ThreadCount : public ::testing::TestWithParam<int> {};
+
+TEST_P(ThreadCount, BitIdenticalToOneThread) {
+    const ModelRun r = run_with(small_scenario(), kernels::select_kernel("reference"), GetParam());
+    expect_identical(reference_one_thread(), r);
+}
+
+TEST_P(ThreadCount, BestKernelBitIdenticalToOneThreadReference) {
+    const ModelRun r = run_with(small_scenario(), kernels::select_kernel("best"), GetParam());
+    expect_identical(reference_one_thread(), r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, ThreadCount, ::testing::Values(1, 2, 3, 8),
+                         [](const auto& info) { return std::to_string(info.param) + "threads"; });
+
+class EveryKernel : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(EveryKernel, BitIdenticalToReference) {
+    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
+    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    expect_identical(reference_one_thread(), run_with(small_scenario(), k, 2));
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, EveryKernel,
+                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
+                         [](const auto& info) {
+                             return std::string(kernels::kernel_table()[info.param].name);
+                         });
+
+TEST(CommonRandomNumbers, ATypeIsTheSameHouseholdsInEveryArea) {
+    Scenario alone = small_scenario();
+    alone.areas = {"Sicily"};
+    const ModelRun a = run_with(alone, kernels::select_kernel("best"), 2);
+    const ModelRun& both = reference_one_thread();  // areas Sicily and Italy
+    std::map<std::uint32_t, std::size_t> index_in_both;
+    for (std::size_t t = 0; t < both.types.size(); ++t) index_in_both[both.types[t].type_id] = t;
+    const Inputs& in = test::paper_inputs();
+    bool saw_b80 = false;
+    for (std::size_t t = 0; t < a.types.size(); ++t) {
+        const auto it = index_in_both.find(a.types[t].type_id);
+        ASSERT_NE(it, index_in_both.end());
+        const std::string name =
+            in.zones[a.types[t].zone] + "/" + in.classes[a.types[t].ewh_class].name;
+        saw_b80 |= name == "B/80l";
+        for (std::size_t m = 0; m < a.tallies[t].size(); ++m) {
+            EXPECT_EQ(a.tallies[t][m].on, both.tallies[it->second][m].on) << name;
+            EXPECT_EQ(a.tallies[t][m].episodes, both.tallies[it->second][m].episodes) << name;
+        }
+    }
+    EXPECT_TRUE(saw_b80);
+    // Sicily has no zone F, so its run has one zone fewer; Italy brings F.
+    EXPECT_EQ(a.types.size() + 3, both.types.size());
+    // Sicily's profiles agree up to the summation order of at most 15 non-negative terms.
+    for (std::size_t mi = 0; mi < 2; ++mi)
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+            for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m) {
+                const double x = a.area_months[mi].profile_mw[oc][m];
+                const double y = both.area_months[mi].profile_mw[oc][m];  // area 0 = Sicily
+                ASSERT_EQ(both.area_months[mi].area, 0u);
+                EXPECT_NEAR(x, y, 16 * 0x1p-52 * std::abs(y)) << "minute " << m;
+            }
+}
+
+TEST(CommonRandomNumbers, OperatingConditionsShareHouseholds) {
+    // Where the min-OC set-point is clamped to the base set-point, the two simulations differ
+    // in nothing but their label: same households, same draws, same bits.
+    const ModelRun& r = reference_one_thread();
+    int clamped = 0;
+    for (std::size_t t = 0; t < r.types.size(); ++t)
+        for (std::size_t m = 0; m < r.tallies[t].size(); ++m) {
+            const SetPoints& sp = r.set_points[r.types[t].ewh_class][m];
+            if (sp.min_c != sp.base_c) continue;
+            ++clamped;
+            EXPECT_EQ(r.tallies[t][m].on[MIN], r.tallies[t][m].on[BASE]);
+            EXPECT_EQ(r.tallies[t][m].episodes[MIN], r.tallies[t][m].episodes[BASE]);
+            EXPECT_EQ(r.tallies[t][m].cold_episodes[MIN], r.tallies[t][m].cold_episodes[BASE]);
+        }
+    if (clamped == 0) GTEST_SKIP() << "no clamped min-OC set-point in this scenario";
+}
+
+}  // namespace
+}  // namespace ewhflex

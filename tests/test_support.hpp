@@ -1,0 +1,95 @@
+// Helpers shared by the test files: temporary folders, InputError expectations and the
+// paper scenario loaded once per process.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <string>
+
+#include "input_error.hpp"
+#include "inputs.hpp"
+#include "scenario.hpp"
+
+namespace ewhflex::test {
+
+// A fresh folder per test (ctest may run tests of this binary in parallel processes).
+class TempDir {
+public:
+    TempDir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = std::string("ewhflex_") + (info ? info->test_suite_name() : "x") +
+                           "_" + (info ? info->name() : "y") + "_" + std::to_string(::getpid());
+        for (char& c : name)
+            if (c == '/') c = '_';
+        path_ = std::filesystem::temp_directory_path() / name;
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+
+    const std::filesystem::path& path() const { return path_; }
+
+    std::filesystem::path write(const std::string& name, const std::string& text) const {
+        const auto p = path_ / name;
+        std::ofstream out(p, std::ios::binary);
+        out << text;
+        return p;
+    }
+
+private:
+    std::filesystem::path path_;
+};
+
+// Runs `f`, expects an InputError, and checks that its message contains every fragment.
+// Returns the message for further checks.
+inline std::string expect_input_error(const std::function<void()>& f,
+                                      std::initializer_list<std::string> fragments) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        for (const std::string& fragment : fragments)
+            EXPECT_NE(message.find(fragment), std::string::npos)
+                << "message lacks '" << fragment << "': " << message;
+        return message;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
+        return {};
+    }
+    ADD_FAILURE() << "expected InputError, nothing was thrown";
+    return {};
+}
+
+inline const Scenario& paper_scenario() {
+    static const Scenario s = load_scenario(default_scenario_path());
+    return s;
+}
+
+inline const Inputs& paper_inputs() {
+    static const Inputs in = load_inputs(paper_scenario());
+    return in;
+}
+
+inline const EwhClass& class_named(const Inputs& in, const std::string& name) {
+    for (const EwhClass& c : in.classes)
+        if (c.name == name) return c;
+    throw std::out_of_range("no class " + name);
+}
+
+inline std::size_t zone_index(const Inputs& in, const std::string& zone) {
+    for (std::size_t z = 0; z < in.zones.size(); ++z)
+        if (in.zones[z] == zone) return z;
+    throw std::out_of_range("no zone " + zone);
+}
+
+}  // namespace ewhflex::test
