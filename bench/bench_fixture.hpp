@@ -36,8 +36,8 @@ private:
           id{scenario.seed, subaggregate_type_id("B", "80l"), 0, kernels::BLOCK_HEATERS},
           flows(draws.max_duration_min()) {
         const kernels::Kernel& k = kernels::select_kernel("reference");
-        sample_households(scenario, id, k.philox_block, households, initial);
-        flows.add_day(draws, id, 0, k.philox_block);
+        sample_households(scenario, id, k.philox_batch, households, initial);
+        flows.add_day(draws, id, 0, k.philox_batch);
     }
 };
 

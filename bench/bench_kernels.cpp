@@ -48,8 +48,8 @@ void BM_generate_day(benchmark::State& state) {
     kernels::ThermalBlock initial;
     std::uint32_t day = 0;
     for (auto _ : state) {
-        sample_households(b.scenario, b.id, kernel.philox_block, hh, initial);
-        flows.add_day(b.draws, b.id, day++, kernel.philox_block);
+        sample_households(b.scenario, b.id, kernel.philox_batch, hh, initial);
+        flows.add_day(b.draws, b.id, day++, kernel.philox_batch);
         flows.next_day();
         benchmark::DoNotOptimize(flows.data());
     }

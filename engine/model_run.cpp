@@ -26,14 +26,14 @@ kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, doubl
     return p;
 }
 
-double mean_duty(const SimulationTally& t, int oc, const Scenario& s) {
+double mean_duty(const ConditionTally& t, const Scenario& s) {
     std::int64_t on = 0;
-    for (std::int64_t v : t.on[oc]) on += v;
+    for (std::int64_t v : t.on) on += v;
     return double(on) / (double(s.heaters) * s.measured_days * MINUTES_PER_DAY);
 }
 
-double cold_share(const SimulationTally& t, int oc) {
-    return t.episodes[oc] == 0 ? 0.0 : double(t.cold_episodes[oc]) / double(t.episodes[oc]);
+double cold_share(const ConditionTally& t) {
+    return t.episodes == 0 ? 0.0 : double(t.cold_episodes) / double(t.episodes);
 }
 
 namespace {
@@ -78,24 +78,29 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
         r.set_points.push_back(per_month);
     }
 
-    // Every (type, month) is an independent simulation; TBB runs them and, nested, their
-    // heater blocks. Each writes only its own slot.
-    const int total = int(r.types.size() * months);
-    r.tallies.assign(r.types.size(), std::vector<SimulationTally>(months));
+    // One simulation per sub-aggregate type steps all its (month, operating condition) pairs
+    // on the same households and draws, so the draws are generated once. TBB runs the types
+    // and, nested, their heater blocks; each type writes only its own slot.
+    const int total = int(r.types.size());
+    r.tallies.assign(r.types.size(),
+                     std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>(months));
     std::atomic<int> done{0};
-    tbb::parallel_for(0, total, [&](int job) {
-        const SubaggregateType& type = r.types[std::size_t(job) / months];
-        const std::size_t mi = std::size_t(job) % months;
-        const int month = s.months[mi];
+    tbb::parallel_for(0, total, [&](int t) {
+        const SubaggregateType& type = r.types[std::size_t(t)];
         const EwhClass& c = in.classes[type.ewh_class];
-        const SetPoints& sp = r.set_points[type.ewh_class][mi];
-        const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
-        const double cold = in.cold_water_c[month - 1];
-        SimulationSetup setup{type.type_id,
-                              {make_step_params(s, c, cold, ambient, sp.base_c),
-                               make_step_params(s, c, cold, ambient, sp.max_c),
-                               make_step_params(s, c, cold, ambient, sp.min_c)}};
-        r.tallies[std::size_t(job) / months][mi] = simulate(s, draws, setup, kernel);
+        SimulationSetup setup{type.type_id, {}};
+        for (std::size_t mi = 0; mi < months; ++mi) {
+            const int month = s.months[mi];
+            const SetPoints& sp = r.set_points[type.ewh_class][mi];
+            const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
+            const double cold = in.cold_water_c[month - 1];
+            for (double setpoint : {sp.base_c, sp.max_c, sp.min_c})  // order of OperatingCondition
+                setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint));
+        }
+        const std::vector<ConditionTally> tallies = simulate(s, draws, setup, kernel);
+        for (std::size_t mi = 0; mi < months; ++mi)
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+                r.tallies[std::size_t(t)][mi][oc] = tallies[mi * OPERATING_CONDITIONS + oc];
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });
@@ -117,7 +122,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             Eigen::MatrixXd duty(Eigen::Index(r.types.size()), MINUTES_PER_DAY);
             for (std::size_t t = 0; t < r.types.size(); ++t)
                 for (int m = 0; m < MINUTES_PER_DAY; ++m)
-                    duty(Eigen::Index(t), m) = double(r.tallies[t][mi].on[oc][m]) / samples;
+                    duty(Eigen::Index(t), m) = double(r.tallies[t][mi][oc].on[m]) / samples;
             area_profiles[mi][oc] = r.nominal_mw * duty;
         }
     }

@@ -46,24 +46,24 @@ struct ModelRun {
     QuarterVolumes quarter_p99_l{};
     // [class][month index]
     std::vector<std::vector<SetPoints>> set_points;
-    // [type][month index]
-    std::vector<std::vector<SimulationTally>> tallies;
+    // [type][month index][operating condition]
+    std::vector<std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>> tallies;
     // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
     Eigen::MatrixXd nominal_mw;
     std::vector<AreaMonth> area_months;  // ordered by area, then month
 };
 
 struct Progress {
-    std::function<void(int done, int total)> on_simulation_done;
+    std::function<void(int done, int total)> on_simulation_done;  // one per sub-aggregate type
 };
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
                    const Progress& progress = {});
 
 // Duty of one (type, month, OC): mean thermostat state over heaters and measured days.
-double mean_duty(const SimulationTally& t, int oc, const Scenario& s);
+double mean_duty(const ConditionTally& t, const Scenario& s);
 // Share of withdrawal episodes that started at or below T*.
-double cold_share(const SimulationTally& t, int oc);
+double cold_share(const ConditionTally& t);
 
 // The constants of eq. (1)-(2) for one class, month (cold water, ambient) and set-point.
 kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, double cold_c,

@@ -42,14 +42,14 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
             const SubaggregateType& type = r.types[t];
             for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
                 const SetPoints& sp = r.set_points[type.ewh_class][mi];
-                const SimulationTally& tally = r.tallies[t][mi];
+                const auto& tally = r.tallies[t][mi];
                 out += fmt::format(
                     "{},{},{},{},{:.6f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
                     "{:.6f}\n",
                     s.areas[a], in.zones[type.zone], in.classes[type.ewh_class].name,
                     s.months[mi], nominal, sp.t0min_c, sp.min_unclamped_c, sp.min_c,
-                    mean_duty(tally, BASE, s), mean_duty(tally, MAX, s), mean_duty(tally, MIN, s),
-                    cold_share(tally, BASE), cold_share(tally, MAX), cold_share(tally, MIN));
+                    mean_duty(tally[BASE], s), mean_duty(tally[MAX], s), mean_duty(tally[MIN], s),
+                    cold_share(tally[BASE]), cold_share(tally[MAX]), cold_share(tally[MIN]));
             }
         }
     return out;

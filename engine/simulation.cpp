@@ -12,60 +12,63 @@ namespace ewhflex {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-void SimulationTally::add(const SimulationTally& o) {
-    for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-        for (int m = 0; m < MINUTES_PER_DAY; ++m) on[oc][m] += o.on[oc][m];
-        episodes[oc] += o.episodes[oc];
-        cold_episodes[oc] += o.cold_episodes[oc];
-    }
+void ConditionTally::add(const ConditionTally& o) {
+    for (int m = 0; m < MINUTES_PER_DAY; ++m) on[m] += o.on[m];
+    episodes += o.episodes;
+    cold_episodes += o.cold_episodes;
 }
 
 namespace {
 
 // What one worker thread reuses from block to block: nothing here outlives a block's result.
 struct Workspace {
-    explicit Workspace(int max_duration) : flows(max_duration) {}
+    Workspace(int max_duration, std::size_t conditions)
+        : flows(max_duration), state(conditions), on_count(conditions), tally(conditions) {}
     FlowRows flows;
     kernels::HouseholdBlock households;
     kernels::ThermalBlock initial;
-    std::array<kernels::ThermalBlock, OPERATING_CONDITIONS> state;
-    std::array<std::array<std::int32_t, MINUTES_PER_DAY>, OPERATING_CONDITIONS> on_count;
-    SimulationTally tally;
+    std::vector<kernels::ThermalBlock> state;
+    std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
+    std::vector<ConditionTally> tally;
 };
 
 void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                     const kernels::Kernel& kernel, const BlockId& id, Workspace& w) {
-    sample_households(s, id, kernel.philox_block, w.households, w.initial);
-    w.state.fill(w.initial);
+    sample_households(s, id, kernel.philox_batch, w.households, w.initial);
+    std::fill(w.state.begin(), w.state.end(), w.initial);
     for (auto& c : w.on_count) c.fill(0);
     w.flows.clear();
+    const std::size_t conditions = setup.conditions.size();
     const int days = s.warmup_days + s.measured_days;
     for (int day = 0; day < days; ++day) {
-        w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_block);
+        w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
         const bool measured = day >= s.warmup_days;
-        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-            kernels::MinuteSpan span{0, MINUTES_PER_DAY,
-                                     measured ? w.on_count[oc].data() : nullptr};
-            kernel.step_block(setup.step[oc], w.households, w.state[oc], w.flows.data(), span);
+        for (std::size_t c = 0; c < conditions; ++c) {
+            const kernels::MinuteSpan span{0, MINUTES_PER_DAY,
+                                           measured ? w.on_count[c].data() : nullptr};
+            kernel.step_block(setup.conditions[c], w.households, w.state[c], w.flows.data(),
+                              span);
         }
         w.flows.next_day();
     }
-    for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-        for (int m = 0; m < MINUTES_PER_DAY; ++m) w.tally.on[oc][m] += w.on_count[oc][m];
+    for (std::size_t c = 0; c < conditions; ++c) {
+        ConditionTally& t = w.tally[c];
+        for (int m = 0; m < MINUTES_PER_DAY; ++m) t.on[m] += w.on_count[c][m];
         for (int i = 0; i < id.active_heaters; ++i) {
-            w.tally.episodes[oc] += std::int64_t(w.state[oc].episodes[i]);
-            w.tally.cold_episodes[oc] += std::int64_t(w.state[oc].cold_episodes[i]);
+            t.episodes += std::int64_t(w.state[c].episodes[i]);
+            t.cold_episodes += std::int64_t(w.state[c].cold_episodes[i]);
         }
     }
 }
 
 }  // namespace
 
-SimulationTally simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
-                         const kernels::Kernel& kernel) {
+std::vector<ConditionTally> simulate(const Scenario& s, const DrawModel& draws,
+                                     const SimulationSetup& setup, const kernels::Kernel& kernel) {
     const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
+    const std::size_t conditions = setup.conditions.size();
     tbb::enumerable_thread_specific<Workspace> workspaces(
-        [&draws] { return Workspace(draws.max_duration_min()); });
+        [&] { return Workspace(draws.max_duration_min(), conditions); });
     tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
         Workspace& w = workspaces.local();
         for (long b = range.begin(); b < range.end(); ++b) {
@@ -75,8 +78,9 @@ SimulationTally simulate(const Scenario& s, const DrawModel& draws, const Simula
             simulate_block(s, draws, setup, kernel, id, w);
         }
     });
-    SimulationTally total;
-    for (const Workspace& w : workspaces) total.add(w.tally);
+    std::vector<ConditionTally> total(conditions);
+    for (const Workspace& w : workspaces)
+        for (std::size_t c = 0; c < conditions; ++c) total[c].add(w.tally[c]);
     return total;
 }
 

@@ -1,9 +1,12 @@
-// One Monte Carlo simulation: N heaters of one sub-aggregate type (zone, class) in one month,
-// stepped under the three operating conditions on the same households and draws.
+// One Monte Carlo simulation: N heaters of one sub-aggregate type (zone, class), stepped under
+// several conditions (months x operating conditions) on the same households and the same
+// draws (SPEC.md section 4: common random numbers). The draws are generated once per block
+// and day and shared by every condition.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "draw_model.hpp"
 #include "heater_block.hpp"
@@ -18,21 +21,22 @@ inline constexpr const char* OC_NAMES[OPERATING_CONDITIONS] = {"base", "max", "m
 
 struct SimulationSetup {
     std::uint32_t type_id;
-    std::array<kernels::StepParams, OPERATING_CONDITIONS> step;  // base, max, min
+    std::vector<kernels::StepParams> conditions;  // one per (month, operating condition)
 };
 
-// Integer tallies: sums of 0/1 thermostat states and of episode counts are exact, so adding
-// blocks in any order, on any number of threads, gives the same bits.
-struct SimulationTally {
+// Integer tallies of one condition: sums of 0/1 thermostat states and of episode counts are
+// exact, so adding blocks in any order, on any number of threads, gives the same bits.
+struct ConditionTally {
     // Heaters on during each minute of the day, summed over heaters and measured days.
-    std::array<std::array<std::int64_t, kernels::MINUTES_PER_DAY>, OPERATING_CONDITIONS> on{};
-    std::array<std::int64_t, OPERATING_CONDITIONS> episodes{};
-    std::array<std::int64_t, OPERATING_CONDITIONS> cold_episodes{};
+    std::array<std::int64_t, kernels::MINUTES_PER_DAY> on{};
+    std::int64_t episodes = 0;
+    std::int64_t cold_episodes = 0;
 
-    void add(const SimulationTally& other);
+    void add(const ConditionTally& other);
 };
 
-SimulationTally simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
-                         const kernels::Kernel& kernel);
+// One tally per entry of setup.conditions.
+std::vector<ConditionTally> simulate(const Scenario& s, const DrawModel& draws,
+                                     const SimulationSetup& setup, const kernels::Kernel& kernel);
 
 }  // namespace ewhflex

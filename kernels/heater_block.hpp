@@ -58,16 +58,19 @@ struct MinuteSpan {
     std::int32_t* on_count = nullptr;
 };
 
-// Philox4x32-10 outputs for the counters {c0, first_index + i, c2, c3}, i < BLOCK_HEATERS, with
-// key {k0, k1}: word[w][i] is output word w of heater i of the block.
-struct alignas(64) PhiloxBlockWords {
-    std::uint32_t word[4][BLOCK_HEATERS];
+// A batch of Philox4x32-10 counters {c0, c1[i], c2, c3[i]} with one key {k0, k1}: the random
+// words of many heaters (or draws) at once. out[w * stride + i] receives word w of counter i.
+// The arrays hold `count` rounded up to a multiple of PHILOX_BATCH_ALIGN entries.
+inline constexpr int PHILOX_BATCH_ALIGN = 16;
+struct PhiloxBatch {
+    std::uint32_t k0, k1, c0, c2;
+    const std::uint32_t* c1;
+    const std::uint32_t* c3;
+    int count;
+    std::uint32_t* out;
+    int stride;
 };
-struct PhiloxBlockCounter {
-    std::uint32_t k0, k1;  // key
-    std::uint32_t c0, first_index, c2, c3;
-};
-using PhiloxBlockFn = void (*)(const PhiloxBlockCounter&, PhiloxBlockWords&);
+using PhiloxBatchFn = void (*)(const PhiloxBatch&);
 
 // flow_rows: minute-major mixed flows of the block, flow_rows[m * BLOCK_HEATERS + heater].
 using StepBlockFn = void (*)(const StepParams&, const HouseholdBlock&, ThermalBlock&,

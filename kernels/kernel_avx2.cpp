@@ -2,7 +2,7 @@
 // heaters) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
-#include "philox_block.hpp"
+#include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
 
@@ -11,8 +11,6 @@ void step_block_avx2(const StepParams& p, const HouseholdBlock& hh, ThermalBlock
     step_block<xsimd::batch<float, xsimd::avx2>, 4>(p, hh, st, flow_rows, span);
 }
 
-void philox_block_avx2(const PhiloxBlockCounter& c, PhiloxBlockWords& out) {
-    philox_block<xsimd::batch<std::uint32_t, xsimd::avx2>>(c, out);
-}
+void philox_batch_avx2(const PhiloxBatch& b) { philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b); }
 
 }  // namespace ewhflex::kernels

@@ -2,7 +2,7 @@
 // whole 64-heater block) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
-#include "philox_block.hpp"
+#include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
 
@@ -11,8 +11,6 @@ void step_block_avx512bw(const StepParams& p, const HouseholdBlock& hh, ThermalB
     step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(p, hh, st, flow_rows, span);
 }
 
-void philox_block_avx512bw(const PhiloxBlockCounter& c, PhiloxBlockWords& out) {
-    philox_block<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(c, out);
-}
+void philox_batch_avx512bw(const PhiloxBatch& b) { philox_batch<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(b); }
 
 }  // namespace ewhflex::kernels

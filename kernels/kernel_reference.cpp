@@ -1,7 +1,7 @@
 // The scalar reference: the templated step at width one, baseline x86-64 flags.
 #include "kernels.hpp"
 #include "minute_step.hpp"
-#include "philox_block.hpp"
+#include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
 
@@ -10,8 +10,6 @@ void step_block_reference(const StepParams& p, const HouseholdBlock& hh, Thermal
     step_block<float, 1>(p, hh, st, flow_rows, span);
 }
 
-void philox_block_reference(const PhiloxBlockCounter& c, PhiloxBlockWords& out) {
-    philox_block<std::uint32_t>(c, out);
-}
+void philox_batch_reference(const PhiloxBatch& b) { philox_batch<std::uint32_t>(b); }
 
 }  // namespace ewhflex::kernels

@@ -13,8 +13,8 @@ void step_block_avx2(const StepParams&, const HouseholdBlock&, ThermalBlock&,
 void step_block_avx512bw(const StepParams&, const HouseholdBlock&, ThermalBlock&,
                          const float* flow_rows, MinuteSpan);
 
-void philox_block_reference(const PhiloxBlockCounter&, PhiloxBlockWords&);
-void philox_block_avx2(const PhiloxBlockCounter&, PhiloxBlockWords&);
-void philox_block_avx512bw(const PhiloxBlockCounter&, PhiloxBlockWords&);
+void philox_batch_reference(const PhiloxBatch&);
+void philox_batch_avx2(const PhiloxBatch&);
+void philox_batch_avx512bw(const PhiloxBatch&);
 
 }  // namespace ewhflex::kernels

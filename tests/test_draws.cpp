@@ -3,11 +3,15 @@
 // determinism of the counter-based streams.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <vector>
 
+#include "block_inputs.hpp"
 #include "draw_model.hpp"
+#include "kernel_table.hpp"
 #include "random_streams.hpp"
 #include "test_support.hpp"
 
@@ -174,6 +178,55 @@ TEST_F(Draws, PoissonInversionMatchesTheCumulativeDistribution) {
         }
     }
 }
+
+// The block's minute-major flow rows (built with the kernels' batched generator) against the
+// draws of for_each_draw added one by one, including what runs past midnight into the next day.
+class FlowRowsKernel : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(FlowRowsKernel, RowsAreTheSumOfEachHeatersDraws) {
+    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
+    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    const Scenario& s = test::paper_scenario();
+    const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
+    const int tail = model.max_duration_min();
+    const int rows = kernels::MINUTES_PER_DAY + tail;
+    constexpr int B = kernels::BLOCK_HEATERS;
+    for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{192L, 50}}) {
+        const BlockId id{s.seed, subaggregate_type_id("D", "100l"), first, active};
+        FlowRows flows(tail);
+        std::vector<std::vector<float>> expected(B, std::vector<float>(std::size_t(rows), 0.0f));
+        int past_midnight = 0;
+        for (std::uint32_t day = 0; day < 4; ++day) {
+            flows.add_day(model, id, day, k.philox_batch);
+            for (int i = 0; i < active; ++i)
+                model.for_each_draw(s.seed, Stream::HeaterDraws, id.type_id,
+                                    std::uint32_t(first + i), day, [&](const Draw& d) {
+                                        for (int m = d.start_minute;
+                                             m < d.start_minute + d.duration_min; ++m)
+                                            expected[std::size_t(i)][std::size_t(m)] += d.flow_lpm;
+                                        past_midnight += d.start_minute + d.duration_min > 1440;
+                                    });
+            for (int i = 0; i < B; ++i)
+                for (int m = 0; m < rows; ++m)
+                    ASSERT_EQ(std::bit_cast<std::uint32_t>(flows.data()[m * B + i]),
+                              std::bit_cast<std::uint32_t>(expected[std::size_t(i)][std::size_t(m)]))
+                        << k.name << ": heater " << first + i << ", day " << day << ", minute " << m;
+            flows.next_day();
+            for (auto& e : expected) {
+                std::copy(e.begin() + kernels::MINUTES_PER_DAY, e.end(), e.begin());
+                std::fill(e.begin() + tail, e.end(), 0.0f);
+            }
+        }
+        // The draws of the late evening must have reached into the next day somewhere.
+        EXPECT_GT(past_midnight, 0);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, FlowRowsKernel,
+                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
+                         [](const auto& info) {
+                             return std::string(kernels::kernel_table()[info.param].name);
+                         });
 
 }  // namespace
 }  // namespace ewhflex

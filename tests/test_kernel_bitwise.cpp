@@ -7,6 +7,8 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <cstring>
+#include <sstream>
 #include <string>
 
 #include "block_inputs.hpp"
@@ -32,7 +34,7 @@ int first_difference(const ThermalBlock& a, const ThermalBlock& b, int active) {
     for (int i = 0; i < active; ++i)
         if (bits(a.theta_c[i]) != bits(b.theta_c[i]) || bits(a.on[i]) != bits(b.on[i]) ||
             bits(a.hot_fraction[i]) != bits(b.hot_fraction[i]) ||
-            bits(a.prev_flow_lpm[i]) != bits(b.prev_flow_lpm[i]) ||
+            bits(a.was_drawing[i]) != bits(b.was_drawing[i]) ||
             bits(a.episodes[i]) != bits(b.episodes[i]) ||
             bits(a.cold_episodes[i]) != bits(b.cold_episodes[i]))
             return i;
@@ -73,7 +75,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     for (const EwhClass& c : in.classes)
         for (int month : {2, 8})
             for (const char* zone : {"B", "E"})
-                for (const auto [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
+                for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
                     SCOPED_TRACE(testing::Message() << "class " << c.name << ", month " << month
                                                     << ", zone " << zone << ", heaters " << first
                                                     << "+" << active);
@@ -89,17 +91,30 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                         params[oc] = make_step_params(s, c, cold_c, ambient, setpoints[oc]);
 
                     const BlockId id{s.seed, subaggregate_type_id(zone, c.name), first, active};
-                    kernels::HouseholdBlock hh;
-                    ThermalBlock initial;
-                    sample_households(s, id, hh, initial);
-                    FlowRows flows(model.max_duration_min());
+                    const kernels::PhiloxBatchFn ref_philox =
+                        kernels::select_kernel("reference").philox_batch;
+                    kernels::HouseholdBlock hh, hh_kernel;
+                    ThermalBlock initial, initial_kernel;
+                    sample_households(s, id, ref_philox, hh, initial);
+                    // The kernel's own vectorised generator gives the same households.
+                    sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
+                    ASSERT_EQ(std::memcmp(&hh, &hh_kernel, sizeof hh), 0);
+                    ASSERT_EQ(first_difference(initial, initial_kernel, BLOCK_HEATERS), -1);
+                    FlowRows flows(model.max_duration_min()), flows_kernel(model.max_duration_min());
+                    const std::size_t row_floats =
+                        std::size_t(MINUTES_PER_DAY + model.max_duration_min()) * BLOCK_HEATERS;
                     std::array<ThermalBlock, 3> ref, ker, ref_day, ker_day;
                     ref.fill(initial);
                     ker.fill(initial);
                     ref_day.fill(initial);
                     ker_day.fill(initial);
                     for (int day = 0; day < DAYS; ++day) {
-                        flows.add_day(model, id, std::uint32_t(day));
+                        flows.add_day(model, id, std::uint32_t(day), ref_philox);
+                        flows_kernel.add_day(model, id, std::uint32_t(day), kernel.philox_batch);
+                        ASSERT_EQ(std::memcmp(flows.data(), flows_kernel.data(),
+                                              row_floats * sizeof(float)),
+                                  0)
+                            << "draws of day " << day << " differ with the kernel's generator";
                         const bool measured = day == DAYS - 1;  // day 0 is warm-up
                         for (int oc = 0; oc < 3; ++oc) {
                             std::array<std::int32_t, MINUTES_PER_DAY> n_ref{}, n_ker{};
@@ -140,6 +155,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                             ASSERT_EQ(d_ref, n_ref);
                         }
                         flows.next_day();
+                        flows_kernel.next_day();
                     }
                     for (int oc = 0; oc < 3; ++oc)
                         for (int i = 0; i < active; ++i) {

@@ -76,7 +76,7 @@ struct Bench {
             st.theta_c[i] = 0.0f;
             st.on[i] = 0.0f;
             st.hot_fraction[i] = 1.0f;
-            st.prev_flow_lpm[i] = 0.0f;
+            st.was_drawing[i] = 0.0f;
             st.episodes[i] = 0.0f;
             st.cold_episodes[i] = 0.0f;
         }
@@ -127,7 +127,7 @@ TEST(MinuteStep, NoDrawMatchesExplicitEuler) {
         // Thermostat on the new temperature (none of these lands near a threshold).
         const int q_new = expected > DELTA ? 0 : (expected < -DELTA ? 1 : q);
         EXPECT_EQ(b.st.on[i], float(q_new));
-        EXPECT_EQ(b.st.prev_flow_lpm[i], 0.0f);
+        EXPECT_EQ(b.st.was_drawing[i], 0.0f);
         EXPECT_EQ(b.st.episodes[i], 0.0f);
     }
     // The heater loses heat with q = 0 and gains it with q = 1 at this temperature.
@@ -157,7 +157,7 @@ TEST(MinuteStep, EpisodeStartSetsHotFractionAndHotFlow) {
         const double expected = euler_c(t, ROOM_C, b.cold_c, hot, q) - T_SP;
         EXPECT_NEAR(b.st.theta_c[i], expected,
                     step_tolerance(thetas[i], t, ROOM_C, b.cold_c, hot, q));
-        EXPECT_EQ(b.st.prev_flow_lpm[i], flows[i]);
+        EXPECT_EQ(b.st.was_drawing[i], 1.0f);
         EXPECT_EQ(b.st.episodes[i], 1.0f);
         EXPECT_EQ(b.st.cold_episodes[i], 0.0f);
     }

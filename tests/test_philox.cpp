@@ -6,6 +6,10 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
+#include <vector>
+
+#include "kernel_table.hpp"
 
 #include "random_streams.hpp"
 
@@ -86,7 +90,7 @@ TEST(Philox, UniformBelowIsInRangeAndEven) {
     for (int n : {1, 2, 10, 60, 1000, 1 << 20, 2147483647}) {
         EXPECT_EQ(uniform_below(0u, n), 0);
         EXPECT_EQ(uniform_below(0xFFFFFFFFu, n), n - 1);
-        std::mt19937 rng(std::uint32_t(n));
+        std::mt19937 rng{std::uint32_t(n)};
         for (int i = 0; i < 10000; ++i) {
             const int v = uniform_below(rng(), n);
             ASSERT_GE(v, 0);
@@ -97,9 +101,55 @@ TEST(Philox, UniformBelowIsInRangeAndEven) {
     for (int k = 0; k < 10; ++k) {
         const std::uint64_t first = (std::uint64_t(k) << 32) / 10 + ((std::uint64_t(k) << 32) % 10 != 0);
         EXPECT_EQ(uniform_below(std::uint32_t(first), 10), k);
-        if (first > 0) EXPECT_EQ(uniform_below(std::uint32_t(first - 1), 10), k - 1);
+        if (first > 0) {
+            EXPECT_EQ(uniform_below(std::uint32_t(first - 1), 10), k - 1);
+        }
     }
 }
+
+// The kernels' vectorised generator: counters {c0, c1[i], c2, c3[i]}, key {k0, k1}, word w
+// of counter i at out[w * stride + i]; the same words as philox() for every kernel.
+class PhiloxBatchKernel : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
+    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
+    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    std::mt19937 rng(31337);
+    for (int count : {kernels::PHILOX_BATCH_ALIGN, 64, 128 + kernels::PHILOX_BATCH_ALIGN, 1024}) {
+        std::vector<std::uint32_t> c1(static_cast<std::size_t>(count)), c3(static_cast<std::size_t>(count));
+        for (auto& x : c1) x = rng();
+        for (auto& x : c3) x = rng();
+        const std::uint32_t k0 = rng(), k1 = 1 + rng() % 3, c0 = rng(), c2 = rng();
+        const int stride = count + 3;  // a stride other than count
+        std::vector<std::uint32_t> out(std::size_t(4 * stride), 0xABABABABu);
+        k.philox_batch({k0, k1, c0, c2, c1.data(), c3.data(), count, out.data(), stride});
+        for (int i = 0; i < count; ++i) {
+            const PhiloxWords want = philox(k0, Stream(k1), c0, c1[std::size_t(i)], c2, c3[std::size_t(i)]);
+            for (int w = 0; w < 4; ++w)
+                ASSERT_EQ(out[std::size_t(w * stride + i)], want[std::size_t(w)])
+                    << k.name << ": counter " << i << " of " << count << ", word " << w;
+        }
+        // Nothing written between the word rows.
+        for (int w = 0; w < 4; ++w)
+            for (int i = count; i < stride; ++i)
+                EXPECT_EQ(out[std::size_t(w * stride + i)], 0xABABABABu);
+    }
+    // Known answer through the batch path.
+    std::vector<std::uint32_t> c1(kernels::PHILOX_BATCH_ALIGN, 0), c3(kernels::PHILOX_BATCH_ALIGN, 0);
+    std::vector<std::uint32_t> out(4 * kernels::PHILOX_BATCH_ALIGN);
+    k.philox_batch({0, 0, 0, 0, c1.data(), c3.data(), kernels::PHILOX_BATCH_ALIGN, out.data(),
+                    kernels::PHILOX_BATCH_ALIGN});
+    EXPECT_EQ(out[0], 0x6627e8d5u);
+    EXPECT_EQ(out[std::size_t(kernels::PHILOX_BATCH_ALIGN)], 0xe169c58du);
+    EXPECT_EQ(out[std::size_t(2 * kernels::PHILOX_BATCH_ALIGN)], 0xbc57ac4cu);
+    EXPECT_EQ(out[std::size_t(3 * kernels::PHILOX_BATCH_ALIGN)], 0x9b00dbd8u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, PhiloxBatchKernel,
+                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
+                         [](const auto& info) {
+                             return std::string(kernels::kernel_table()[info.param].name);
+                         });
 
 }  // namespace
 }  // namespace ewhflex

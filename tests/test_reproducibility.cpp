@@ -50,9 +50,11 @@ void expect_identical(const ModelRun& a, const ModelRun& b) {
     for (std::size_t t = 0; t < a.tallies.size(); ++t)
         for (std::size_t m = 0; m < a.tallies[t].size(); ++m) {
             SCOPED_TRACE(testing::Message() << "type " << t << ", month index " << m);
-            EXPECT_EQ(a.tallies[t][m].on, b.tallies[t][m].on);
-            EXPECT_EQ(a.tallies[t][m].episodes, b.tallies[t][m].episodes);
-            EXPECT_EQ(a.tallies[t][m].cold_episodes, b.tallies[t][m].cold_episodes);
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                EXPECT_EQ(a.tallies[t][m][oc].on, b.tallies[t][m][oc].on) << OC_NAMES[oc];
+                EXPECT_EQ(a.tallies[t][m][oc].episodes, b.tallies[t][m][oc].episodes);
+                EXPECT_EQ(a.tallies[t][m][oc].cold_episodes, b.tallies[t][m][oc].cold_episodes);
+            }
         }
     EXPECT_TRUE(a.nominal_mw == b.nominal_mw);
     ASSERT_EQ(a.area_months.size(), b.area_months.size());
@@ -123,10 +125,12 @@ TEST(CommonRandomNumbers, ATypeIsTheSameHouseholdsInEveryArea) {
         const std::string name =
             in.zones[a.types[t].zone] + "/" + in.classes[a.types[t].ewh_class].name;
         saw_b80 |= name == "B/80l";
-        for (std::size_t m = 0; m < a.tallies[t].size(); ++m) {
-            EXPECT_EQ(a.tallies[t][m].on, both.tallies[it->second][m].on) << name;
-            EXPECT_EQ(a.tallies[t][m].episodes, both.tallies[it->second][m].episodes) << name;
-        }
+        for (std::size_t m = 0; m < a.tallies[t].size(); ++m)
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                EXPECT_EQ(a.tallies[t][m][oc].on, both.tallies[it->second][m][oc].on) << name;
+                EXPECT_EQ(a.tallies[t][m][oc].episodes, both.tallies[it->second][m][oc].episodes)
+                    << name;
+            }
     }
     EXPECT_TRUE(saw_b80);
     // Sicily has no zone F, so its run has one zone fewer; Italy brings F.
@@ -152,9 +156,9 @@ TEST(CommonRandomNumbers, OperatingConditionsShareHouseholds) {
             const SetPoints& sp = r.set_points[r.types[t].ewh_class][m];
             if (sp.min_c != sp.base_c) continue;
             ++clamped;
-            EXPECT_EQ(r.tallies[t][m].on[MIN], r.tallies[t][m].on[BASE]);
-            EXPECT_EQ(r.tallies[t][m].episodes[MIN], r.tallies[t][m].episodes[BASE]);
-            EXPECT_EQ(r.tallies[t][m].cold_episodes[MIN], r.tallies[t][m].cold_episodes[BASE]);
+            EXPECT_EQ(r.tallies[t][m][MIN].on, r.tallies[t][m][BASE].on);
+            EXPECT_EQ(r.tallies[t][m][MIN].episodes, r.tallies[t][m][BASE].episodes);
+            EXPECT_EQ(r.tallies[t][m][MIN].cold_episodes, r.tallies[t][m][BASE].cold_episodes);
         }
     if (clamped == 0) GTEST_SKIP() << "no clamped min-OC set-point in this scenario";
 }

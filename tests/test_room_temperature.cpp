@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "block_inputs.hpp"
+#include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
 #include "random_streams.hpp"
@@ -145,7 +146,7 @@ TEST(RoomTemperatureInputs, SampledHouseholdsFollowSection3) {
     for (int b = 0; b < BLOCKS; ++b) {
         sample_households(s, {s.seed, subaggregate_type_id("B", "80l"), long(b) * BLOCK_HEATERS,
                               BLOCK_HEATERS},
-                          hh, st);
+                          kernels::select_kernel("reference").philox_batch, hh, st);
         for (int i = 0; i < BLOCK_HEATERS; ++i) {
             ASSERT_GE(hh.room_min_c[i], 18.0f);
             ASSERT_LE(hh.room_min_c[i], 20.0f);
