@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(EWHFLEX_WERROR "Treat warnings as errors (CI)" OFF)
 option(EWHFLEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EWHFLEX_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(EWHFLEX_BUILD_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
 # Debian's xsimd config links a non-existent "xtl" target (TOOLCHAIN.md G1).
 find_package(xsimd 8.1 REQUIRED)
@@ -35,7 +36,8 @@ target_compile_options(ewhflex_flags INTERFACE -Wall -Wextra -ffp-contract=off
                        $<$<BOOL:${EWHFLEX_WERROR}>:-Werror>)
 target_compile_definitions(ewhflex_flags INTERFACE
   EWHFLEX_VERSION="${PROJECT_VERSION}"
-  EWHFLEX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  EWHFLEX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  EWHFLEX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 add_subdirectory(kernels)
 add_subdirectory(engine)
@@ -44,6 +46,10 @@ add_subdirectory(tools)
 if(EWHFLEX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/cli)
+endif()
+if(EWHFLEX_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(EWHFLEX_BUILD_BENCH)
   find_package(benchmark REQUIRED)

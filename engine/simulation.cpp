@@ -25,8 +25,8 @@ struct Workspace {
     Workspace(int max_duration, std::size_t conditions)
         : flows(max_duration), state(conditions), on_count(conditions), tally(conditions) {}
     FlowRows flows;
-    kernels::HouseholdBlock households;
-    kernels::ThermalBlock initial;
+    kernels::HouseholdBlock households{};
+    kernels::ThermalBlock initial{};
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
     std::vector<ConditionTally> tally;

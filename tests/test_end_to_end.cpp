@@ -111,15 +111,22 @@ TEST(EndToEnd, ShortWindowsOfferAtLeastAsMuchAsLongOnes) {
 }
 
 TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
+    // T_0^min is the initial temperature that keeps 99 % of quarter-hour withdrawals above
+    // T*. Where T_0^min + Delta exceeds the base set-point, the min-OC is clamped to the base
+    // (SPEC.md section 5) and cannot reach 1 %; those sub-aggregates are not asserted here.
     const ModelRun& r = run();
     const Inputs& in = test::paper_inputs();
     constexpr double P = 0.01;
     std::int64_t all = 0, all_cold = 0;
+    int unclamped = 0;
     for (std::size_t t = 0; t < r.types.size(); ++t)
         for (std::size_t mi = 0; mi < r.tallies[t].size(); ++mi) {
             const ConditionTally& tally = r.tallies[t][mi][MIN];
             const std::int64_t n = tally.episodes;
             ASSERT_GT(n, 0);
+            const SetPoints& sp = r.set_points[r.types[t].ewh_class][mi];
+            if (sp.min_unclamped_c > sp.base_c) continue;
+            ++unclamped;
             all += n;
             all_cold += tally.cold_episodes;
             // One-sided binomial bound: share <= 1 % + Z SE at p = 1 %.
@@ -128,6 +135,7 @@ TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
                 << ", month " << scenario().months[mi] << ": " << tally.cold_episodes
                 << " of " << n;
         }
+    ASSERT_GT(unclamped, 0);
     EXPECT_LE(double(all_cold) / double(all), P + Z * std::sqrt(P * (1 - P) / double(all)));
 }
 

@@ -98,7 +98,11 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                     sample_households(s, id, ref_philox, hh, initial);
                     // The kernel's own vectorised generator gives the same households.
                     sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
-                    ASSERT_EQ(std::memcmp(&hh, &hh_kernel, sizeof hh), 0);
+                    ASSERT_EQ(std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c), 0);
+                    ASSERT_EQ(std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c), 0);
+                    ASSERT_EQ(std::memcmp(hh.cooled, hh_kernel.cooled, sizeof hh.cooled), 0);
+                    ASSERT_EQ(hh.active_heaters, active);
+                    ASSERT_EQ(hh_kernel.active_heaters, active);
                     ASSERT_EQ(first_difference(initial, initial_kernel, BLOCK_HEATERS), -1);
                     FlowRows flows(model.max_duration_min()), flows_kernel(model.max_duration_min());
                     const std::size_t row_floats =

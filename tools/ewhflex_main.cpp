@@ -36,6 +36,7 @@ struct RunOptions {
     std::string arch;
     std::string out;
     bool quiet = false;
+    bool no_plots = false;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -105,6 +106,18 @@ private:
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// Figures are a convenience on top of the tables: a missing matplotlib is a warning, never a
+// failed run (the CSVs are already in place).
+void draw_figures(const std::filesystem::path& dir, bool quiet) {
+    const std::string script = std::string(EWHFLEX_TOOLS_DIR) + "/plot.py";
+    const std::string command = "python3 '" + script + "' '" + dir.string() + "'" +
+                                (quiet ? " >/dev/null 2>&1" : " >/dev/null");
+    if (std::system(command.c_str()) != 0 && !quiet)
+        std::fprintf(stderr, "ewhflex: warning: figures not drawn (%s failed); the CSVs are "
+                             "complete. Install python3-matplotlib or pass --no-plots.\n",
+                     script.c_str());
+}
+
 int command_run(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     const std::filesystem::path scenario_path =
@@ -131,6 +144,7 @@ int command_run(const RunOptions& o) {
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
     out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
     out.commit();
+    if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
         std::cout << "wrote " << out.path().string() << "/{profiles,flexibility,subaggregates}.csv"
@@ -192,6 +206,8 @@ int main(int argc, char** argv) {
     run->add_option("--out", o.out, "Output folder (created; files replaced only on success)")
         ->required();
     run->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
+    run->add_flag("--no-plots", o.no_plots,
+                  "Do not draw the figures into OUT/figures (tools/plot.py, python3-matplotlib)");
 
     CLI::App* info = app.add_subcommand("info", "Print compiled, available and selected kernels, "
                                                 "threads and version");

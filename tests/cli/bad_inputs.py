@@ -54,6 +54,7 @@ FILES = {
 OUTPUTS = ["profiles.csv", "flexibility.csv", "subaggregates.csv", "run.json"]
 COMPARED = ["profiles.csv", "flexibility.csv", "subaggregates.csv"]  # run.json has paths/times
 UNRELATED = ("notes.txt", b"a file the engine does not own\n")
+EXTRA_ARGS: list[str] = []  # ["--no-plots"] when the binary draws figures by default
 
 BASE_TOML = (CASES_DIR / "base.toml").read_text()
 
@@ -491,6 +492,11 @@ C = [  # noqa: E501 - a table reads better with long lines
          note="cross-key check; the value is on line 24"),
     Case("scenario: draw_flow_lpm not a pair", "scenario", [toml_set("demand", "draw_flow_lpm", "[4.0]")],
          [f"{SC}:{T('demand', 'draw_flow_lpm')}:", "draw_flow_lpm", "pair"]),
+    Case("scenario: draws of 0.01 l/min (too many draws per hour)", "scenario",
+         [toml_set("demand", "draw_flow_lpm", "[0.01, 0.01]")],
+         [SC, "hour 0", "draw_flow_lpm"],
+         note="the mean number of draws follows from daily_volume_l, draw_duration_min, "
+              "draw_flow_lpm and the hot-water shares; the message should name the keys"),
     Case("scenario: missing data file", "scenario", [toml_replace("@DATA@/areas.csv".replace("@DATA@", "data"), "data/area.csv")],
          [f"{SC}:{T('data', 'areas')}:", "'data/area.csv'", "not found"]),
     Case("scenario: T* at or below cold water", "scenario",
@@ -518,8 +524,12 @@ C = [  # noqa: E501 - a table reads better with long lines
          ["EWHFLEX_ARCH", "'avx9'", "reference"]),
     Case("cli: unknown area via --areas", "command line", [], ["--areas", "'Sicilia'", "did you mean 'Sicily'"],
          args=["--areas", "Italy,Sicilia"]),
+    Case("cli: --areas Sicily,Sicily", "command line", [], ["--areas", "Sicily", "twice"],
+         args=["--areas", "Sicily,Sicily"],
+         note="accepted today: every output row of Sicily appears twice"),
     Case("cli: --areas ,", "command line", [], ["--areas", "no area"], args=["--areas", ","]),
     Case("cli: missing --out", "command line", [], ["--out", "required"], out="none"),
+    Case("cli: --out ''", "command line", [], ["--out", "empty"], args=["--out", ""], out="none"),
     Case("cli: --out is an existing regular file", "command line", [], ["out.txt", "not a directory"], out="file",
          note="should be rejected before the simulation, as bad input"),
     Case("cli: --out holds a folder named flexibility.csv", "command line", [], ["flexibility.csv", "folder|directory"],
@@ -590,7 +600,7 @@ def run(binary: str, w: Workspace, case: Case, out: Path | None):
         argv.append(str(w.scenario))
     if out is not None:
         argv += ["--out", str(out)]
-    argv += ["-q"]
+    argv += ["-q", *EXTRA_ARGS]
     if not any(a == "--threads" for a in case.args):
         argv += ["--threads", "2"]
     argv += case.args
@@ -738,6 +748,17 @@ def make_baseline(binary: str, data: Path) -> dict[str, bytes]:
     return result
 
 
+def print_markdown():
+    group = None
+    for c in CASES:
+        if c.group != group:
+            group = c.group
+            print(f"\n**{group}**\n\n| case | exit | message must contain |\n|---|---|---|")
+        words = ", ".join("`" + k.replace("|", "` or `") + "`" for k in c.expect) or "-"
+        note = f" ({c.note})" if c.note else ""
+        print(f"| {c.name}{note} | {c.rc} | {words} |")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("binary")
@@ -745,7 +766,12 @@ def main() -> int:
     ap.add_argument("-k", default="", help="run only cases whose name contains this")
     ap.add_argument("-j", type=int, default=2, help="parallel cases (default 2)")
     ap.add_argument("-v", action="store_true", help="print the message of every case")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print the table as Markdown (for docs/robustness.md) and exit")
     a = ap.parse_args()
+    if a.markdown:
+        print_markdown()
+        return 0
     binary = str(Path(a.binary).resolve())
     data = Path(a.data).resolve()
 
@@ -754,6 +780,9 @@ def main() -> int:
     if dups:
         sys.exit(f"bad_inputs.py: duplicate case names {sorted(dups)}")
     cases = [c for c in CASES if a.k.lower() in c.name.lower()]
+    help_text = subprocess.run([binary, "run", "--help"], capture_output=True).stdout
+    if b"--no-plots" in help_text:
+        EXTRA_ARGS.append("--no-plots")  # figures are not part of the contract under test
     baseline = make_baseline(binary, data)
     start = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.j)) as pool:

@@ -23,17 +23,16 @@ build=${EWHFLEX_FUZZ_BUILD:-$root/build/fuzz}
 cxx=${CXX:-clang++}
 sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 
-wiring=()
-if ! grep -q 'EWHFLEX_BUILD_FUZZ' "$root/CMakeLists.txt"; then
-  echo "build_and_run.sh: the top-level CMakeLists.txt does not know EWHFLEX_BUILD_FUZZ yet;" \
-       "adding tests/fuzz through CMAKE_PROJECT_INCLUDE" >&2
-  wiring=(-DCMAKE_PROJECT_INCLUDE="$here/wire_without_top_level.cmake")
+if ! grep -q 'add_subdirectory(tests/fuzz)' "$root/CMakeLists.txt"; then
+  echo "build_and_run.sh: the top-level CMakeLists.txt lacks" \
+       "'if(EWHFLEX_BUILD_FUZZ) add_subdirectory(tests/fuzz) endif()'" >&2
+  exit 2
 fi
 
 cmake -S "$root" -B "$build" -G Ninja \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DEWHFLEX_BUILD_BENCH=OFF -DEWHFLEX_BUILD_TESTS=OFF -DEWHFLEX_BUILD_FUZZ=ON \
-  "-DCMAKE_CXX_FLAGS=$sanitizers" "${wiring[@]}"
+  "-DCMAKE_CXX_FLAGS=$sanitizers"
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]}"
@@ -56,7 +55,7 @@ for h in "${harnesses[@]}"; do
        -max_len=65536 -dict="$dict" -print_final_stats=1 -artifact_prefix="$artifacts/" \
        ${FUZZ_FLAGS:-} "$work" "$here/corpus/$h" >"$log" 2>&1; then
     grep -E '^stat::(number_of_executed_units|average_exec_per_sec|new_units_added)|^Done' "$log" || true
-    echo "   corpus: $(ls "$work" | wc -l) files; cov: $(grep -oE 'cov: [0-9]+' "$log" | tail -1)"
+    echo "   corpus: $(ls "$work" | wc -l) files; $(grep -oE 'cov: [0-9]+' "$log" | tail -1)"
   else
     status=1
     echo "!! fuzz_$h FAILED; last lines of $log:" >&2

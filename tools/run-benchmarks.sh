@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Runs the Google Benchmark binaries of the release build and writes a Markdown table to
+# docs/benchmarks.md (raw JSON next to it in build/release/benchmarks/). Usage:
+#   tools/run-benchmarks.sh [--quick]      (--quick: kernels and generation only)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build/release
+out=$build/benchmarks
+mkdir -p "$out"
+"$build/bin/bench_kernels" --benchmark_repetitions=5 --benchmark_min_time=0.5 \
+    --benchmark_report_aggregates_only=true --benchmark_format=json >"$out/kernels.json"
+if [[ "${1:-}" != --quick ]]; then
+    "$build/bin/bench_runs" --benchmark_format=json >"$out/runs.json"
+fi
+python3 - "$out" docs/benchmarks.md <<'PY'
+import json, os, sys, platform, datetime
+out, target = sys.argv[1], sys.argv[2]
+rows = []
+for name in ("kernels.json", "runs.json"):
+    path = os.path.join(out, name)
+    if not os.path.exists(path):
+        continue
+    with open(path) as f:
+        data = json.load(f)
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name", "median") != "median":
+            continue
+        counters = {k: v for k, v in b.items()
+                    if k in ("heater_minutes_per_s", "ns_per_heater_minute", "ns_per_heater_day")}
+        rows.append((b["run_name"] if "run_name" in b else b["name"], b.get("label", ""),
+                     b["real_time"], b["cpu_time"], b["time_unit"], counters))
+ref = {r[1]: r[5].get("ns_per_heater_minute") for r in rows if r[0].startswith("step_day")}
+lines = ["# Benchmarks", "",
+         f"Written by `tools/run-benchmarks.sh` on {datetime.date.today()} ({platform.node()}, "
+         f"{os.cpu_count()} cores). Medians of 5 repetitions for the kernels; one run for whole runs.",
+         "", "| benchmark | kernel | real | CPU | heater-minutes/s | ns/heater-minute | ns/heater-day | vs reference |",
+         "|---|---|---|---|---|---|---|---|"]
+for name, label, real, cpu, unit, c in rows:
+    hm = c.get("heater_minutes_per_s")
+    nhm = c.get("ns_per_heater_minute")
+    ratio = ""
+    if nhm and ref.get("reference") and name.startswith("step_day"):
+        ratio = f"{ref['reference'] / nhm:.1f}x"
+    lines.append(f"| {name} | {label} | {real:.4g} {unit} | {cpu:.4g} {unit} | "
+                 f"{hm / 1e9:.3g} G/s | " if hm else f"| {name} | {label} | {real:.4g} {unit} | {cpu:.4g} {unit} | | ")
+    lines[-1] += (f"{nhm * 1e9:.3f} | " if nhm else " | ") + \
+                 (f"{c['ns_per_heater_day'] * 1e9:.0f} | " if c.get("ns_per_heater_day") else " | ") + ratio + " |"
+with open(target, "w") as f:
+    f.write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Quick start, part 1: install what is missing, build the release preset and run the paper's
+# case (Sicily and Italy, months 2, 5, 8, 11, N = 10^5) into out/paper, figures included.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)"
+./build/release/bin/ewhflex run data/scenarios/paper.toml --out out/paper "$@"

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Quick start, part 2 (and CI): install what is missing, build and run every test: the
+# release suite, the AVX2 path on an emulated Haswell CPU (no AVX-512), the whole suite under
+# AddressSanitizer + UBSan, the parallel tests under ThreadSanitizer, static analysis and a
+# short fuzz run of every input loader. EWHFLEX_QUICK=1 runs only the release suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+jobs=$(nproc)
+stage() { printf '\n==== %s ====\n' "$*"; }
+
+stage "release build and tests"
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$jobs"
+ctest --preset release -j"$jobs"
+[[ "${EWHFLEX_QUICK:-0}" == 1 ]] && exit 0
+
+stage "AVX2 kernel on an emulated Haswell (qemu-x86_64 -cpu Haswell-v4): no AVX-512 leaks"
+bash tests/qemu_haswell.sh build/release
+
+stage "AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake --preset asan-ubsan >/dev/null
+cmake --build --preset asan-ubsan -j"$jobs"
+ctest --preset asan-ubsan -j"$jobs"
+
+stage "ThreadSanitizer on the parallel tests"
+cmake --preset tsan >/dev/null
+cmake --build --preset tsan -j"$jobs" --target ewhflex_tests
+TSAN_OPTIONS="halt_on_error=1" ./build/tsan/bin/ewhflex_tests --gtest_filter='*Reproducib*:*Thread*'
+
+stage "static analysis (cppcheck) of engine/ and kernels/"
+bash tools/static-analysis.sh
+
+stage "fuzz smoke (${EWHFLEX_FUZZ_SECONDS:-60} s per harness)"
+bash tests/fuzz/build_and_run.sh "${EWHFLEX_FUZZ_SECONDS:-60}"
