@@ -6,6 +6,7 @@ add_library(ewhflex_engine STATIC
   flexibility.cpp
   input_error.cpp
   inputs.cpp
+  interval.cpp
   model_run.cpp
   output_dir.cpp
   result_tables.cpp

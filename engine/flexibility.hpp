@@ -1,6 +1,7 @@
 // Sliding-window flexibility of SPEC.md section 5 on an area's summed profiles.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -10,7 +11,14 @@ struct FlexPoint {
     int window_min;
     int start_min;
     double flex_mw;     // max(0, raw_min_mw)
+    double energy_mwh;  // integral of the margin over the window (MWh), Sec. II.B's energy view
     double raw_min_mw;  // min over t = start .. start + window - 1 (mod 1440) of the margin
+    // 95 % interval of raw_min_mw from the replicas (NaN with one replica); the interval of
+    // flex_mw is the same clipped at zero.
+    double raw_lo_mw = 0.0;
+    double raw_hi_mw = 0.0;
+    double flex_lo_mw() const { return std::max(0.0, raw_lo_mw); }
+    double flex_hi_mw() const { return std::max(0.0, raw_hi_mw); }
 };
 
 // margin_mw[t] is P^max - P^b (upward) or P^b - P^min (downward), t = 0..1439; the typical

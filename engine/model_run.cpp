@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "interval.hpp"
+
 namespace ewhflex {
 
 using kernels::MINUTES_PER_DAY;
@@ -52,6 +54,58 @@ std::vector<SubaggregateType> expand_types(const Scenario& s, const Inputs& in) 
     return types;
 }
 
+using MonthTallies = std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>;
+// [area][month index][operating condition] -> MW per minute
+using AreaProfiles = std::vector<std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>>;
+
+// eq. (3)-(4) as one product per (month, OC): area profiles = nominal powers (areas x types)
+// times duty profiles (types x minutes); `samples` = heaters x measured days.
+AreaProfiles area_profiles(const Eigen::MatrixXd& nominal_mw, const std::vector<MonthTallies>& tallies,
+                           double samples) {
+    const std::size_t months = tallies.empty() ? 0 : tallies.front().size();
+    AreaProfiles out(std::size_t(nominal_mw.rows()),
+                     std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>(months));
+    Eigen::MatrixXd duty(nominal_mw.cols(), MINUTES_PER_DAY);
+    for (std::size_t mi = 0; mi < months; ++mi)
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+            for (std::size_t t = 0; t < tallies.size(); ++t)
+                for (int m = 0; m < MINUTES_PER_DAY; ++m)
+                    duty(Eigen::Index(t), m) = double(tallies[t][mi][oc].on[m]) / samples;
+            const Eigen::MatrixXd profiles = nominal_mw * duty;
+            for (Eigen::Index a = 0; a < profiles.rows(); ++a)
+                out[std::size_t(a)][mi][oc].assign(profiles.row(a).begin(), profiles.row(a).end());
+        }
+    return out;
+}
+
+std::vector<double> margin(const std::array<std::vector<double>, OPERATING_CONDITIONS>& p,
+                           int upper, int lower) {
+    std::vector<double> d(MINUTES_PER_DAY);
+    for (int m = 0; m < MINUTES_PER_DAY; ++m) d[m] = p[upper][m] - p[lower][m];
+    return d;
+}
+
+// The flexibility of the full sample with a Student-t interval from the replicas' spread.
+std::vector<FlexPoint> flexibility_with_interval(
+    const Scenario& s, const std::array<std::vector<double>, OPERATING_CONDITIONS>& full,
+    const std::vector<AreaProfiles>& parts, std::size_t area, std::size_t month, int upper,
+    int lower, const Interval& interval) {
+    std::vector<FlexPoint> points =
+        window_flexibility(margin(full, upper, lower), s.windows_min, s.start_step_min);
+    std::vector<std::vector<FlexPoint>> replica_points;
+    for (const AreaProfiles& p : parts)
+        replica_points.push_back(window_flexibility(margin(p[area][month], upper, lower),
+                                                    s.windows_min, s.start_step_min));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        std::vector<double> raw;
+        for (const auto& rp : replica_points) raw.push_back(rp[i].raw_min_mw);
+        const double half = interval.half_width(raw);
+        points[i].raw_lo_mw = points[i].raw_min_mw - half;
+        points[i].raw_hi_mw = points[i].raw_min_mw + half;
+    }
+    return points;
+}
+
 }  // namespace
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
@@ -82,8 +136,10 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     // on the same households and draws, so the draws are generated once. TBB runs the types
     // and, nested, their heater blocks; each type writes only its own slot.
     const int total = int(r.types.size());
-    r.tallies.assign(r.types.size(),
-                     std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>(months));
+    const int replicas = replicas_used(s);
+    r.tallies.assign(r.types.size(), MonthTallies(months));
+    std::vector<std::vector<MonthTallies>> replica_tallies(
+        std::size_t(replicas), std::vector<MonthTallies>(r.types.size(), MonthTallies(months)));
     std::atomic<int> done{0};
     tbb::parallel_for(0, total, [&](int t) {
         const SubaggregateType& type = r.types[std::size_t(t)];
@@ -97,16 +153,19 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             for (double setpoint : {sp.base_c, sp.max_c, sp.min_c})  // order of OperatingCondition
                 setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint));
         }
-        const std::vector<ConditionTally> tallies = simulate(s, draws, setup, kernel);
+        const SimulationResult result = simulate(s, draws, setup, kernel);
         for (std::size_t mi = 0; mi < months; ++mi)
-            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
-                r.tallies[std::size_t(t)][mi][oc] = tallies[mi * OPERATING_CONDITIONS + oc];
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                const std::size_t condition = mi * OPERATING_CONDITIONS + std::size_t(oc);
+                r.tallies[std::size_t(t)][mi][oc] = result.total[condition];
+                for (int rep = 0; rep < replicas; ++rep)
+                    replica_tallies[std::size_t(rep)][std::size_t(t)][mi][oc] =
+                        result.replica[std::size_t(rep)][condition];
+            }
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });
 
-    // eq. (3)-(4) as one product per (month, OC): area profiles = nominal powers (areas x
-    // types) times duty profiles (types x minutes).
     r.nominal_mw = Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
     for (std::size_t a = 0; a < s.areas.size(); ++a) {
         const Area& area = in.area(s.areas[a]);
@@ -115,31 +174,26 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 area.installed_mw * area.zone_percent[r.types[t].zone] / 100.0 *
                 in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
     }
-    const double samples = double(s.heaters) * s.measured_days;
-    std::vector<std::array<Eigen::MatrixXd, OPERATING_CONDITIONS>> area_profiles(months);
-    for (std::size_t mi = 0; mi < months; ++mi) {
-        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-            Eigen::MatrixXd duty(Eigen::Index(r.types.size()), MINUTES_PER_DAY);
-            for (std::size_t t = 0; t < r.types.size(); ++t)
-                for (int m = 0; m < MINUTES_PER_DAY; ++m)
-                    duty(Eigen::Index(t), m) = double(r.tallies[t][mi][oc].on[m]) / samples;
-            area_profiles[mi][oc] = r.nominal_mw * duty;
-        }
-    }
+    const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
+    const AreaProfiles full = area_profiles(r.nominal_mw, r.tallies, double(s.heaters) * s.measured_days);
+    std::vector<AreaProfiles> parts;
+    for (int rep = 0; rep < replicas; ++rep)
+        parts.push_back(area_profiles(r.nominal_mw, replica_tallies[std::size_t(rep)],
+                                      double(replica_n[std::size_t(rep)]) * s.measured_days));
+    const Interval interval(replicas);
     for (std::size_t a = 0; a < s.areas.size(); ++a) {
         for (std::size_t mi = 0; mi < months; ++mi) {
-            AreaMonth am{a, s.months[mi], {}, {}, {}};
+            AreaMonth am{a, s.months[mi], full[a][mi], {}, {}, {}};
             for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-                const auto row = area_profiles[mi][oc].row(Eigen::Index(a));
-                am.profile_mw[oc].assign(row.begin(), row.end());
+                am.profile_se_mw[oc].resize(MINUTES_PER_DAY);
+                for (int m = 0; m < MINUTES_PER_DAY; ++m) {
+                    std::vector<double> values;
+                    for (const AreaProfiles& p : parts) values.push_back(p[a][mi][oc][m]);
+                    am.profile_se_mw[oc][m] = interval.standard_error(values);
+                }
             }
-            std::vector<double> up(MINUTES_PER_DAY), down(MINUTES_PER_DAY);
-            for (int m = 0; m < MINUTES_PER_DAY; ++m) {
-                up[m] = am.profile_mw[MAX][m] - am.profile_mw[BASE][m];
-                down[m] = am.profile_mw[BASE][m] - am.profile_mw[MIN][m];
-            }
-            am.up = window_flexibility(up, s.windows_min, s.start_step_min);
-            am.down = window_flexibility(down, s.windows_min, s.start_step_min);
+            am.up = flexibility_with_interval(s, full[a][mi], parts, a, mi, MAX, BASE, interval);
+            am.down = flexibility_with_interval(s, full[a][mi], parts, a, mi, BASE, MIN, interval);
             r.area_months.push_back(std::move(am));
         }
     }

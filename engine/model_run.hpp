@@ -37,7 +37,8 @@ struct SetPoints {
 struct AreaMonth {
     std::size_t area;  // index into Scenario::areas
     int month;
-    std::array<std::vector<double>, OPERATING_CONDITIONS> profile_mw;  // 1440 minutes each
+    std::array<std::vector<double>, OPERATING_CONDITIONS> profile_mw;     // 1440 minutes each
+    std::array<std::vector<double>, OPERATING_CONDITIONS> profile_se_mw;  // standard errors
     std::vector<FlexPoint> up, down;
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 namespace ewhflex {
@@ -12,22 +14,28 @@ std::string clock(int minute) { return fmt::format("{:02d}:{:02d}", minute / 60,
 }  // namespace
 
 std::string profiles_csv(const Scenario& s, const ModelRun& r) {
-    std::string out = "area,month,minute,base_mw,max_mw,min_mw\n";
+    std::string out = "area,month,minute,base_mw,max_mw,min_mw,base_se_mw,max_se_mw,min_se_mw\n";
     for (const AreaMonth& am : r.area_months)
         for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m)
-            out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f}\n", s.areas[am.area], am.month, m,
-                               am.profile_mw[BASE][m], am.profile_mw[MAX][m],
-                               am.profile_mw[MIN][m]);
+            out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
+                               s.areas[am.area], am.month, m, am.profile_mw[BASE][m],
+                               am.profile_mw[MAX][m], am.profile_mw[MIN][m],
+                               am.profile_se_mw[BASE][m], am.profile_se_mw[MAX][m],
+                               am.profile_se_mw[MIN][m]);
     return out;
 }
 
 std::string flexibility_csv(const Scenario& s, const ModelRun& r) {
-    std::string out = "area,month,direction,window_min,start_min,flex_mw,raw_min_mw\n";
+    std::string out =
+        "area,month,direction,window_min,start_min,flex_mw,raw_min_mw,flex_lo_mw,flex_hi_mw,"
+        "energy_mwh\n";
     for (const AreaMonth& am : r.area_months)
         for (const auto& [direction, points] : {std::pair{"up", &am.up}, {"down", &am.down}})
             for (const FlexPoint& p : *points)
-                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
-                                   direction, p.window_min, p.start_min, p.flex_mw, p.raw_min_mw);
+                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
+                                   s.areas[am.area], am.month, direction, p.window_min,
+                                   p.start_min, p.flex_mw, p.raw_min_mw, p.flex_lo_mw(),
+                                   p.flex_hi_mw(), p.energy_mwh);
     return out;
 }
 
@@ -55,11 +63,35 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
     return out;
 }
 
+std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
+    std::string out = "area,month,operating_condition,daily_energy_mwh,cold_episode_share\n";
+    for (const AreaMonth& am : r.area_months) {
+        const std::size_t mi = std::size_t(
+            std::find(s.months.begin(), s.months.end(), am.month) - s.months.begin());
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+            double energy_mwh = 0.0;
+            for (double p : am.profile_mw[oc]) energy_mwh += p / 60.0;
+            // Episodes of the area's real heaters: each type stands for nominal / P^n heaters.
+            double episodes = 0.0, cold = 0.0;
+            for (std::size_t t = 0; t < r.types.size(); ++t) {
+                const double heaters = r.nominal_mw(Eigen::Index(am.area), Eigen::Index(t)) /
+                                       in.classes[r.types[t].ewh_class].power_w;
+                episodes += heaters * double(r.tallies[t][mi][oc].episodes);
+                cold += heaters * double(r.tallies[t][mi][oc].cold_episodes);
+            }
+            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
+                               OC_NAMES[oc], energy_mwh, episodes > 0.0 ? cold / episodes : 0.0);
+        }
+    }
+    return out;
+}
+
 std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info) {
     nlohmann::ordered_json j;
     j["version"] = EWHFLEX_VERSION;
     j["seed"] = s.seed;
     j["heaters"] = s.heaters;
+    j["replicas"] = replicas_used(s);
     j["threads"] = info.threads;
     j["kernel"] = info.kernel;
     j["wall_seconds"] = info.wall_seconds;
@@ -70,6 +102,7 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
                  {"t0min_profiles", s.t0min_profiles},
                  {"warmup_days", s.warmup_days},
                  {"measured_days", s.measured_days},
+                 {"replicas", s.replicas},
                  {"months", s.months},
                  {"areas", s.areas}};
     sc["thermal"] = {{"desired_temp_c", s.desired_temp_c},

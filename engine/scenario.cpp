@@ -17,7 +17,8 @@ namespace {
 const std::map<std::string, std::vector<std::string>>& schema() {
     static const std::map<std::string, std::vector<std::string>> s{
         {"run",
-         {"seed", "heaters", "t0min_profiles", "warmup_days", "measured_days", "months", "areas"}},
+         {"seed", "heaters", "t0min_profiles", "warmup_days", "measured_days", "replicas", "months",
+          "areas"}},
         {"thermal", {"desired_temp_c", "base_setpoint_c", "max_temp_c", "deadband_c"}},
         {"demand", {"daily_volume_l", "draw_duration_min", "draw_flow_lpm"}},
         {"room", {"cooled_share", "min_temp_c", "max_temp_c"}},
@@ -216,6 +217,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
     r.integer("run", "t0min_profiles", s.t0min_profiles, 100, 10000000);
     r.integer("run", "warmup_days", s.warmup_days, 0, 60);
     r.integer("run", "measured_days", s.measured_days, 1, 60);
+    r.integer("run", "replicas", s.replicas, 1, 1000);
     r.int_list("run", "months", s.months, 1, 12);
     r.string_list("run", "areas", s.areas);
 

@@ -24,6 +24,7 @@ struct Scenario {
     long t0min_profiles = 500000;    // L, Sec. II.E
     int warmup_days = 2;
     int measured_days = 1;
+    int replicas = 10;  // independent sub-samples of the N heaters, for confidence intervals
     std::vector<int> months{2, 5, 8, 11};
     std::vector<std::string> areas{"Sicily", "Italy"};
 

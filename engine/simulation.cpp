@@ -22,18 +22,21 @@ namespace {
 
 // What one worker thread reuses from block to block: nothing here outlives a block's result.
 struct Workspace {
-    Workspace(int max_duration, std::size_t conditions)
-        : flows(max_duration), state(conditions), on_count(conditions), tally(conditions) {}
+    Workspace(int max_duration, std::size_t conditions, int replicas)
+        : flows(max_duration),
+          state(conditions),
+          on_count(conditions),
+          tally(std::size_t(replicas), std::vector<ConditionTally>(conditions)) {}
     FlowRows flows;
     kernels::HouseholdBlock households{};
     kernels::ThermalBlock initial{};
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
-    std::vector<ConditionTally> tally;
+    std::vector<std::vector<ConditionTally>> tally;  // [replica][condition]
 };
 
 void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
-                    const kernels::Kernel& kernel, const BlockId& id, Workspace& w) {
+                    const kernels::Kernel& kernel, const BlockId& id, int replica, Workspace& w) {
     sample_households(s, id, kernel.philox_batch, w.households, w.initial);
     std::fill(w.state.begin(), w.state.end(), w.initial);
     for (auto& c : w.on_count) c.fill(0);
@@ -52,7 +55,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
         w.flows.next_day();
     }
     for (std::size_t c = 0; c < conditions; ++c) {
-        ConditionTally& t = w.tally[c];
+        ConditionTally& t = w.tally[std::size_t(replica)][c];
         for (int m = 0; m < MINUTES_PER_DAY; ++m) t.on[m] += w.on_count[c][m];
         for (int i = 0; i < id.active_heaters; ++i) {
             t.episodes += std::int64_t(w.state[c].episodes[i]);
@@ -63,25 +66,44 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
 
 }  // namespace
 
-std::vector<ConditionTally> simulate(const Scenario& s, const DrawModel& draws,
-                                     const SimulationSetup& setup, const kernels::Kernel& kernel) {
+SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
+                          const kernels::Kernel& kernel) {
     const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
     const std::size_t conditions = setup.conditions.size();
+    const int replicas = replicas_used(s);
     tbb::enumerable_thread_specific<Workspace> workspaces(
-        [&] { return Workspace(draws.max_duration_min(), conditions); });
+        [&] { return Workspace(draws.max_duration_min(), conditions, replicas); });
     tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
         Workspace& w = workspaces.local();
         for (long b = range.begin(); b < range.end(); ++b) {
             const long first = b * BLOCK_HEATERS;
             const BlockId id{s.seed, setup.type_id, first,
                              int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};
-            simulate_block(s, draws, setup, kernel, id, w);
+            simulate_block(s, draws, setup, kernel, id, int(b % replicas), w);
         }
     });
-    std::vector<ConditionTally> total(conditions);
+    SimulationResult result{std::vector<ConditionTally>(conditions),
+                            std::vector<std::vector<ConditionTally>>(
+                                std::size_t(replicas), std::vector<ConditionTally>(conditions))};
     for (const Workspace& w : workspaces)
-        for (std::size_t c = 0; c < conditions; ++c) total[c].add(w.tally[c]);
-    return total;
+        for (std::size_t r = 0; r < result.replica.size(); ++r)
+            for (std::size_t c = 0; c < conditions; ++c) {
+                result.replica[r][c].add(w.tally[r][c]);
+                result.total[c].add(w.tally[r][c]);
+            }
+    return result;
+}
+
+int replicas_used(const Scenario& s) {
+    const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
+    return int(std::min<long>(s.replicas, blocks));
+}
+
+std::vector<long> replica_heaters(long heaters, int replicas) {
+    std::vector<long> n(std::size_t(replicas), 0);
+    for (long first = 0, b = 0; first < heaters; first += BLOCK_HEATERS, ++b)
+        n[std::size_t(b % replicas)] += std::min<long>(BLOCK_HEATERS, heaters - first);
+    return n;
 }
 
 }  // namespace ewhflex

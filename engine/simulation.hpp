@@ -35,8 +35,20 @@ struct ConditionTally {
     void add(const ConditionTally& other);
 };
 
-// One tally per entry of setup.conditions.
-std::vector<ConditionTally> simulate(const Scenario& s, const DrawModel& draws,
-                                     const SimulationSetup& setup, const kernels::Kernel& kernel);
+// Tallies per replica and condition: block b of the N heaters belongs to replica b mod R
+// (R = replicas_used()), so replicas are independent samples of about N/R heaters whose
+// spread gives the Monte Carlo uncertainty; their sum is the full-sample tally.
+struct SimulationResult {
+    std::vector<ConditionTally> total;                 // [condition]
+    std::vector<std::vector<ConditionTally>> replica;  // [replica][condition]
+};
+
+SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
+                          const kernels::Kernel& kernel);
+
+// The replicas a run uses: as many as requested, but no more than there are heater blocks.
+int replicas_used(const Scenario& s);
+// Heaters in each replica (blocks dealt round-robin).
+std::vector<long> replica_heaters(long heaters, int replicas);
 
 }  // namespace ewhflex

@@ -142,12 +142,13 @@ int command_run(const RunOptions& o) {
     out.stage("profiles.csv", profiles_csv(s, r));
     out.stage("flexibility.csv", flexibility_csv(s, r));
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
+    out.stage("energy.csv", energy_csv(s, in, r));
     out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
     out.commit();
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
-        std::cout << "wrote " << out.path().string() << "/{profiles,flexibility,subaggregates}.csv"
+        std::cout << "wrote " << out.path().string() << "/{profiles,flexibility,subaggregates,energy}.csv"
                   << " and run.json in " << wall << " s\n";
     }
     return 0;
