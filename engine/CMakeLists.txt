@@ -14,6 +14,7 @@ add_library(ewhflex_engine STATIC
   sha256.cpp
   simulation.cpp
   suggest.cpp
+  sweep.cpp
   t0min.cpp)
 target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ewhflex_engine

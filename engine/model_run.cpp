@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "interval.hpp"
 
 namespace ewhflex {
@@ -54,7 +57,6 @@ std::vector<SubaggregateType> expand_types(const Scenario& s, const Inputs& in) 
     return types;
 }
 
-using MonthTallies = std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>;
 // [area][month index][operating condition] -> MW per minute
 using AreaProfiles = std::vector<std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>>;
 
@@ -108,8 +110,35 @@ std::vector<FlexPoint> flexibility_with_interval(
 
 }  // namespace
 
+std::optional<SimulationCache::Entry> SimulationCache::find(const std::string& key) const {
+    std::lock_guard lock(mutex_);
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) return std::nullopt;
+    return it->second;
+}
+
+void SimulationCache::insert(const std::string& key, Entry entry) {
+    std::lock_guard lock(mutex_);
+    entries_.emplace(key, std::move(entry));
+}
+
+std::string simulation_key(const Scenario& s, const Inputs& in) {
+    std::string key = fmt::format(
+        "seed={} N={} R={} L={} days={}+{} months={} T*={} base={} Tmax={} band={} wd={} "
+        "dur={}-{} flow={}-{} pc={} room={}-{},{}-{} step={} Sw={} rho={}",
+        s.seed, s.heaters, s.replicas, s.t0min_profiles, s.warmup_days, s.measured_days,
+        fmt::join(s.months, ","), s.desired_temp_c, s.base_setpoint_c, s.max_temp_c,
+        s.deadband_c, s.daily_volume_l, s.draw_min_duration_min, s.draw_max_duration_min,
+        s.draw_min_flow_lpm, s.draw_max_flow_lpm, s.cooled_share, s.room_min_c.lo,
+        s.room_min_c.hi, s.room_max_c.lo, s.room_max_c.hi, s.step_s, s.water_specific_heat,
+        s.water_density);
+    for (const auto& c : in.checksums)
+        if (c.role != "areas") key += " " + c.role + "=" + c.sha256;
+    return key;
+}
+
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
-                   const Progress& progress) {
+                   const Progress& progress, SimulationCache* cache) {
     ModelRun r;
     r.types = expand_types(s, in);
     const DrawModel draws(s, in.hot_water_share_percent);
@@ -144,24 +173,38 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     tbb::parallel_for(0, total, [&](int t) {
         const SubaggregateType& type = r.types[std::size_t(t)];
         const EwhClass& c = in.classes[type.ewh_class];
-        SimulationSetup setup{type.type_id, {}};
-        for (std::size_t mi = 0; mi < months; ++mi) {
-            const int month = s.months[mi];
-            const SetPoints& sp = r.set_points[type.ewh_class][mi];
-            const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
-            const double cold = in.cold_water_c[month - 1];
-            for (double setpoint : {sp.base_c, sp.max_c, sp.min_c})  // order of OperatingCondition
-                setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint));
-        }
-        const SimulationResult result = simulate(s, draws, setup, kernel);
-        for (std::size_t mi = 0; mi < months; ++mi)
-            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-                const std::size_t condition = mi * OPERATING_CONDITIONS + std::size_t(oc);
-                r.tallies[std::size_t(t)][mi][oc] = result.total[condition];
-                for (int rep = 0; rep < replicas; ++rep)
-                    replica_tallies[std::size_t(rep)][std::size_t(t)][mi][oc] =
-                        result.replica[std::size_t(rep)][condition];
+        const std::string key = cache ? simulation_key(s, in) + " type=" + in.zones[type.zone] +
+                                            "/" + c.name
+                                      : std::string();
+        std::optional<SimulationCache::Entry> cached;
+        if (cache) cached = cache->find(key);
+        if (!cached) {
+            SimulationSetup setup{type.type_id, {}};
+            for (std::size_t mi = 0; mi < months; ++mi) {
+                const int month = s.months[mi];
+                const SetPoints& sp = r.set_points[type.ewh_class][mi];
+                const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
+                const double cold = in.cold_water_c[month - 1];
+                for (double setpoint : {sp.base_c, sp.max_c, sp.min_c})  // OperatingCondition order
+                    setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint));
             }
+            const SimulationResult result = simulate(s, draws, setup, kernel);
+            cached = SimulationCache::Entry{MonthTallies(months),
+                                            std::vector<MonthTallies>(std::size_t(replicas),
+                                                                      MonthTallies(months))};
+            for (std::size_t mi = 0; mi < months; ++mi)
+                for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                    const std::size_t condition = mi * OPERATING_CONDITIONS + std::size_t(oc);
+                    cached->total[mi][oc] = result.total[condition];
+                    for (int rep = 0; rep < replicas; ++rep)
+                        cached->replicas[std::size_t(rep)][mi][oc] =
+                            result.replica[std::size_t(rep)][condition];
+                }
+            if (cache) cache->insert(key, *cached);
+        }
+        r.tallies[std::size_t(t)] = cached->total;
+        for (int rep = 0; rep < replicas; ++rep)
+            replica_tallies[std::size_t(rep)][std::size_t(t)] = cached->replicas[std::size_t(rep)];
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });

@@ -7,6 +7,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,13 +45,35 @@ struct AreaMonth {
     std::vector<FlexPoint> up, down;
 };
 
+using MonthTallies = std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>;
+
+// Simulations already run, keyed by everything that determines them (not the areas and not
+// the flexibility windows): the cases of a sweep that differ only in what is aggregated reuse
+// them. Safe to share between threads.
+class SimulationCache {
+public:
+    struct Entry {
+        MonthTallies total;
+        std::vector<MonthTallies> replicas;
+    };
+    std::optional<Entry> find(const std::string& key) const;
+    void insert(const std::string& key, Entry entry);
+
+private:
+    mutable std::mutex mutex_;
+    std::map<std::string, Entry> entries_;
+};
+
+// What determines the simulation of every sub-aggregate type in a scenario.
+std::string simulation_key(const Scenario& s, const Inputs& in);
+
 struct ModelRun {
     std::vector<SubaggregateType> types;
     QuarterVolumes quarter_p99_l{};
     // [class][month index]
     std::vector<std::vector<SetPoints>> set_points;
     // [type][month index][operating condition]
-    std::vector<std::vector<std::array<ConditionTally, OPERATING_CONDITIONS>>> tallies;
+    std::vector<MonthTallies> tallies;
     // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
     Eigen::MatrixXd nominal_mw;
     std::vector<AreaMonth> area_months;  // ordered by area, then month
@@ -59,7 +84,7 @@ struct Progress {
 };
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
-                   const Progress& progress = {});
+                   const Progress& progress = {}, SimulationCache* cache = nullptr);
 
 // Duty of one (type, month, OC): mean thermostat state over heaters and measured days.
 double mean_duty(const ConditionTally& t, const Scenario& s);

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "input_error.hpp"
+#include "scenario_toml.hpp"
 #include "suggest.hpp"
 
 namespace ewhflex {
@@ -192,13 +193,22 @@ Scenario load_scenario(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         throw InputError(name, 0, 0, "scenario file not found");
-    toml::table root;
+    return scenario_from_table(parse_toml_file(file), file);
+}
+
+toml::table parse_toml_file(const std::filesystem::path& file) {
     try {
-        root = toml::parse_file(name);
+        return toml::parse_file(file.string());
     } catch (const toml::parse_error& e) {
-        throw InputError(name, int(e.source().begin.line), int(e.source().begin.column),
+        throw InputError(file.string(), int(e.source().begin.line), int(e.source().begin.column),
                          "not valid TOML: " + std::string(e.description()));
     }
+}
+
+const std::map<std::string, std::vector<std::string>>& scenario_schema() { return schema(); }
+
+Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
+    const std::string name = file.string();
     Reader r(name, root);
     r.check_keys();
 

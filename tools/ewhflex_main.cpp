@@ -18,6 +18,7 @@
 #include "output_dir.hpp"
 #include "result_tables.hpp"
 #include "scenario.hpp"
+#include "sweep.hpp"
 
 namespace {
 
@@ -154,6 +155,36 @@ int command_run(const RunOptions& o) {
     return 0;
 }
 
+int command_sweep(const RunOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
+    const Sweep sweep = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
+    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    if (!o.quiet)
+        std::fprintf(stderr, "ewhflex sweep: %zu cases over %zu axes, kernel %s, %d threads\n",
+                     sweep.cases.size(), sweep.axes.size(), std::string(kernel.name).c_str(),
+                     threads);
+    const bool tty = ::isatty(STDERR_FILENO);
+    SweepProgress progress{[&](const SweepCase& c, bool skipped, int done, int total) {
+        if (o.quiet) return;
+        const double elapsed = ProgressPrinter::seconds_since(start);
+        std::string values;
+        for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+            values += (a ? ", " : "") + sweep.axes[a] + "=" + c.values[a];
+        std::fprintf(stderr, "%scase %d/%d %s (%s), %.1f s elapsed, ~%.0f s left%s",
+                     tty ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
+                     values.c_str(), elapsed, elapsed / done * (total - done),
+                     tty && done < total ? "" : "\n");
+    }};
+    run_sweep(sweep, o.out, kernel, threads, progress);
+    if (!o.no_plots) draw_figures(o.out, o.quiet);
+    if (!o.quiet)
+        std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
+                  << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
+    return 0;
+}
+
 int command_info() {
     std::cout << "ewhflex " << EWHFLEX_VERSION << "\n";
     std::cout << "kernels (best first):\n";
@@ -210,6 +241,24 @@ int main(int argc, char** argv) {
     run->add_flag("--no-plots", o.no_plots,
                   "Do not draw the figures into OUT/figures (tools/plot.py, python3-matplotlib)");
 
+    CLI::App* sweep = app.add_subcommand(
+        "sweep",
+        "Run a sweep: a base scenario and axes whose Cartesian product makes the cases\n"
+        "(data/sweeps/*.toml). Writes one long table per kind with a 'case' column and one\n"
+        "column per swept parameter, plus cases.csv. Each finished case is kept in\n"
+        "OUT/cases/NNNN/; rerunning an interrupted sweep skips finished cases.");
+    sweep->add_option("sweep", o.scenario, "Sweep file (TOML)")->required();
+    sweep->add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
+        ->check(CLI::Range(1L, 100000000L));
+    sweep->add_option("--seed", o.seed, "Random seed (0..4294967295)")
+        ->check(CLI::Range(0LL, 4294967295LL));
+    sweep->add_option("--threads", o.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    sweep->add_option("--arch", o.arch, "Kernel: best, avx512bw, avx2 or reference");
+    sweep->add_option("--out", o.out, "Output folder")->required();
+    sweep->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
+    sweep->add_flag("--no-plots", o.no_plots, "Do not draw the figures into OUT/figures");
+
     CLI::App* info = app.add_subcommand("info", "Print compiled, available and selected kernels, "
                                                 "threads and version");
 
@@ -225,6 +274,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (*run) return command_run(o);
+        if (*sweep) return command_sweep(o);
         if (*info) return command_info();
     } catch (const InputError& e) {
         std::cerr << "ewhflex: error: " << e.what() << "\n";

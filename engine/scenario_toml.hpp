@@ -1,0 +1,24 @@
+// The TOML side of scenarios, for the code that builds scenarios from tables (sweeps).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace ewhflex {
+
+// Parses a TOML file; syntax errors become InputError with line and column.
+toml::table parse_toml_file(const std::filesystem::path& file);
+
+// Reads and validates a scenario held in `root`; data paths are resolved against the folder
+// of `file`, which also names the scenario in messages.
+Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file);
+
+// Every table of a scenario and its keys.
+const std::map<std::string, std::vector<std::string>>& scenario_schema();
+
+}  // namespace ewhflex

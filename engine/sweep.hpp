@@ -1,0 +1,44 @@
+// A sweep: a base scenario, overrides for every case and axes whose Cartesian product makes
+// the cases. Each finished case is written atomically into DIR/cases/NNNN/, so an interrupted
+// sweep rerun with the same command skips what is done and ends with the same bytes.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "inputs.hpp"
+#include "kernel_table.hpp"
+#include "scenario.hpp"
+
+namespace ewhflex {
+
+struct SweepCase {
+    int index;                        // 0-based, in Cartesian order (last axis fastest)
+    std::vector<std::string> values;  // one display value per axis
+    Scenario scenario;
+    Inputs inputs;
+};
+
+struct Sweep {
+    std::filesystem::path file;
+    std::vector<std::string> axes;  // dotted scenario keys, e.g. "room.cooled_share"
+    std::vector<SweepCase> cases;
+    std::string definition_sha256;  // of every case's resolved parameters and input data
+};
+
+// `adjust` applies command-line overrides to every case before validation.
+Sweep load_sweep(const std::filesystem::path& file,
+                 const std::function<void(Scenario&)>& adjust);
+
+struct SweepProgress {
+    std::function<void(const SweepCase&, bool skipped, int done, int total)> on_case_done;
+};
+
+// Runs the cases not yet finished in `out_dir` and assembles the combined tables. Throws
+// InputError if out_dir holds the results of a different sweep definition.
+void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
+               const kernels::Kernel& kernel, int threads, const SweepProgress& progress);
+
+}  // namespace ewhflex
