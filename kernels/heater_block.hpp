@@ -23,9 +23,9 @@ struct alignas(64) HouseholdBlock {
 };
 
 // Thermal state of a block under one operating condition. The tank temperature is stored as
-// the deviation from the set-point, theta = T - T_sp: near the thermostat thresholds a
-// float then resolves 2.4e-7 K instead of 7.6e-6 K at 65 degC, which keeps the standing loss
-// of one minute (about 1e-4 K) accurate to better than 0.3 % per step.
+// the deviation from the set-point, theta = T - T_sp: near the thermostat thresholds a float
+// then resolves 2.4e-7 K instead of 7.6e-6 K at 65 degC, so the standing loss of one minute
+// (about 0.01 K) is rounded 30 times more finely and thermostat switching times move less.
 struct alignas(64) ThermalBlock {
     float theta_c[BLOCK_HEATERS];
     float on[BLOCK_HEATERS];            // thermostat state q, 0 or 1
