@@ -25,4 +25,12 @@ double Interval::half_width(std::span<const double> v) const {
     return t975_ * standard_error(v);
 }
 
+double Interval::bias(std::span<const double> v, double full_estimate) const {
+    if (replicas_ < 2) return 0.0;
+    double mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= double(v.size());
+    return (mean - full_estimate) / (std::sqrt(double(replicas_)) - 1.0);
+}
+
 }  // namespace ewhflex

@@ -13,6 +13,10 @@ public:
     // NaN when there is a single replica: no spread, no interval.
     double standard_error(std::span<const double> replica_values) const;
     double half_width(std::span<const double> replica_values) const;
+    // Estimated bias of a full-sample estimate whose bias scales like 1/sqrt(N), such as the
+    // minimum of a noisy profile over a window: each replica has sqrt(R) times the full
+    // sample's bias, so bias = (mean(replicas) - full) / (sqrt(R) - 1). Zero with one replica.
+    double bias(std::span<const double> replica_values, double full_estimate) const;
     double t_quantile() const { return t975_; }
 
 private:

@@ -102,8 +102,9 @@ std::vector<FlexPoint> flexibility_with_interval(
         std::vector<double> raw;
         for (const auto& rp : replica_points) raw.push_back(rp[i].raw_min_mw);
         const double half = interval.half_width(raw);
-        points[i].raw_lo_mw = points[i].raw_min_mw - half;
-        points[i].raw_hi_mw = points[i].raw_min_mw + half;
+        const double centre = points[i].raw_min_mw - interval.bias(raw, points[i].raw_min_mw);
+        points[i].raw_lo_mw = centre - half;
+        points[i].raw_hi_mw = centre + half;
     }
     return points;
 }
@@ -114,7 +115,13 @@ std::optional<SimulationCache::Entry> SimulationCache::find(const std::string& k
     std::lock_guard lock(mutex_);
     const auto it = entries_.find(key);
     if (it == entries_.end()) return std::nullopt;
+    ++hits_;
     return it->second;
+}
+
+int SimulationCache::hits() const {
+    std::lock_guard lock(mutex_);
+    return hits_;
 }
 
 void SimulationCache::insert(const std::string& key, Entry entry) {

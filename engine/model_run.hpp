@@ -58,9 +58,11 @@ public:
     };
     std::optional<Entry> find(const std::string& key) const;
     void insert(const std::string& key, Entry entry);
+    int hits() const;  // successful finds so far
 
 private:
     mutable std::mutex mutex_;
+    mutable int hits_ = 0;
     std::map<std::string, Entry> entries_;
 };
 
