@@ -187,13 +187,24 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
         if (cache) cached = cache->find(key);
         if (!cached) {
             SimulationSetup setup{type.type_id, {}};
+            // condition_of[mi][oc]: the stepped condition of (month, OC). A min-OC clamped to
+            // the base set-point is the base-OC itself (same households, same parameters, so
+            // the same bits): it is stepped once.
+            std::vector<std::array<std::size_t, OPERATING_CONDITIONS>> condition_of(months);
             for (std::size_t mi = 0; mi < months; ++mi) {
                 const int month = s.months[mi];
                 const SetPoints& sp = r.set_points[type.ewh_class][mi];
                 const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
                 const double cold = in.cold_water_c[month - 1];
-                for (double setpoint : {sp.base_c, sp.max_c, sp.min_c})  // OperatingCondition order
-                    setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint));
+                const std::array<double, OPERATING_CONDITIONS> setpoint{sp.base_c, sp.max_c, sp.min_c};
+                for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                    if (oc == MIN && sp.min_c == sp.base_c) {
+                        condition_of[mi][oc] = condition_of[mi][BASE];
+                        continue;
+                    }
+                    condition_of[mi][oc] = setup.conditions.size();
+                    setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint[oc]));
+                }
             }
             const SimulationResult result = simulate(s, draws, setup, kernel);
             cached = SimulationCache::Entry{MonthTallies(months),
@@ -201,7 +212,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                                                                       MonthTallies(months))};
             for (std::size_t mi = 0; mi < months; ++mi)
                 for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
-                    const std::size_t condition = mi * OPERATING_CONDITIONS + std::size_t(oc);
+                    const std::size_t condition = condition_of[mi][oc];
                     cached->total[mi][oc] = result.total[condition];
                     for (int rep = 0; rep < replicas; ++rep)
                         cached->replicas[std::size_t(rep)][mi][oc] =

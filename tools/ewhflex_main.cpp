@@ -109,9 +109,9 @@ private:
 
 // Figures are a convenience on top of the tables: a missing matplotlib is a warning, never a
 // failed run (the CSVs are already in place).
-void draw_figures(const std::filesystem::path& dir, bool quiet) {
+void draw_figures(const std::filesystem::path& dir, bool quiet, const std::string& options = "") {
     const std::string script = std::string(EWHFLEX_TOOLS_DIR) + "/plot.py";
-    const std::string command = "python3 '" + script + "' '" + dir.string() + "'" +
+    const std::string command = "python3 '" + script + "' '" + dir.string() + "' " + options +
                                 (quiet ? " >/dev/null 2>&1" : " >/dev/null");
     if (std::system(command.c_str()) != 0 && !quiet)
         std::fprintf(stderr, "ewhflex: warning: figures not drawn (%s failed); the CSVs are "
@@ -178,7 +178,8 @@ int command_sweep(const RunOptions& o) {
                      tty && done < total ? "" : "\n");
     }};
     run_sweep(sweep, o.out, kernel, threads, progress);
-    if (!o.no_plots) draw_figures(o.out, o.quiet);
+    // Sweep-level figures only; per-case figures on demand: tools/plot.py OUT --per-case.
+    if (!o.no_plots) draw_figures(o.out, o.quiet, "--no-per-case");
     if (!o.quiet)
         std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
                   << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
