@@ -26,7 +26,7 @@ struct PaperBlock {
         return block;
     }
 
-private:
+  private:
     PaperBlock()
         : scenario(load_scenario(default_scenario_path())),
           inputs(load_inputs(scenario)),

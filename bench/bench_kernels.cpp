@@ -29,9 +29,9 @@ void BM_step_day(benchmark::State& state, std::string_view arch) {
     const double heater_minutes = double(kernels::BLOCK_HEATERS) * kernels::MINUTES_PER_DAY;
     state.counters["heater_minutes_per_s"] = benchmark::Counter(
         double(state.iterations()) * heater_minutes, benchmark::Counter::kIsRate);
-    state.counters["ns_per_heater_minute"] = benchmark::Counter(
-        double(state.iterations()) * heater_minutes,
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_heater_minute"] =
+        benchmark::Counter(double(state.iterations()) * heater_minutes,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.SetLabel(std::string(kernel.name));
 }
 

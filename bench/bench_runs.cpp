@@ -32,8 +32,8 @@ void BM_paper_case(benchmark::State& state) {
     if (state.range(0) == 12) s.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
     if (state.range(0) == 12) s.areas = {"Italy"};
     for (auto _ : state) benchmark::DoNotOptimize(run_model(s, b.inputs, kernel));
-    state.SetLabel(std::string(kernel.name) + (state.range(0) == 12 ? ", Italy x 12 months"
-                                                                    : ", paper.toml"));
+    state.SetLabel(std::string(kernel.name) +
+                   (state.range(0) == 12 ? ", Italy x 12 months" : ", paper.toml"));
 }
 BENCHMARK(BM_paper_case)->Arg(4)->Arg(12)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 

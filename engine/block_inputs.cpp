@@ -8,7 +8,6 @@ namespace ewhflex {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-
 void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatchFn philox,
                        kernels::HouseholdBlock& hh, kernels::ThermalBlock& initial) {
     hh = kernels::HouseholdBlock{};
@@ -16,7 +15,8 @@ void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatc
     hh.active_heaters = id.active_heaters;
     CounterBatch batch;  // counter i: the room slot of heater i; i + 64: its state slot
     for (std::uint32_t slot : {HOUSEHOLD_SLOT_ROOM, HOUSEHOLD_SLOT_STATE})
-        for (int i = 0; i < BLOCK_HEATERS; ++i) batch.push(std::uint32_t(id.first_heater + i), slot);
+        for (int i = 0; i < BLOCK_HEATERS; ++i)
+            batch.push(std::uint32_t(id.first_heater + i), slot);
     batch.run(philox, id.seed, Stream::Household, id.type_id, 0);
     const float delta = float(s.half_band_c());
     for (int i = 0; i < BLOCK_HEATERS; ++i) {
@@ -65,7 +65,8 @@ void FlowRows::add_day(const DrawModel& model, const BlockId& id, std::uint32_t 
 
     for (int i = 0; i < id.active_heaters; ++i) {
         float* column = rows_.data() + i;
-        for (int r = draws_of_heater[std::size_t(i)]; r < draws_of_heater[std::size_t(i) + 1]; ++r) {
+        for (int r = draws_of_heater[std::size_t(i)]; r < draws_of_heater[std::size_t(i) + 1];
+             ++r) {
             const Draw d = model.draw(draws_.words(r), draw_hour_[std::size_t(r)]);
             // Overlapping draws add (SPEC.md section 3).
             for (int m = d.start_minute; m < d.start_minute + d.duration_min; ++m)

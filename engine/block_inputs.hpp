@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <vector>
-
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "counter_batch.hpp"
@@ -30,7 +29,7 @@ void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatc
 // Mixed flows of a block, minute-major, with room after midnight for draws that run into the
 // next day (SPEC.md section 3).
 class FlowRows {
-public:
+  public:
     explicit FlowRows(int max_duration_min);
 
     // Adds the draws of `day` to the rows of today; what earlier days left past midnight is
@@ -50,7 +49,7 @@ public:
 
     const float* data() const { return rows_.data(); }
 
-private:
+  private:
     int tail_rows_;
     std::vector<float, xsimd::aligned_allocator<float, 64>> rows_;
     std::vector<Span> written_;

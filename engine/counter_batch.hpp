@@ -11,7 +11,7 @@
 namespace ewhflex {
 
 class CounterBatch {
-public:
+  public:
     void clear() {
         c1_.clear();
         c3_.clear();
@@ -41,7 +41,7 @@ public:
     std::uint32_t word(int i, int w) const { return out_[std::size_t(w * stride_ + i)]; }
     PhiloxWords words(int i) const { return {word(i, 0), word(i, 1), word(i, 2), word(i, 3)}; }
 
-private:
+  private:
     std::vector<std::uint32_t> c1_, c3_, out_;
     int stride_ = 0;
 };

@@ -55,7 +55,8 @@ CsvTable CsvTable::read(const std::filesystem::path& path) {
     buffer << in.rdbuf();
     std::string text = buffer.str();
     if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
-    if (text.find('\0') != std::string::npos) t.fail_file("contains NUL bytes: not a text CSV file");
+    if (text.find('\0') != std::string::npos)
+        t.fail_file("contains NUL bytes: not a text CSV file");
 
     std::istringstream lines(text);
     std::string line;
@@ -119,8 +120,7 @@ double CsvTable::number(const CsvRow& row, std::size_t column) const {
     double value = 0.0;
     const char* end = cell.data() + cell.size();
     const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
-    if (ec != std::errc{} || ptr != end)
-        fail(row, column, "value '" + cell + "' is not a number");
+    if (ec != std::errc{} || ptr != end) fail(row, column, "value '" + cell + "' is not a number");
     if (!std::isfinite(value)) fail(row, column, "value '" + cell + "' is not a finite number");
     return value;
 }
@@ -151,10 +151,11 @@ int CsvTable::integer_in(const CsvRow& row, std::size_t column, int lo, int hi) 
 }
 
 void CsvTable::fail(const CsvRow& row, std::size_t column, const std::string& msg) const {
-    throw InputError(path_, row.line, int(column) + 1,
-                     "column '" + header_[column] + "': " + msg);
+    throw InputError(path_, row.line, int(column) + 1, "column '" + header_[column] + "': " + msg);
 }
 
-void CsvTable::fail_file(const std::string& msg) const { throw InputError(path_, 0, 0, msg); }
+void CsvTable::fail_file(const std::string& msg) const {
+    throw InputError(path_, 0, 0, msg);
+}
 
 }  // namespace ewhflex

@@ -18,7 +18,7 @@ struct CsvRow {
 };
 
 class CsvTable {
-public:
+  public:
     static CsvTable read(const std::filesystem::path& path);
 
     // Throws unless the header is exactly `expected` (names and order).
@@ -39,7 +39,7 @@ public:
     [[noreturn]] void fail(const CsvRow& row, std::size_t column, const std::string& msg) const;
     [[noreturn]] void fail_file(const std::string& msg) const;
 
-private:
+  private:
     std::string path_;
     int header_line_ = 0;
     std::vector<std::string> header_;

@@ -15,11 +15,11 @@ namespace ewhflex {
 struct Draw {
     int start_minute;  // minute of the day, may be followed past midnight by the duration
     int duration_min;
-    float flow_lpm;    // mixed flow at T*
+    float flow_lpm;  // mixed flow at T*
 };
 
 class DrawModel {
-public:
+  public:
     DrawModel(const Scenario& scenario, const HourlyProfile& share_percent);
 
     // eq. (5): n(h) = w_d * w%(h)/100 * 4 / ((tau_s + tau_l)(w_min + w_max)).
@@ -32,12 +32,14 @@ public:
     void for_each_draw(std::uint32_t seed, Stream stream, std::uint32_t type_id,
                        std::uint32_t index, std::uint32_t day, Visit&& visit) const {
         for (int group = 0; group < 6; ++group) {
-            const PhiloxWords counts = philox(seed, stream, type_id, index, day, count_slot(4 * group));
+            const PhiloxWords counts =
+                philox(seed, stream, type_id, index, day, count_slot(4 * group));
             for (int k = 0; k < 4; ++k) {
                 const int hour = 4 * group + k;
                 const int n = poisson(counts[k], hour);
                 for (int j = 0; j < n; ++j)
-                    visit(draw(philox(seed, stream, type_id, index, day, draw_slot(hour, j)), hour));
+                    visit(
+                        draw(philox(seed, stream, type_id, index, day, draw_slot(hour, j)), hour));
             }
         }
     }
@@ -52,7 +54,7 @@ public:
     }
     Draw draw(const PhiloxWords& words, int hour) const;
 
-private:
+  private:
     std::array<double, 24> mean_draws_{};
     // thresholds_[h][k]: the least word x with uniform01_double(x) >= P(n <= k); a word at or
     // above it means more than k draws. The last k of the table is the slot budget.

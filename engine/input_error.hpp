@@ -8,12 +8,12 @@
 namespace ewhflex {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     // line and column are 1-based; 0 means "not applicable".
     InputError(const std::string& file, int line, int column, const std::string& message)
         : std::runtime_error(format(file, line, column, message)) {}
 
-private:
+  private:
     static std::string format(const std::string& file, int line, int column,
                               const std::string& message);
 };

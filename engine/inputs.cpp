@@ -21,9 +21,14 @@ namespace {
 constexpr double SHARE_SUM_TOLERANCE_PERCENT = 0.5;
 
 std::vector<EwhClass> load_classes(const CsvTable& t) {
-    static constexpr std::array<std::string_view, 8> header{
-        "class", "model", "capacity_l", "power_kw", "standing_loss_kwh_per_day",
-        "loss_test_water_c", "loss_test_ambient_c", "diffusion_percent"};
+    static constexpr std::array<std::string_view, 8> header{"class",
+                                                            "model",
+                                                            "capacity_l",
+                                                            "power_kw",
+                                                            "standing_loss_kwh_per_day",
+                                                            "loss_test_water_c",
+                                                            "loss_test_ambient_c",
+                                                            "diffusion_percent"};
     t.expect_header(header);
     std::vector<EwhClass> classes;
     std::set<std::string> seen;
@@ -39,8 +44,9 @@ std::vector<EwhClass> load_classes(const CsvTable& t) {
         const double water_c = t.number_in(row, 5, 0.0, 100.0);
         const double room_c = t.number_in(row, 6, -30.0, 60.0);
         if (water_c <= room_c)
-            t.fail(row, 5, "standing-loss test water temperature must be above the test room "
-                           "temperature");
+            t.fail(row, 5,
+                   "standing-loss test water temperature must be above the test room "
+                   "temperature");
         // SPEC.md section 1: R from the standing loss measured at 65 degC in a 20 degC room.
         c.shell_resistance_c_per_w = (water_c - room_c) / (loss_kwh_day * 1000.0 / 24.0);
         c.diffusion_percent = t.number_in(row, 7, 0.0, 100.0);
@@ -118,8 +124,9 @@ void load_cold_water(const CsvTable& t, Inputs& in) {
     for (const CsvRow& row : t.rows()) {
         const int month = t.integer_in(row, 0, 1, 12);
         if (seen[month - 1] != 0)
-            t.fail(row, 0, "month " + std::to_string(month) + " appears twice (first on line " +
-                               std::to_string(seen[month - 1]) + ")");
+            t.fail(row, 0,
+                   "month " + std::to_string(month) + " appears twice (first on line " +
+                       std::to_string(seen[month - 1]) + ")");
         seen[month - 1] = row.line;
         in.cold_water_c[month - 1] = t.number_in(row, 1, 0.0, 60.0);
     }
@@ -136,8 +143,9 @@ void load_hot_water(const CsvTable& t, Inputs& in) {
     for (const CsvRow& row : t.rows()) {
         const int hour = t.integer_in(row, 0, 0, 23);
         if (seen[hour] != 0)
-            t.fail(row, 0, "hour " + std::to_string(hour) + " appears twice (first on line " +
-                               std::to_string(seen[hour]) + ")");
+            t.fail(row, 0,
+                   "hour " + std::to_string(hour) + " appears twice (first on line " +
+                       std::to_string(seen[hour]) + ")");
         seen[hour] = row.line;
         in.hot_water_share_percent[hour] = t.number_in(row, 1, 0.0, 100.0);
         sum += in.hot_water_share_percent[hour];
@@ -147,8 +155,8 @@ void load_hot_water(const CsvTable& t, Inputs& in) {
             t.fail_file("no row for hour " + std::to_string(h) + "; expected hours 0..23");
     if (std::abs(sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT) {
         std::ostringstream m;
-        m << "shares sum to " << sum << " %, expected 100 (within "
-          << SHARE_SUM_TOLERANCE_PERCENT << ")";
+        m << "shares sum to " << sum << " %, expected 100 (within " << SHARE_SUM_TOLERANCE_PERCENT
+          << ")";
         t.fail_file(m.str());
     }
     for (double& s : in.hot_water_share_percent) s *= 100.0 / sum;
@@ -181,14 +189,14 @@ Inputs load_inputs(const Scenario& s) {
     for (const std::string& name : s.areas) {
         const auto it = std::find(area_names.begin(), area_names.end(), name);
         if (it == area_names.end())
-            throw InputError(scenario_name, 0, 0,
-                             "unknown area '" + name + "'" + did_you_mean(name, area_names) +
-                                 "; the areas table " + s.areas_csv.string() + " has: " +
-                                 [&] {
-                                     std::string l;
-                                     for (auto& n : area_names) l += (l.empty() ? "" : ", ") + n;
-                                     return l;
-                                 }());
+            throw InputError(
+                scenario_name, 0, 0,
+                "unknown area '" + name + "'" + did_you_mean(name, area_names) +
+                    "; the areas table " + s.areas_csv.string() + " has: " + [&] {
+                        std::string l;
+                        for (auto& n : area_names) l += (l.empty() ? "" : ", ") + n;
+                        return l;
+                    }());
         const Area& a = in.area(name);
         for (std::size_t z = 0; z < in.zones.size(); ++z)
             if (a.zone_percent[z] > 0.0 && !in.ambient_c.contains(in.zones[z]))

@@ -29,8 +29,8 @@ using HourlyProfile = std::array<double, 24>;
 
 struct Inputs {
     std::vector<EwhClass> classes;
-    std::vector<std::string> zones;  // from the areas table header
-    std::vector<Area> areas;         // every row of the areas table
+    std::vector<std::string> zones;                                  // from the areas table header
+    std::vector<Area> areas;                                         // every row of the areas table
     std::map<std::string, std::array<HourlyProfile, 12>> ambient_c;  // zone -> month -> hour
     std::array<double, 12> cold_water_c{};                           // per month
     HourlyProfile hot_water_share_percent{};  // renormalised to sum exactly 100

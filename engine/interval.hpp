@@ -8,7 +8,7 @@
 namespace ewhflex {
 
 class Interval {
-public:
+  public:
     explicit Interval(int replicas);
     // NaN when there is a single replica: no spread, no interval.
     double standard_error(std::span<const double> replica_values) const;
@@ -19,7 +19,7 @@ public:
     double bias(std::span<const double> replica_values, double full_estimate) const;
     double t_quantile() const { return t975_; }
 
-private:
+  private:
     int replicas_;
     double t975_;
 };

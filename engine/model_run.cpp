@@ -1,11 +1,10 @@
 #include "model_run.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "interval.hpp"
 
@@ -58,12 +57,13 @@ std::vector<SubaggregateType> expand_types(const Scenario& s, const Inputs& in) 
 }
 
 // [area][month index][operating condition] -> MW per minute
-using AreaProfiles = std::vector<std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>>;
+using AreaProfiles =
+    std::vector<std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>>;
 
 // eq. (3)-(4) as one product per (month, OC): area profiles = nominal powers (areas x types)
 // times duty profiles (types x minutes); `samples` = heaters x measured days.
-AreaProfiles area_profiles(const Eigen::MatrixXd& nominal_mw, const std::vector<MonthTallies>& tallies,
-                           double samples) {
+AreaProfiles area_profiles(const Eigen::MatrixXd& nominal_mw,
+                           const std::vector<MonthTallies>& tallies, double samples) {
     const std::size_t months = tallies.empty() ? 0 : tallies.front().size();
     AreaProfiles out(std::size_t(nominal_mw.rows()),
                      std::vector<std::array<std::vector<double>, OPERATING_CONDITIONS>>(months));
@@ -134,11 +134,10 @@ std::string simulation_key(const Scenario& s, const Inputs& in) {
         "seed={} N={} R={} L={} days={}+{} months={} T*={} base={} Tmax={} band={} wd={} "
         "dur={}-{} flow={}-{} pc={} room={}-{},{}-{} step={} Sw={} rho={}",
         s.seed, s.heaters, s.replicas, s.t0min_profiles, s.warmup_days, s.measured_days,
-        fmt::join(s.months, ","), s.desired_temp_c, s.base_setpoint_c, s.max_temp_c,
-        s.deadband_c, s.daily_volume_l, s.draw_min_duration_min, s.draw_max_duration_min,
-        s.draw_min_flow_lpm, s.draw_max_flow_lpm, s.cooled_share, s.room_min_c.lo,
-        s.room_min_c.hi, s.room_max_c.lo, s.room_max_c.hi, s.step_s, s.water_specific_heat,
-        s.water_density);
+        fmt::join(s.months, ","), s.desired_temp_c, s.base_setpoint_c, s.max_temp_c, s.deadband_c,
+        s.daily_volume_l, s.draw_min_duration_min, s.draw_max_duration_min, s.draw_min_flow_lpm,
+        s.draw_max_flow_lpm, s.cooled_share, s.room_min_c.lo, s.room_min_c.hi, s.room_max_c.lo,
+        s.room_max_c.hi, s.step_s, s.water_specific_heat, s.water_density);
     for (const auto& c : in.checksums)
         if (c.role != "areas") key += " " + c.role + "=" + c.sha256;
     return key;
@@ -180,9 +179,9 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     tbb::parallel_for(0, total, [&](int t) {
         const SubaggregateType& type = r.types[std::size_t(t)];
         const EwhClass& c = in.classes[type.ewh_class];
-        const std::string key = cache ? simulation_key(s, in) + " type=" + in.zones[type.zone] +
-                                            "/" + c.name
-                                      : std::string();
+        const std::string key =
+            cache ? simulation_key(s, in) + " type=" + in.zones[type.zone] + "/" + c.name
+                  : std::string();
         std::optional<SimulationCache::Entry> cached;
         if (cache) cached = cache->find(key);
         if (!cached) {
@@ -196,7 +195,8 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 const SetPoints& sp = r.set_points[type.ewh_class][mi];
                 const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
                 const double cold = in.cold_water_c[month - 1];
-                const std::array<double, OPERATING_CONDITIONS> setpoint{sp.base_c, sp.max_c, sp.min_c};
+                const std::array<double, OPERATING_CONDITIONS> setpoint{sp.base_c, sp.max_c,
+                                                                        sp.min_c};
                 for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
                     if (oc == MIN && sp.min_c == sp.base_c) {
                         condition_of[mi][oc] = condition_of[mi][BASE];
@@ -207,9 +207,9 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 }
             }
             const SimulationResult result = simulate(s, draws, setup, kernel);
-            cached = SimulationCache::Entry{MonthTallies(months),
-                                            std::vector<MonthTallies>(std::size_t(replicas),
-                                                                      MonthTallies(months))};
+            cached = SimulationCache::Entry{
+                MonthTallies(months),
+                std::vector<MonthTallies>(std::size_t(replicas), MonthTallies(months))};
             for (std::size_t mi = 0; mi < months; ++mi)
                 for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
                     const std::size_t condition = condition_of[mi][oc];
@@ -227,7 +227,8 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });
 
-    r.nominal_mw = Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
+    r.nominal_mw =
+        Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
     for (std::size_t a = 0; a < s.areas.size(); ++a) {
         const Area& area = in.area(s.areas[a]);
         for (std::size_t t = 0; t < r.types.size(); ++t)
@@ -236,7 +237,8 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
     }
     const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
-    const AreaProfiles full = area_profiles(r.nominal_mw, r.tallies, double(s.heaters) * s.measured_days);
+    const AreaProfiles full =
+        area_profiles(r.nominal_mw, r.tallies, double(s.heaters) * s.measured_days);
     std::vector<AreaProfiles> parts;
     for (int rep = 0; rep < replicas; ++rep)
         parts.push_back(area_profiles(r.nominal_mw, replica_tallies[std::size_t(rep)],

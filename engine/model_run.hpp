@@ -34,7 +34,7 @@ struct SetPoints {
     double min_unclamped_c;  // T_0^min + Delta
     double min_c;            // clamped to at most the base set-point
     double base_c;
-    double max_c;            // T_max - Delta
+    double max_c;  // T_max - Delta
 };
 
 struct AreaMonth {
@@ -51,7 +51,7 @@ using MonthTallies = std::vector<std::array<ConditionTally, OPERATING_CONDITIONS
 // the flexibility windows): the cases of a sweep that differ only in what is aggregated reuse
 // them. Safe to share between threads.
 class SimulationCache {
-public:
+  public:
     struct Entry {
         MonthTallies total;
         std::vector<MonthTallies> replicas;
@@ -60,7 +60,7 @@ public:
     void insert(const std::string& key, Entry entry);
     int hits() const;  // successful finds so far
 
-private:
+  private:
     mutable std::mutex mutex_;
     mutable int hits_ = 0;
     std::map<std::string, Entry> entries_;

@@ -22,8 +22,7 @@ OutputDir::~OutputDir() {
 
 void OutputDir::stage(const std::string& name, const std::string& content) {
     const std::filesystem::path final_name = dir_ / name;
-    const std::filesystem::path tmp =
-        dir_ / ("." + name + ".tmp-" + std::to_string(::getpid()));
+    const std::filesystem::path tmp = dir_ / ("." + name + ".tmp-" + std::to_string(::getpid()));
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         out << content;

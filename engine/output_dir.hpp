@@ -10,7 +10,7 @@
 namespace ewhflex {
 
 class OutputDir {
-public:
+  public:
     explicit OutputDir(std::filesystem::path dir);
     ~OutputDir();  // removes staged files that were not committed
     OutputDir(const OutputDir&) = delete;
@@ -20,7 +20,7 @@ public:
     void commit();  // renames every staged file to its final name
     const std::filesystem::path& path() const { return dir_; }
 
-private:
+  private:
     std::filesystem::path dir_;
     std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_;  // tmp, final
 };

@@ -32,18 +32,24 @@ inline PhiloxWords philox(std::uint32_t seed, Stream stream, std::uint32_t type_
 // Slots of the draw streams: the Poisson counts of four hours share one call; draw j of hour
 // h has a call of its own (start minute, duration, flow).
 inline constexpr int MAX_DRAWS_PER_HOUR = 64;
-inline constexpr std::uint32_t count_slot(int hour) { return std::uint32_t(hour / 4); }
+inline constexpr std::uint32_t count_slot(int hour) {
+    return std::uint32_t(hour / 4);
+}
 inline constexpr std::uint32_t draw_slot(int hour, int draw) {
     return 64u + std::uint32_t(hour * MAX_DRAWS_PER_HOUR + draw);
 }
 // Slots of the household stream.
-inline constexpr std::uint32_t HOUSEHOLD_SLOT_ROOM = 0;  // T_e,min, T_e,max, cooled, T_0
-inline constexpr std::uint32_t HOUSEHOLD_SLOT_STATE = 1; // initial thermostat
+inline constexpr std::uint32_t HOUSEHOLD_SLOT_ROOM = 0;   // T_e,min, T_e,max, cooled, T_0
+inline constexpr std::uint32_t HOUSEHOLD_SLOT_STATE = 1;  // initial thermostat
 
 // Uniform in (0, 1), exactly representable: ((x >> 8) | 1) * 2^-24 (TOOLCHAIN.md section 6).
-inline float uniform01(std::uint32_t x) { return float((x >> 8) | 1u) * 0x1p-24f; }
+inline float uniform01(std::uint32_t x) {
+    return float((x >> 8) | 1u) * 0x1p-24f;
+}
 // Uniform in (0, 1) at double resolution, for comparisons with probabilities.
-inline double uniform01_double(std::uint32_t x) { return (double(x) + 0.5) * 0x1p-32; }
+inline double uniform01_double(std::uint32_t x) {
+    return (double(x) + 0.5) * 0x1p-32;
+}
 // Uniform integer in [0, n) by multiply-shift: exact and without the float rounding of n*u.
 inline int uniform_below(std::uint32_t x, int n) {
     return int((std::uint64_t(x) * std::uint64_t(n)) >> 32);

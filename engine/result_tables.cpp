@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-
 #include <nlohmann/json.hpp>
 
 namespace ewhflex {
 namespace {
 
-std::string clock(int minute) { return fmt::format("{:02d}:{:02d}", minute / 60, minute % 60); }
+std::string clock(int minute) {
+    return fmt::format("{:02d}:{:02d}", minute / 60, minute % 60);
+}
 
 }  // namespace
 
@@ -17,11 +18,10 @@ std::string profiles_csv(const Scenario& s, const ModelRun& r) {
     std::string out = "area,month,minute,base_mw,max_mw,min_mw,base_se_mw,max_se_mw,min_se_mw\n";
     for (const AreaMonth& am : r.area_months)
         for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m)
-            out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                               s.areas[am.area], am.month, m, am.profile_mw[BASE][m],
-                               am.profile_mw[MAX][m], am.profile_mw[MIN][m],
-                               am.profile_se_mw[BASE][m], am.profile_se_mw[MAX][m],
-                               am.profile_se_mw[MIN][m]);
+            out += fmt::format(
+                "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
+                m, am.profile_mw[BASE][m], am.profile_mw[MAX][m], am.profile_mw[MIN][m],
+                am.profile_se_mw[BASE][m], am.profile_se_mw[MAX][m], am.profile_se_mw[MIN][m]);
     return out;
 }
 
@@ -33,9 +33,9 @@ std::string flexibility_csv(const Scenario& s, const ModelRun& r) {
         for (const auto& [direction, points] : {std::pair{"up", &am.up}, {"down", &am.down}})
             for (const FlexPoint& p : *points)
                 out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                                   s.areas[am.area], am.month, direction, p.window_min,
-                                   p.start_min, p.flex_mw, p.raw_min_mw, p.flex_lo_mw(),
-                                   p.flex_hi_mw(), p.energy_mwh);
+                                   s.areas[am.area], am.month, direction, p.window_min, p.start_min,
+                                   p.flex_mw, p.raw_min_mw, p.flex_lo_mw(), p.flex_hi_mw(),
+                                   p.energy_mwh);
     return out;
 }
 
@@ -54,10 +54,10 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
                 out += fmt::format(
                     "{},{},{},{},{:.6f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
                     "{:.6f}\n",
-                    s.areas[a], in.zones[type.zone], in.classes[type.ewh_class].name,
-                    s.months[mi], nominal, sp.t0min_c, sp.min_unclamped_c, sp.min_c,
-                    mean_duty(tally[BASE], s), mean_duty(tally[MAX], s), mean_duty(tally[MIN], s),
-                    cold_share(tally[BASE]), cold_share(tally[MAX]), cold_share(tally[MIN]));
+                    s.areas[a], in.zones[type.zone], in.classes[type.ewh_class].name, s.months[mi],
+                    nominal, sp.t0min_c, sp.min_unclamped_c, sp.min_c, mean_duty(tally[BASE], s),
+                    mean_duty(tally[MAX], s), mean_duty(tally[MIN], s), cold_share(tally[BASE]),
+                    cold_share(tally[MAX]), cold_share(tally[MIN]));
             }
         }
     return out;
@@ -66,8 +66,8 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
 std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
     std::string out = "area,month,operating_condition,daily_energy_mwh,cold_episode_share\n";
     for (const AreaMonth& am : r.area_months) {
-        const std::size_t mi = std::size_t(
-            std::find(s.months.begin(), s.months.end(), am.month) - s.months.begin());
+        const std::size_t mi =
+            std::size_t(std::find(s.months.begin(), s.months.end(), am.month) - s.months.begin());
         for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
             double energy_mwh = 0.0;
             for (double p : am.profile_mw[oc]) energy_mwh += p / 60.0;
@@ -79,8 +79,8 @@ std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
                 episodes += heaters * double(r.tallies[t][mi][oc].episodes);
                 cold += heaters * double(r.tallies[t][mi][oc].cold_episodes);
             }
-            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
-                               OC_NAMES[oc], energy_mwh, episodes > 0.0 ? cold / episodes : 0.0);
+            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month, OC_NAMES[oc],
+                               energy_mwh, episodes > 0.0 ? cold / episodes : 0.0);
         }
     }
     return out;

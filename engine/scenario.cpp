@@ -1,11 +1,12 @@
 #include "scenario.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "input_error.hpp"
 #include "scenario_toml.hpp"
@@ -30,7 +31,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
 }
 
 class Reader {
-public:
+  public:
     Reader(std::string file, const toml::table& root) : file_(std::move(file)), root_(root) {}
 
     void check_keys() const {
@@ -74,8 +75,7 @@ public:
         const toml::node* n = find(table, key);
         if (!n) return;
         const toml::array* a = n->as_array();
-        if (!a || a->size() != 2)
-            fail(*n, name(table, key) + " must be a pair [low, high]");
+        if (!a || a->size() != 2) fail(*n, name(table, key) + " must be a pair [low, high]");
         out = {real_value(*a->get(0), name(table, key) + "[0]", lo, hi),
                real_value(*a->get(1), name(table, key) + "[1]", lo, hi)};
         if (out.lo > out.hi) fail(*n, name(table, key) + ": low is above high");
@@ -92,8 +92,7 @@ public:
         hi_out = v[1];
     }
 
-    void int_list(const char* table, const char* key, std::vector<int>& out, int lo,
-                  int hi) const {
+    void int_list(const char* table, const char* key, std::vector<int>& out, int lo, int hi) const {
         const toml::node* n = find(table, key);
         if (!n) return;
         out = ints(*n, name(table, key), lo, hi);
@@ -130,7 +129,7 @@ public:
         out = p.lexically_normal();
     }
 
-private:
+  private:
     static std::string name(const char* table, const char* key) {
         return std::string(table) + "." + key;
     }
@@ -147,8 +146,7 @@ private:
 
     double real_value(const toml::node& n, const std::string& what, double lo, double hi) const {
         const auto v = n.value<double>();  // accepts integers too
-        if (!(n.is_floating_point() || n.is_integer()) || !v)
-            fail(n, what + " must be a number");
+        if (!(n.is_floating_point() || n.is_integer()) || !v) fail(n, what + " must be a number");
         if (!std::isfinite(*v)) fail(n, what + " must be a finite number");
         if (*v < lo || *v > hi) {
             std::ostringstream msg;
@@ -205,7 +203,9 @@ toml::table parse_toml_file(const std::filesystem::path& file) {
     }
 }
 
-const std::map<std::string, std::vector<std::string>>& scenario_schema() { return schema(); }
+const std::map<std::string, std::vector<std::string>>& scenario_schema() {
+    return schema();
+}
 
 Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
     const std::string name = file.string();
@@ -237,8 +237,8 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
     r.real("thermal", "deadband_c", s.deadband_c, 0.1, 20.0);
 
     r.real("demand", "daily_volume_l", s.daily_volume_l, 0.0, 2000.0);
-    r.int_range("demand", "draw_duration_min", s.draw_min_duration_min, s.draw_max_duration_min,
-                1, 120);
+    r.int_range("demand", "draw_duration_min", s.draw_min_duration_min, s.draw_max_duration_min, 1,
+                120);
     Range flow{s.draw_min_flow_lpm, s.draw_max_flow_lpm};
     r.range("demand", "draw_flow_lpm", flow, 0.01, 100.0);
     s.draw_min_flow_lpm = flow.lo;
@@ -279,8 +279,9 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
         fail(m.str());
     }
     if (s.room_min_c.hi > s.room_max_c.lo)
-        fail("room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
-             "max_temp_c[0]");
+        fail(
+            "room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
+            "max_temp_c[0]");
     if (1440 % s.start_step_min != 0)
         fail("flexibility.start_step_min = " + std::to_string(s.start_step_min) +
              " does not divide the 1440 minutes of a day");

@@ -20,8 +20,8 @@ struct Scenario {
 
     // [run]
     std::uint32_t seed = 20200101;
-    long heaters = 100000;           // N, Sec. II.A
-    long t0min_profiles = 500000;    // L, Sec. II.E
+    long heaters = 100000;         // N, Sec. II.A
+    long t0min_profiles = 500000;  // L, Sec. II.E
     int warmup_days = 2;
     int measured_days = 1;
     int replicas = 10;  // independent sub-samples of the N heaters, for confidence intervals
@@ -35,16 +35,16 @@ struct Scenario {
     double deadband_c = 5.0;        // 2 Delta, Table I
 
     // [demand]
-    double daily_volume_l = 142.0;  // mean daily mixed volume, Sec. III.F
-    int draw_min_duration_min = 1;  // tau_short, Sec. II.D
-    int draw_max_duration_min = 10; // tau_long
-    double draw_min_flow_lpm = 4.0; // w_min
-    double draw_max_flow_lpm = 12.0;// w_max
+    double daily_volume_l = 142.0;    // mean daily mixed volume, Sec. III.F
+    int draw_min_duration_min = 1;    // tau_short, Sec. II.D
+    int draw_max_duration_min = 10;   // tau_long
+    double draw_min_flow_lpm = 4.0;   // w_min
+    double draw_max_flow_lpm = 12.0;  // w_max
 
     // [room]
-    double cooled_share = 0.30;          // p_c, ISTAT 2013 (data/SOURCES.md)
-    Range room_min_c{18.0, 20.0};        // T_e,min ~ U[18,20], Sec. II.C
-    Range room_max_c{24.0, 26.0};        // T_e,max ~ U[24,26] (the paper's "[26,24]" is a typo)
+    double cooled_share = 0.30;    // p_c, ISTAT 2013 (data/SOURCES.md)
+    Range room_min_c{18.0, 20.0};  // T_e,min ~ U[18,20], Sec. II.C
+    Range room_max_c{24.0, 26.0};  // T_e,max ~ U[24,26] (the paper's "[26,24]" is a typo)
 
     // [flexibility]
     std::vector<int> windows_min{15, 30, 45, 60};

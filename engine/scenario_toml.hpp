@@ -1,10 +1,11 @@
 // The TOML side of scenarios, for the code that builds scenarios from tables (sweeps).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "scenario.hpp"

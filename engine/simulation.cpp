@@ -49,8 +49,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
         for (std::size_t c = 0; c < conditions; ++c) {
             const kernels::MinuteSpan span{0, MINUTES_PER_DAY,
                                            measured ? w.on_count[c].data() : nullptr};
-            kernel.step_block(setup.conditions[c], w.households, w.state[c], w.flows.data(),
-                              span);
+            kernel.step_block(setup.conditions[c], w.households, w.state[c], w.flows.data(), span);
         }
         w.flows.next_day();
     }

@@ -66,15 +66,14 @@ std::pair<std::string, std::string> split_key(const std::string& dotted, const t
 // Data paths in the sweep are relative to the sweep file; make them absolute so that the
 // base scenario's folder does not change their meaning.
 NodePtr resolve(const std::string& table, const toml::node& value,
-                       const std::filesystem::path& sweep_dir) {
+                const std::filesystem::path& sweep_dir) {
     if (table == "data" && value.is_string())
         return NodePtr(new toml::value<std::string>(
             std::filesystem::absolute(sweep_dir / *value.value<std::string>())
                 .lexically_normal()
                 .string()));
-    return NodePtr(value.visit([](const auto& v) -> toml::node* {
-        return new std::remove_cvref_t<decltype(v)>(v);
-    }));
+    return NodePtr(value.visit(
+        [](const auto& v) -> toml::node* { return new std::remove_cvref_t<decltype(v)>(v); }));
 }
 
 void assign(toml::table& root, const std::string& table, const std::string& key,
@@ -91,7 +90,9 @@ std::string read_file(const std::filesystem::path& p) {
     return buffer.str();
 }
 
-std::string case_folder(int index) { return fmt::format("{:04d}", index); }
+std::string case_folder(int index) {
+    return fmt::format("{:04d}", index);
+}
 
 // The rows of a per-case table with the case and swept values in front.
 void append_rows(std::string& out, const std::string& table_text, const std::string& prefix) {
@@ -103,8 +104,7 @@ void append_rows(std::string& out, const std::string& table_text, const std::str
 
 }  // namespace
 
-Sweep load_sweep(const std::filesystem::path& file,
-                 const std::function<void(Scenario&)>& adjust) {
+Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
@@ -188,8 +188,8 @@ Sweep load_sweep(const std::filesystem::path& file,
             throw InputError(name, 0, 0,
                              "case " + std::to_string(index) + " (" + which + "): " + e.what());
         }
-        definition += simulation_key(c.scenario, c.inputs) + " areas=" +
-                      fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
+        definition += simulation_key(c.scenario, c.inputs) +
+                      " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
                       " windows=" + fmt::format("{}", fmt::join(c.scenario.windows_min, ";")) +
                       " step=" + std::to_string(c.scenario.start_step_min) + "\n";
         sweep.cases.push_back(std::move(c));
@@ -209,7 +209,8 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     definition["cases"] = sweep.cases.size();
     if (std::filesystem::exists(definition_file)) {
         const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
-        if (previous.is_discarded() || previous.value("definition_sha256", "") != sweep.definition_sha256)
+        if (previous.is_discarded() ||
+            previous.value("definition_sha256", "") != sweep.definition_sha256)
             throw InputError(out_dir.string(), 0, 0,
                              "holds results of a different sweep definition (sweep.json "
                              "differs: parameters, data or overrides changed); refusing to mix "
@@ -235,8 +236,8 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             out.stage("flexibility.csv", flexibility_csv(c.scenario, r));
             out.stage("subaggregates.csv", subaggregates_csv(c.scenario, c.inputs, r));
             out.stage("energy.csv", energy_csv(c.scenario, c.inputs, r));
-            out.stage("run.json", run_json(c.scenario, c.inputs, r,
-                                           {threads, std::string(kernel.name), wall}));
+            out.stage("run.json",
+                      run_json(c.scenario, c.inputs, r, {threads, std::string(kernel.name), wall}));
             nlohmann::ordered_json marker;
             marker["case"] = c.index;
             marker["values"] = c.values;
@@ -245,7 +246,8 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             out.commit();
         }
         ++done;
-        if (progress.on_case_done) progress.on_case_done(c, finished, done, int(sweep.cases.size()));
+        if (progress.on_case_done)
+            progress.on_case_done(c, finished, done, int(sweep.cases.size()));
     }
 
     // The combined tables, assembled from the case folders in case order: the same bytes

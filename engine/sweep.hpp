@@ -29,8 +29,7 @@ struct Sweep {
 };
 
 // `adjust` applies command-line overrides to every case before validation.
-Sweep load_sweep(const std::filesystem::path& file,
-                 const std::function<void(Scenario&)>& adjust);
+Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust);
 
 struct SweepProgress {
     std::function<void(const SweepCase&, bool skipped, int done, int total)> on_case_done;

@@ -16,7 +16,7 @@ namespace {
 // smallest of them. The multiset of the top values does not depend on how the profiles were
 // split among threads, so neither does the percentile.
 class TopValues {
-public:
+  public:
     explicit TopValues(std::size_t keep) : keep_(keep) {}
     void add(double v) {
         if (heap_.size() < keep_) {
@@ -35,7 +35,7 @@ public:
     double smallest() const { return heap_.top(); }
     std::size_t size() const { return heap_.size(); }
 
-private:
+  private:
     std::size_t keep_;
     std::priority_queue<double, std::vector<double>, std::greater<>> heap_;
 };

@@ -18,7 +18,7 @@ inline constexpr int HOURS_PER_DAY = 24;
 struct alignas(64) HouseholdBlock {
     float room_min_c[BLOCK_HEATERS];
     float room_max_c[BLOCK_HEATERS];
-    float cooled[BLOCK_HEATERS];  // 1 = air-cooled house, 0 = not
+    float cooled[BLOCK_HEATERS];         // 1 = air-cooled house, 0 = not
     int active_heaters = BLOCK_HEATERS;  // the last block of a simulation may be partial
 };
 
@@ -28,24 +28,24 @@ struct alignas(64) HouseholdBlock {
 // (about 0.01 K) is rounded 30 times more finely and thermostat switching times move less.
 struct alignas(64) ThermalBlock {
     float theta_c[BLOCK_HEATERS];
-    float on[BLOCK_HEATERS];            // thermostat state q, 0 or 1
-    float hot_fraction[BLOCK_HEATERS];  // f of eq. (6), held for the whole episode
-    float was_drawing[BLOCK_HEATERS];   // 1 if the previous minute had a draw
-    float episodes[BLOCK_HEATERS];      // withdrawal episodes started in measured minutes
-    float cold_episodes[BLOCK_HEATERS]; // of which started at or below T*
+    float on[BLOCK_HEATERS];             // thermostat state q, 0 or 1
+    float hot_fraction[BLOCK_HEATERS];   // f of eq. (6), held for the whole episode
+    float was_drawing[BLOCK_HEATERS];    // 1 if the previous minute had a draw
+    float episodes[BLOCK_HEATERS];       // withdrawal episodes started in measured minutes
+    float cold_episodes[BLOCK_HEATERS];  // of which started at or below T*
 };
 
 // Constants of one (class, month, operating condition), already divided through so that the
 // step is a handful of multiplies and adds. All temperatures are relative to T_sp.
 struct StepParams {
-    float loss_per_min;         // t_s / (R S_w V rho)              eq. (1), shell loss
-    float draw_per_lpm;         // t_s / (60 V)                      eq. (1), withdrawal
-    float heat_c_per_min;       // t_s P^n / (S_w V rho)             eq. (1), heating
-    float half_band_c;          // Delta, eq. (2)
-    float cold_offset_c;        // T_sp - T_o
-    float desired_offset_c;     // T* - T_sp
-    float desired_minus_cold_c; // T* - T_o
-    float setpoint_c;           // T_sp
+    float loss_per_min;              // t_s / (R S_w V rho)              eq. (1), shell loss
+    float draw_per_lpm;              // t_s / (60 V)                      eq. (1), withdrawal
+    float heat_c_per_min;            // t_s P^n / (S_w V rho)             eq. (1), heating
+    float half_band_c;               // Delta, eq. (2)
+    float cold_offset_c;             // T_sp - T_o
+    float desired_offset_c;          // T* - T_sp
+    float desired_minus_cold_c;      // T* - T_o
+    float setpoint_c;                // T_sp
     float ambient_c[HOURS_PER_DAY];  // mean outside temperature per hour of this zone-month
 };
 

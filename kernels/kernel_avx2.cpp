@@ -11,6 +11,8 @@ void step_block_avx2(const StepParams& p, const HouseholdBlock& hh, ThermalBlock
     step_block<xsimd::batch<float, xsimd::avx2>, 4>(p, hh, st, flow_rows, span);
 }
 
-void philox_batch_avx2(const PhiloxBatch& b) { philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b); }
+void philox_batch_avx2(const PhiloxBatch& b) {
+    philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b);
+}
 
 }  // namespace ewhflex::kernels

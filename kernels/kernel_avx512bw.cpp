@@ -11,6 +11,8 @@ void step_block_avx512bw(const StepParams& p, const HouseholdBlock& hh, ThermalB
     step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(p, hh, st, flow_rows, span);
 }
 
-void philox_batch_avx512bw(const PhiloxBatch& b) { philox_batch<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(b); }
+void philox_batch_avx512bw(const PhiloxBatch& b) {
+    philox_batch<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(b);
+}
 
 }  // namespace ewhflex::kernels

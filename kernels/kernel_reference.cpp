@@ -10,6 +10,8 @@ void step_block_reference(const StepParams& p, const HouseholdBlock& hh, Thermal
     step_block<float, 1>(p, hh, st, flow_rows, span);
 }
 
-void philox_batch_reference(const PhiloxBatch& b) { philox_batch<std::uint32_t>(b); }
+void philox_batch_reference(const PhiloxBatch& b) {
+    philox_batch<std::uint32_t>(b);
+}
 
 }  // namespace ewhflex::kernels

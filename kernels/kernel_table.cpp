@@ -42,9 +42,15 @@ const CpuFeatures& cpu() {
     return features;
 }
 
-bool always() { return true; }
-bool has_avx2() { return cpu().avx2; }
-bool has_avx512bw() { return cpu().avx512bw; }
+bool always() {
+    return true;
+}
+bool has_avx2() {
+    return cpu().avx2;
+}
+bool has_avx512bw() {
+    return cpu().avx512bw;
+}
 
 constexpr std::array<Kernel, 3> TABLE{{
     {"avx512bw", 16, step_block_avx512bw, philox_batch_avx512bw, has_avx512bw},
@@ -54,7 +60,9 @@ constexpr std::array<Kernel, 3> TABLE{{
 
 }  // namespace
 
-std::span<const Kernel> kernel_table() { return TABLE; }
+std::span<const Kernel> kernel_table() {
+    return TABLE;
+}
 
 std::string available_kernel_names() {
     std::string names;
@@ -80,7 +88,8 @@ const Kernel& select_kernel(std::string_view requested) {
         if (!k.available())
             throw std::invalid_argument("kernel '" + std::string(requested) +
                                         "' is compiled in but this CPU or OS does not support "
-                                        "it; available here: " + available_kernel_names());
+                                        "it; available here: " +
+                                        available_kernel_names());
         return k;
     }
     throw std::invalid_argument("unknown kernel '" + std::string(requested) +

@@ -15,7 +15,7 @@ struct Kernel {
     int lanes;              // heaters per vector register
     StepBlockFn step_block;
     PhiloxBatchFn philox_batch;
-    bool (*available)();    // CPUID and XCR0 (OS saves the registers)
+    bool (*available)();  // CPUID and XCR0 (OS saves the registers)
 };
 
 // Best first; the reference is last and always available.

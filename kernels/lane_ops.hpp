@@ -18,14 +18,30 @@ template <class A>
 inline constexpr int LANES<xsimd::batch<float, A>> = int(xsimd::batch<float, A>::size);
 
 // ---- scalar: float lanes, bool masks ------------------------------------------------------
-inline float load_lanes(const float* p, float) { return *p; }
-inline void store_lanes(float* p, float v) { *p = v; }
-inline float select(bool m, float a, float b) { return m ? a : b; }
-inline bool mask_and(bool a, bool b) { return a && b; }
-inline bool mask_or(bool a, bool b) { return a || b; }
-inline bool mask_not(bool a) { return !a; }
-inline bool any_lane(bool m) { return m; }
-inline unsigned lane_bits(bool m) { return m ? 1u : 0u; }
+inline float load_lanes(const float* p, float) {
+    return *p;
+}
+inline void store_lanes(float* p, float v) {
+    *p = v;
+}
+inline float select(bool m, float a, float b) {
+    return m ? a : b;
+}
+inline bool mask_and(bool a, bool b) {
+    return a && b;
+}
+inline bool mask_or(bool a, bool b) {
+    return a || b;
+}
+inline bool mask_not(bool a) {
+    return !a;
+}
+inline bool any_lane(bool m) {
+    return m;
+}
+inline unsigned lane_bits(bool m) {
+    return m ? 1u : 0u;
+}
 
 // ---- batches --------------------------------------------------------------------------------
 template <class A>

@@ -8,8 +8,12 @@
 namespace ewhflex::kernels {
 namespace {
 
-inline std::uint32_t load_words(const std::uint32_t* p, std::uint32_t) { return *p; }
-inline void store_words(std::uint32_t* p, std::uint32_t v) { *p = v; }
+inline std::uint32_t load_words(const std::uint32_t* p, std::uint32_t) {
+    return *p;
+}
+inline void store_words(std::uint32_t* p, std::uint32_t v) {
+    *p = v;
+}
 template <class A>
 inline xsimd::batch<std::uint32_t, A> load_words(const std::uint32_t* p,
                                                  xsimd::batch<std::uint32_t, A>) {

@@ -43,7 +43,7 @@ TEST(Interval, CoversAKnownMeanAtTheStatedRate) {
 
 // One sub-aggregate type (zone B, one class with 100 % diffusion) in one area, August.
 class OneType : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         s_ = test::paper_scenario();
         s_.classes_csv = dir_.write(
@@ -106,8 +106,8 @@ TEST_F(OneType, IntervalsCoverTheReferenceAndShrinkLikeOneOverSqrtN) {
     }
     const double ratio = width_small / width_large;
     const double rel = 0.24 / std::sqrt(8.0);
-    EXPECT_NEAR(ratio, 2.0, 2.0 * 4.0 * rel) << "width at N " << width_small << ", at 4N "
-                                             << width_large;
+    EXPECT_NEAR(ratio, 2.0, 2.0 * 4.0 * rel)
+        << "width at N " << width_small << ", at 4N " << width_large;
 }
 
 }  // namespace

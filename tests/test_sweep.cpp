@@ -22,9 +22,10 @@ std::string slurp(const std::filesystem::path& p) {
 
 std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& axes) {
     const std::string data = std::string(EWHFLEX_DATA_DIR);
-    return dir.write("sweep.toml", "scenario = \"" + data + "/scenarios/paper.toml\"\n[set]\n"
-                                   "\"run.heaters\" = 128\n\"run.t0min_profiles\" = 200\n"
-                                   "\"run.warmup_days\" = 1\n\"run.replicas\" = 2\n[axes]\n" +
+    return dir.write("sweep.toml", "scenario = \"" + data +
+                                       "/scenarios/paper.toml\"\n[set]\n"
+                                       "\"run.heaters\" = 128\n\"run.t0min_profiles\" = 200\n"
+                                       "\"run.warmup_days\" = 1\n\"run.replicas\" = 2\n[axes]\n" +
                                        axes);
 }
 
@@ -35,9 +36,10 @@ TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     std::filesystem::copy(std::string(EWHFLEX_DATA_DIR) + "/hot_water/en12831_3.csv",
                           dir.path() / "profile.csv");
     const Sweep sw = load_sweep(
-        write_sweep(dir, "\"room.cooled_share\" = [0.1, 0.2, 0.3]\n"
-                         "\"data.hot_water_share\" = [\"profile.csv\", \"" +
-                             std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv\"]\n"),
+        write_sweep(dir,
+                    "\"room.cooled_share\" = [0.1, 0.2, 0.3]\n"
+                    "\"data.hot_water_share\" = [\"profile.csv\", \"" +
+                        std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv\"]\n"),
         NO_OVERRIDES);
     ASSERT_EQ(sw.axes.size(), 2u);
     EXPECT_EQ(sw.axes[0], "data.hot_water_share");  // axes in key order
@@ -51,25 +53,31 @@ TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     EXPECT_DOUBLE_EQ(sw.cases[0].scenario.cooled_share, 0.1);
     EXPECT_DOUBLE_EQ(sw.cases[1].scenario.cooled_share, 0.2);
     EXPECT_DOUBLE_EQ(sw.cases[3].scenario.cooled_share, 0.1);
-    EXPECT_EQ(sw.cases[0].scenario.hot_water_share_csv, (dir.path() / "profile.csv").lexically_normal());
-    EXPECT_EQ(sw.cases[4].values[0], std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv");
+    EXPECT_EQ(sw.cases[0].scenario.hot_water_share_csv,
+              (dir.path() / "profile.csv").lexically_normal());
+    EXPECT_EQ(sw.cases[4].values[0],
+              std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv");
     EXPECT_EQ(sw.cases[0].values[0], "profile.csv");  // shown as written
 }
 
 TEST(Sweep, RejectsUnknownParametersEmptyAxesAndBadCaseValues) {
     test::TempDir dir;
-    test::expect_input_error([&] { load_sweep(write_sweep(dir, "\"room.coold_share\" = [0.1]\n"), NO_OVERRIDES); },
-                             {"sweep.toml", "room.coold_share", "did you mean 'room.cooled_share'"});
-    test::expect_input_error([&] { load_sweep(write_sweep(dir, "\"room.cooled_share\" = []\n"), NO_OVERRIDES); },
-                             {"sweep.toml", "non-empty array"});
-    test::expect_input_error([&] { load_sweep(write_sweep(dir, "\"run.months\" = [[2], [13]]\n"), NO_OVERRIDES); },
-                             {"sweep.toml", "case 1", "run.months = 13", "13"});
+    test::expect_input_error(
+        [&] { load_sweep(write_sweep(dir, "\"room.coold_share\" = [0.1]\n"), NO_OVERRIDES); },
+        {"sweep.toml", "room.coold_share", "did you mean 'room.cooled_share'"});
+    test::expect_input_error(
+        [&] { load_sweep(write_sweep(dir, "\"room.cooled_share\" = []\n"), NO_OVERRIDES); },
+        {"sweep.toml", "non-empty array"});
+    test::expect_input_error(
+        [&] { load_sweep(write_sweep(dir, "\"run.months\" = [[2], [13]]\n"), NO_OVERRIDES); },
+        {"sweep.toml", "case 1", "run.months = 13", "13"});
 }
 
 TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinition) {
     test::TempDir dir;
     const Sweep sw = load_sweep(
-        write_sweep(dir, "\"run.months\" = [[2], [8]]\n\"run.areas\" = [[\"Sicily\"], [\"Italy\"]]\n"),
+        write_sweep(dir,
+                    "\"run.months\" = [[2], [8]]\n\"run.areas\" = [[\"Sicily\"], [\"Italy\"]]\n"),
         NO_OVERRIDES);
     const kernels::Kernel& k = kernels::select_kernel("");
     const auto whole = dir.path() / "whole";
@@ -80,21 +88,27 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     // combined tables were never written.
     std::filesystem::remove(resumed / "cases" / "0002" / "case.json");
     std::ofstream(resumed / "cases" / "0002" / "profiles.csv") << "half-written";
-    for (const char* t : {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
+    for (const char* t :
+         {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
         std::filesystem::remove(resumed / t);
     int skipped = 0, ran = 0;
-    run_sweep(sw, resumed, k, 2, {[&](const SweepCase&, bool was_done, int, int) {
-                  (was_done ? skipped : ran)++;
-              }});
+    run_sweep(sw, resumed, k, 2,
+              {[&](const SweepCase&, bool was_done, int, int) { (was_done ? skipped : ran)++; }});
     EXPECT_EQ(skipped, 3);
     EXPECT_EQ(ran, 1);
-    for (const char* t : {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
+    for (const char* t :
+         {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
         EXPECT_EQ(slurp(whole / t), slurp(resumed / t)) << t;
-    EXPECT_NE(slurp(whole / "cases.csv").find("case,run.areas,run.months\n0,Sicily,2\n1,Sicily,8\n2,Italy,2\n"), std::string::npos);
+    EXPECT_NE(slurp(whole / "cases.csv")
+                  .find("case,run.areas,run.months\n0,Sicily,2\n1,Sicily,8\n2,Italy,2\n"),
+              std::string::npos);
 
     Sweep other = sw;
-    other.definition_sha256 = load_sweep(write_sweep(dir, "\"run.months\" = [[2], [9]]\n"), NO_OVERRIDES).definition_sha256;
-    test::expect_input_error([&] { run_sweep(other, whole, k, 2, {}); }, {"different sweep definition"});
+    other.definition_sha256 =
+        load_sweep(write_sweep(dir, "\"run.months\" = [[2], [9]]\n"), NO_OVERRIDES)
+            .definition_sha256;
+    test::expect_input_error([&] { run_sweep(other, whole, k, 2, {}); },
+                             {"different sweep definition"});
 }
 
 TEST(Sweep, CasesThatDifferOnlyInAreasShareSimulations) {

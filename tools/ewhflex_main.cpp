@@ -66,8 +66,9 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
             const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
             if (ec != std::errc{} || ptr != item.data() + item.size() || month < 1 || month > 12)
                 throw InputError("--months", 0, 0,
-                                 "'" + item + "' is not a month; expected numbers 1..12 "
-                                 "separated by commas, e.g. --months 2,8");
+                                 "'" + item +
+                                     "' is not a month; expected numbers 1..12 "
+                                     "separated by commas, e.g. --months 2,8");
             if (std::find(s.months.begin(), s.months.end(), month) != s.months.end())
                 throw InputError("--months", 0, 0, "month " + item + " is listed twice");
             s.months.push_back(month);
@@ -81,7 +82,7 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
 
 // Progress on stderr: an updating line on a terminal, a line per tenth otherwise.
 class ProgressPrinter {
-public:
+  public:
     explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO)) {}
     void operator()(int done, int total) {
         if (quiet_) return;
@@ -101,7 +102,7 @@ public:
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     }
 
-private:
+  private:
     bool quiet_, tty_;
     std::mutex mutex_;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
@@ -114,8 +115,9 @@ void draw_figures(const std::filesystem::path& dir, bool quiet, const std::strin
     const std::string command = "python3 '" + script + "' '" + dir.string() + "' " + options +
                                 (quiet ? " >/dev/null 2>&1" : " >/dev/null");
     if (std::system(command.c_str()) != 0 && !quiet)
-        std::fprintf(stderr, "ewhflex: warning: figures not drawn (%s failed); the CSVs are "
-                             "complete. Install python3-matplotlib or pass --no-plots.\n",
+        std::fprintf(stderr,
+                     "ewhflex: warning: figures not drawn (%s failed); the CSVs are "
+                     "complete. Install python3-matplotlib or pass --no-plots.\n",
                      script.c_str());
 }
 
@@ -131,9 +133,9 @@ int command_run(const RunOptions& o) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
 
     if (!o.quiet)
-        std::fprintf(stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads\n",
-                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(),
-                     threads);
+        std::fprintf(
+            stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads\n",
+            s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(), threads);
     ProgressPrinter printer(o.quiet);
     Progress progress{[&printer](int done, int total) { printer(done, total); }};
     const ModelRun r = run_model(s, in, kernel, progress);
@@ -149,7 +151,8 @@ int command_run(const RunOptions& o) {
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
-        std::cout << "wrote " << out.path().string() << "/{profiles,flexibility,subaggregates,energy}.csv"
+        std::cout << "wrote " << out.path().string()
+                  << "/{profiles,flexibility,subaggregates,energy}.csv"
                   << " and run.json in " << wall << " s\n";
     }
     return 0;
@@ -215,8 +218,9 @@ int main(int argc, char** argv) {
         "power, for how long, at what time of day, per month and area (Monte Carlo method of\n"
         "Conte et al., 'Flexibility Evaluation of Domestic Electric Water Heater Aggregates').\n"};
     app.require_subcommand(1);
-    app.footer("Exit codes: 0 success, 2 bad input (the message names file, line and value), "
-               "1 internal failure.\nRun 'ewhflex <command> --help' for the options of a command.");
+    app.footer(
+        "Exit codes: 0 success, 2 bad input (the message names file, line and value), "
+        "1 internal failure.\nRun 'ewhflex <command> --help' for the options of a command.");
 
     RunOptions o;
     CLI::App* run = app.add_subcommand(
@@ -260,8 +264,9 @@ int main(int argc, char** argv) {
     sweep->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
     sweep->add_flag("--no-plots", o.no_plots, "Do not draw the figures into OUT/figures");
 
-    CLI::App* info = app.add_subcommand("info", "Print compiled, available and selected kernels, "
-                                                "threads and version");
+    CLI::App* info = app.add_subcommand("info",
+                                        "Print compiled, available and selected kernels, "
+                                        "threads and version");
 
     try {
         app.parse(argc, argv);
