@@ -210,6 +210,25 @@ int command_info() {
     return 0;
 }
 
+// The options that `run` and `sweep` share: they override every scenario they run.
+void add_common_options(CLI::App& command, RunOptions& o) {
+    command.add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
+        ->check(CLI::Range(1L, 100000000L));
+    command.add_option("--seed", o.seed, "Random seed (0..4294967295)")
+        ->check(CLI::Range(0LL, 4294967295LL));
+    command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    command.add_option("--arch", o.arch,
+                       "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
+                       "the EWHFLEX_ARCH environment variable)");
+    command.add_option("--out", o.out, "Output folder (created; files replaced only on success)")
+        ->required();
+    command.add_flag("-q,--quiet", o.quiet, "No progress and no summary");
+    command.add_flag(
+        "--no-plots", o.no_plots,
+        "Do not draw the figures into OUT/figures (tools/plot.py, python3-matplotlib)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -225,26 +244,14 @@ int main(int argc, char** argv) {
     RunOptions o;
     CLI::App* run = app.add_subcommand(
         "run",
-        "Simulate a scenario and write profiles.csv, flexibility.csv, subaggregates.csv and\n"
-        "run.json into --out. Without SCENARIO, the paper's case (data/scenarios/paper.toml)\n"
+        "Simulate a scenario and write profiles.csv, flexibility.csv, subaggregates.csv,\n"
+        "energy.csv, run.json and figures/ into --out. Without SCENARIO, the paper's case "
+        "(data/scenarios/paper.toml)\n"
         "is run. Options given here override the scenario file.");
     run->add_option("scenario", o.scenario, "Scenario file (TOML); default: the paper's case");
     run->add_option("--areas", o.areas, "Areas to evaluate, comma separated, e.g. Sicily,Italy");
     run->add_option("--months", o.months, "Months 1..12, comma separated, e.g. 2,8");
-    run->add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
-        ->check(CLI::Range(1L, 100000000L));
-    run->add_option("--seed", o.seed, "Random seed (0..4294967295)")
-        ->check(CLI::Range(0LL, 4294967295LL));
-    run->add_option("--threads", o.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
-    run->add_option("--arch", o.arch,
-                    "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
-                    "the EWHFLEX_ARCH environment variable)");
-    run->add_option("--out", o.out, "Output folder (created; files replaced only on success)")
-        ->required();
-    run->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
-    run->add_flag("--no-plots", o.no_plots,
-                  "Do not draw the figures into OUT/figures (tools/plot.py, python3-matplotlib)");
+    add_common_options(*run, o);
 
     CLI::App* sweep = app.add_subcommand(
         "sweep",
@@ -253,16 +260,7 @@ int main(int argc, char** argv) {
         "column per swept parameter, plus cases.csv. Each finished case is kept in\n"
         "OUT/cases/NNNN/; rerunning an interrupted sweep skips finished cases.");
     sweep->add_option("sweep", o.scenario, "Sweep file (TOML)")->required();
-    sweep->add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
-        ->check(CLI::Range(1L, 100000000L));
-    sweep->add_option("--seed", o.seed, "Random seed (0..4294967295)")
-        ->check(CLI::Range(0LL, 4294967295LL));
-    sweep->add_option("--threads", o.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
-    sweep->add_option("--arch", o.arch, "Kernel: best, avx512bw, avx2 or reference");
-    sweep->add_option("--out", o.out, "Output folder")->required();
-    sweep->add_flag("-q,--quiet", o.quiet, "No progress and no summary");
-    sweep->add_flag("--no-plots", o.no_plots, "Do not draw the figures into OUT/figures");
+    add_common_options(*sweep, o);
 
     CLI::App* info = app.add_subcommand("info",
                                         "Print compiled, available and selected kernels, "
