@@ -51,8 +51,10 @@ FILES = {
     "cold_water": "cold_water_monthly.csv",
     "hot_water": "hot_water/en12831_3_zero_01_05.csv",
 }
+# What a successful run writes: taken from the run of the unmodified base scenario (at least
+# these); the CSVs are compared byte for byte, run.json (paths, checksums, times) is not.
 OUTPUTS = ["profiles.csv", "flexibility.csv", "subaggregates.csv", "run.json"]
-COMPARED = ["profiles.csv", "flexibility.csv", "subaggregates.csv"]  # run.json has paths/times
+COMPARED = ["profiles.csv", "flexibility.csv", "subaggregates.csv"]
 UNRELATED = ("notes.txt", b"a file the engine does not own\n")
 EXTRA_ARGS: list[str] = []  # ["--no-plots"] when the binary draws figures by default
 
@@ -452,6 +454,11 @@ C = [  # noqa: E501 - a table reads better with long lines
          [f"{SC}:{T('run', 'heaters')}:", "run.heaters", "whole number"]),
     Case("scenario: heaters is fractional", "scenario", [toml_set("run", "heaters", "64.5")],
          [f"{SC}:{T('run', 'heaters')}:", "run.heaters", "whole number"]),
+    Case("scenario: t0min_profiles = 1e308", "scenario", [toml_set("run", "t0min_profiles", "1e308")],
+         [f"{SC}:{T('run', 't0min_profiles')}:", "run.t0min_profiles", "whole number"],
+         note="fuzz finding: undefined float-to-int64 conversion before the type check"),
+    Case("scenario: months [1e19]", "scenario", [toml_set("run", "months", "[2, 1e19]")],
+         [f"{SC}:{T('run', 'months')}:", "run.months", "whole number"]),
     Case("scenario: areas is not an array", "scenario", [toml_set("run", "areas", '"Sicily"')],
          [f"{SC}:{T('run', 'areas')}:", "run.areas", "array of strings"]),
     Case("scenario: heaters = 0", "scenario", [toml_set("run", "heaters", "0")],
@@ -742,6 +749,13 @@ def make_baseline(binary: str, data: Path) -> dict[str, bytes]:
             p, text = run(binary, w, Case("baseline", "", [], rc=0, args=args), out)
             if p is None or p.returncode != 0:
                 sys.exit(f"bad_inputs.py: the unmodified base scenario does not run: {text}")
+            if not prefix:
+                written = sorted(p.name for p in out.iterdir() if p.is_file())
+                missing = sorted(set(OUTPUTS) - set(written))
+                if missing:
+                    sys.exit(f"bad_inputs.py: the base scenario did not write {missing}")
+                OUTPUTS[:] = written
+                COMPARED[:] = [n for n in written if n.endswith(".csv")]
             result.update({prefix + name: (out / name).read_bytes() for name in OUTPUTS})
     if result["profiles.csv"] == result["earlier profiles.csv"]:
         sys.exit("bad_inputs.py: seeds 1 and 20200101 give the same profiles.csv")

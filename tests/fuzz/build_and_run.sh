@@ -6,8 +6,10 @@
 #
 # Environment: CXX (default clang++), EWHFLEX_FUZZ_BUILD (default build/fuzz), JOBS (build
 # jobs, default 2), FUZZ_FLAGS (extra libFuzzer flags, e.g. "-jobs=2 -workers=2").
-# Fails on the first harness that crashes, leaks, times out or breaks an invariant; the
-# input that did it is in $EWHFLEX_FUZZ_BUILD/artifacts/<harness>/, the log beside it.
+# Runs every harness; fails (exit 1) if any crashed, leaked, timed out or broke an invariant.
+# The input that did it is in $EWHFLEX_FUZZ_BUILD/artifacts/<harness>/, the log is
+# $EWHFLEX_FUZZ_BUILD/fuzz_<harness>.log. Regression inputs of past findings are part of the
+# seed corpus, so a harness fails at once until its finding is fixed.
 # New corpus entries go to $EWHFLEX_FUZZ_BUILD/corpus/<harness>/; the seeds in
 # tests/fuzz/corpus/ are only read.
 set -euo pipefail
@@ -37,6 +39,10 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]}"
 
+# The harnesses' scratch folders (a crashed harness cannot remove its own).
+scratch_root=$(mktemp -d "$( [ -d /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/ewhflex-fuzz-run.XXXXXX")
+trap 'rm -rf "$scratch_root"' EXIT
+export EWHFLEX_FUZZ_TMP=$scratch_root
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
@@ -58,10 +64,9 @@ for h in "${harnesses[@]}"; do
     echo "   corpus: $(ls "$work" | wc -l) files; $(grep -oE 'cov: [0-9]+' "$log" | tail -1)"
   else
     status=1
-    echo "!! fuzz_$h FAILED; last lines of $log:" >&2
-    tail -n 40 "$log" >&2
-    echo "!! reproducer(s): $(ls "$artifacts")" >&2
-    break
+    echo "!! fuzz_$h FAILED (log: $log):" >&2
+    grep -m 6 -E 'runtime error|ERROR: |SUMMARY: |fuzz harness: |uncaught|terminate called' "$log" >&2 || tail -n 30 "$log" >&2
+    echo "!! reproducer(s) in $artifacts/: $(ls "$artifacts")" >&2
   fi
 done
 exit $status
