@@ -29,6 +29,7 @@ class CsvTable {
     const std::vector<std::string>& header() const { return header_; }
     const std::vector<CsvRow>& rows() const { return rows_; }
     const std::string& path() const { return path_; }
+    int header_line() const { return header_line_; }
 
     // Cell accessors: each names the column and what was expected when the cell is bad.
     double number(const CsvRow& row, std::size_t column) const;

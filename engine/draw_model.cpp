@@ -29,9 +29,13 @@ DrawModel::DrawModel(const Scenario& s, const HourlyProfile& share_percent)
         if (1.0 - cumulative > 1e-12) {
             std::ostringstream m;
             m << "hour " << h << " would need a mean of " << lambda
-              << " draws (eq. 5), more than the engine's " << MAX_DRAWS_PER_HOUR
-              << " draws per hour can represent; expected a smaller demand.daily_volume_l";
-            throw InputError(s.file.string(), 0, 0, m.str());
+              << " draws per hour (eq. 5: daily volume x hourly share / mean draw volume), "
+                 "more than the "
+              << MAX_DRAWS_PER_HOUR
+              << " draws per hour the engine represents; expected a smaller "
+                 "demand.daily_volume_l or larger demand.draw_duration_min / draw_flow_lpm";
+            const Scenario::Source where = s.source_of("demand.daily_volume_l");
+            throw InputError(where.where, where.line, 0, m.str());
         }
     }
 }

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "csv_table.hpp"
+#include "draw_model.hpp"
 #include "input_error.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
@@ -38,6 +39,7 @@ std::vector<EwhClass> load_classes(const CsvTable& t) {
         c.name = t.text(row, 0);
         if (!seen.insert(c.name).second) t.fail(row, 0, "class '" + c.name + "' appears twice");
         c.model = row.cells[1];
+        c.line = row.line;
         c.capacity_l = t.number_in(row, 2, 1.0, 10000.0);
         c.power_w = t.number_in(row, 3, 0.01, 100.0) * 1000.0;
         const double loss_kwh_day = t.number_in(row, 4, 1e-3, 100.0);
@@ -68,7 +70,8 @@ void load_areas(const CsvTable& t, Inputs& in) {
     std::set<std::string> zone_set;
     for (const auto& z : in.zones)
         if (z.empty() || !zone_set.insert(z).second)
-            t.fail_file("zone column '" + z + "' is empty or appears twice in the header");
+            throw InputError(t.path(), t.header_line(), 0,
+                             "zone column '" + z + "' is empty or appears twice in the header");
     std::set<std::string> seen;
     for (const CsvRow& row : t.rows()) {
         Area a;
@@ -128,6 +131,7 @@ void load_cold_water(const CsvTable& t, Inputs& in) {
                    "month " + std::to_string(month) + " appears twice (first on line " +
                        std::to_string(seen[month - 1]) + ")");
         seen[month - 1] = row.line;
+        in.cold_water_line[month - 1] = row.line;
         in.cold_water_c[month - 1] = t.number_in(row, 1, 0.0, 60.0);
     }
     for (int m = 0; m < 12; ++m)
@@ -183,14 +187,13 @@ Inputs load_inputs(const Scenario& s) {
     load_cold_water(read("cold_water", s.cold_water_csv), in);
     load_hot_water(read("hot_water_share", s.hot_water_share_csv), in);
 
-    const std::string scenario_name = s.file.empty() ? "scenario" : s.file.string();
     std::vector<std::string> area_names;
     for (const Area& a : in.areas) area_names.push_back(a.name);
     for (const std::string& name : s.areas) {
         const auto it = std::find(area_names.begin(), area_names.end(), name);
         if (it == area_names.end())
             throw InputError(
-                scenario_name, 0, 0,
+                s.source_of("run.areas").where, s.source_of("run.areas").line, 0,
                 "unknown area '" + name + "'" + did_you_mean(name, area_names) +
                     "; the areas table " + s.areas_csv.string() + " has: " + [&] {
                         std::string l;
@@ -212,7 +215,7 @@ Inputs load_inputs(const Scenario& s) {
             m << "cold water of month " << month << " is " << cold
               << " degC, at or above T* = " << s.desired_temp_c
               << " degC: users would need no hot water; expected T_o < T*";
-            throw InputError(s.cold_water_csv.string(), 0, 0, m.str());
+            throw InputError(s.cold_water_csv.string(), in.cold_water_line[month - 1], 0, m.str());
         }
     }
     // Explicit Euler with t_s = 60 s drains at most w_max/V of the tank per minute per draw;
@@ -225,9 +228,12 @@ Inputs load_inputs(const Scenario& s) {
               << " l/min replaces the whole tank within one minute, so the one-minute Euler "
                  "step overshoots the cold-water temperature; expected capacity_l > "
                  "demand.draw_flow_lpm[1]";
-            throw InputError(s.classes_csv.string(), 0, 0, m.str());
+            throw InputError(s.classes_csv.string(), c.line, 0, m.str());
         }
     }
+    // eq. (5) must stay within the draw slots of the random streams; checked here, with the
+    // other input checks, rather than when the simulation starts.
+    const DrawModel check(s, in.hot_water_share_percent);
     return in;
 }
 

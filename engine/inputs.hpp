@@ -13,6 +13,7 @@ namespace ewhflex {
 struct EwhClass {
     std::string name;   // e.g. "80l"
     std::string model;  // Table I
+    int line = 0;       // in the classes table, for messages
     double capacity_l = 0.0;
     double power_w = 0.0;
     double shell_resistance_c_per_w = 0.0;  // R = (T_test - T_room) / (E * 1000 / 24)
@@ -33,6 +34,7 @@ struct Inputs {
     std::vector<Area> areas;                                         // every row of the areas table
     std::map<std::string, std::array<HourlyProfile, 12>> ambient_c;  // zone -> month -> hour
     std::array<double, 12> cold_water_c{};                           // per month
+    std::array<int, 12> cold_water_line{};    // line of each month in the cold-water table
     HourlyProfile hot_water_share_percent{};  // renormalised to sum exactly 100
 
     struct Checksum {

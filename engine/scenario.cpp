@@ -32,7 +32,9 @@ const std::map<std::string, std::vector<std::string>>& schema() {
 
 class Reader {
   public:
-    Reader(std::string file, const toml::table& root) : file_(std::move(file)), root_(root) {}
+    Reader(std::string file, const toml::table& root,
+           std::map<std::string, Scenario::Source>& sources)
+        : file_(std::move(file)), root_(root), sources_(sources) {}
 
     void check_keys() const {
         for (const auto& [table_key, node] : root_) {
@@ -58,8 +60,10 @@ class Reader {
     void integer(const char* table, const char* key, Int& out, long long lo, long long hi) const {
         const toml::node* n = find(table, key);
         if (!n) return;
-        const auto v = n->value<std::int64_t>();
-        if (!n->is_integer() || !v) fail(*n, name(table, key) + " must be a whole number");
+        // Ask for the integer only of an integer node: toml++ would convert a float without a
+        // range check (1e308 -> int64 is undefined behaviour; found by fuzz_scenario).
+        if (!n->is_integer()) fail(*n, name(table, key) + " must be a whole number");
+        const std::int64_t* v = &n->as_integer()->get();
         if (*v < lo || *v > hi)
             fail(*n, name(table, key) + " = " + std::to_string(*v) + " is out of range, expected " +
                          std::to_string(lo) + " to " + std::to_string(hi));
@@ -123,6 +127,10 @@ class Reader {
         if (!n->is_string()) fail(*n, name(table, key) + " must be a string (a file path)");
         const std::filesystem::path p = dir / *n->value<std::string>();
         std::error_code ec;
+        if (std::filesystem::is_directory(p, ec))
+            fail(*n, name(table, key) + " = '" + *n->value<std::string>() +
+                         "' is a folder, expected a CSV file (resolved to " +
+                         p.lexically_normal().string() + ")");
         if (!std::filesystem::is_regular_file(p, ec))
             fail(*n, name(table, key) + " = '" + *n->value<std::string>() +
                          "': file not found (resolved to " + p.lexically_normal().string() + ")");
@@ -141,7 +149,9 @@ class Reader {
 
     const toml::node* find(const char* table, const char* key) const {
         const toml::table* t = root_[table].as_table();
-        return t ? t->get(key) : nullptr;
+        const toml::node* n = t ? t->get(key) : nullptr;
+        if (n) sources_[name(table, key)] = {file_, int(n->source().begin.line)};
+        return n;
     }
 
     double real_value(const toml::node& n, const std::string& what, double lo, double hi) const {
@@ -161,8 +171,8 @@ class Reader {
         if (!a) fail(n, what + " must be an array of whole numbers");
         std::vector<int> out;
         for (const toml::node& e : *a) {
-            const auto v = e.value<std::int64_t>();
-            if (!e.is_integer() || !v) fail(e, what + " must contain only whole numbers");
+            if (!e.is_integer()) fail(e, what + " must contain only whole numbers");
+            const std::int64_t* v = &e.as_integer()->get();
             if (*v < lo || *v > hi)
                 fail(e, what + " contains " + std::to_string(*v) + ", expected " +
                             std::to_string(lo) + " to " + std::to_string(hi));
@@ -178,6 +188,7 @@ class Reader {
 
     std::string file_;
     const toml::table& root_;
+    std::map<std::string, Scenario::Source>& sources_;
 };
 
 }  // namespace
@@ -189,6 +200,8 @@ std::filesystem::path default_scenario_path() {
 Scenario load_scenario(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        throw InputError(name, 0, 0, "is a folder, expected a scenario file (TOML)");
     if (!std::filesystem::is_regular_file(file, ec))
         throw InputError(name, 0, 0, "scenario file not found");
     return scenario_from_table(parse_toml_file(file), file);
@@ -209,10 +222,10 @@ const std::map<std::string, std::vector<std::string>>& scenario_schema() {
 
 Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
     const std::string name = file.string();
-    Reader r(name, root);
+    Scenario s;
+    Reader r(name, root, s.sources);
     r.check_keys();
 
-    Scenario s;
     s.file = file;
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
     const std::filesystem::path data = std::filesystem::path(EWHFLEX_DATA_DIR);
@@ -257,40 +270,52 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
     r.path("data", "cold_water", s.cold_water_csv, dir);
     r.path("data", "hot_water_share", s.hot_water_share_csv, dir);
 
-    validate_scenario(s, name);
+    validate_scenario(s);
     return s;
 }
 
-void validate_scenario(const Scenario& s, const std::string& origin) {
-    auto fail = [&](const std::string& msg) { throw InputError(origin, 0, 0, msg); };
+void validate_scenario(const Scenario& s) {
+    auto fail_at = [&](const std::string& key, const std::string& msg) {
+        const Scenario::Source where = s.source_of(key);
+        throw InputError(where.where, where.line, 0, msg);
+    };
     const double delta = s.half_band_c();
     if (s.base_setpoint_c > s.max_temp_c - delta) {
         std::ostringstream m;
         m << "thermal.base_setpoint_c = " << s.base_setpoint_c
           << " is above the max-OC set-point T_max - deadband/2 = " << s.max_temp_c - delta
           << "; expected base_setpoint_c <= max_temp_c - deadband_c/2";
-        fail(m.str());
+        fail_at("thermal.base_setpoint_c", m.str());
     }
     if (s.desired_temp_c >= s.base_setpoint_c - delta) {
         std::ostringstream m;
         m << "thermal.desired_temp_c = " << s.desired_temp_c
           << " is not below the base-OC lower threshold " << s.base_setpoint_c - delta
           << "; expected T* < base_setpoint_c - deadband_c/2";
-        fail(m.str());
+        fail_at("thermal.desired_temp_c", m.str());
     }
     if (s.room_min_c.hi > s.room_max_c.lo)
-        fail(
-            "room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
-            "max_temp_c[0]");
+        fail_at("room.min_temp_c",
+                "room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
+                "max_temp_c[0]");
     if (1440 % s.start_step_min != 0)
-        fail("flexibility.start_step_min = " + std::to_string(s.start_step_min) +
-             " does not divide the 1440 minutes of a day");
+        fail_at("flexibility.start_step_min",
+                "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
+                    " does not divide the 1440 minutes of a day");
     for (int m : s.months)
-        if (m < 1 || m > 12) fail("month " + std::to_string(m) + " is not in 1..12");
+        if (m < 1 || m > 12)
+            fail_at("run.months", "month " + std::to_string(m) + " is not in 1..12");
     for (int w : s.windows_min)
-        if (w < 1 || w > 180) fail("window " + std::to_string(w) + " min is not in 1..180");
+        if (w < 1 || w > 180)
+            fail_at("flexibility.windows_min",
+                    "window " + std::to_string(w) + " min is not in 1..180");
     if (s.heaters < 1 || s.heaters > 100000000)
-        fail("heaters = " + std::to_string(s.heaters) + " is out of range, expected 1 to 10^8");
+        fail_at("run.heaters",
+                "heaters = " + std::to_string(s.heaters) + " is out of range, expected 1 to 10^8");
+    for (std::size_t i = 0; i < s.areas.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (s.areas[i] == s.areas[j])
+                fail_at("run.areas", "area '" + s.areas[i] + "' is listed twice");
 }
 
 }  // namespace ewhflex

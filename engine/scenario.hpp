@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +64,18 @@ struct Scenario {
     double water_density = 1.0;           // rho, kg/l
 
     double half_band_c() const { return deadband_c / 2.0; }
+
+    // Where a parameter's value came from, for messages: the scenario file and line, or the
+    // command-line option that overrode it. Keys are "table.key".
+    struct Source {
+        std::string where;
+        int line = 0;
+    };
+    std::map<std::string, Source> sources;
+    Source source_of(const std::string& key) const {
+        const auto it = sources.find(key);
+        return it != sources.end() ? it->second : Source{file.string(), 0};
+    }
 };
 
 // The built-in scenario: data/scenarios/paper.toml of the source tree.
@@ -71,8 +84,8 @@ std::filesystem::path default_scenario_path();
 // Reads and validates a scenario file; throws InputError naming the file, line and key.
 Scenario load_scenario(const std::filesystem::path& file);
 
-// Checks the cross-parameter rules (called after command-line overrides too); `origin`
-// names where the values came from in messages.
-void validate_scenario(const Scenario& s, const std::string& origin);
+// Checks the cross-parameter rules (called after command-line overrides too); messages name
+// where the offending value came from (Scenario::sources).
+void validate_scenario(const Scenario& s);
 
 }  // namespace ewhflex

@@ -75,9 +75,13 @@ std::string available_kernel_names() {
 }
 
 const Kernel& select_kernel(std::string_view requested) {
+    std::string origin = "--arch";
     if (requested.empty()) {
         const char* env = std::getenv("EWHFLEX_ARCH");
-        if (env != nullptr && *env != '\0') requested = env;
+        if (env != nullptr && *env != '\0') {
+            requested = env;
+            origin = "EWHFLEX_ARCH";
+        }
     }
     if (requested.empty() || requested == "best") {
         for (const Kernel& k : TABLE)
@@ -86,13 +90,13 @@ const Kernel& select_kernel(std::string_view requested) {
     for (const Kernel& k : TABLE) {
         if (k.name != requested) continue;
         if (!k.available())
-            throw std::invalid_argument("kernel '" + std::string(requested) +
+            throw std::invalid_argument(origin + ": kernel '" + std::string(requested) +
                                         "' is compiled in but this CPU or OS does not support "
                                         "it; available here: " +
                                         available_kernel_names());
         return k;
     }
-    throw std::invalid_argument("unknown kernel '" + std::string(requested) +
+    throw std::invalid_argument(origin + ": unknown kernel '" + std::string(requested) +
                                 "'; expected one of: best, avx512bw, avx2, reference");
 }
 

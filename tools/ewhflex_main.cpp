@@ -56,6 +56,7 @@ std::vector<std::string> split_list(const std::string& text) {
 void apply_overrides(const RunOptions& o, Scenario& s) {
     if (!o.areas.empty()) {
         s.areas = split_list(o.areas);
+        s.sources["run.areas"] = {"--areas", 0};
         if (s.areas.empty())
             throw InputError("--areas", 0, 0, "'" + o.areas + "' names no area; expected A,B");
     }
@@ -74,10 +75,14 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
             s.months.push_back(month);
         }
         if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
+        s.sources["run.months"] = {"--months", 0};
     }
-    if (o.heaters) s.heaters = *o.heaters;
+    if (o.heaters) {
+        s.heaters = *o.heaters;
+        s.sources["run.heaters"] = {"--heaters", 0};
+    }
     if (o.seed) s.seed = std::uint32_t(*o.seed);
-    validate_scenario(s, "command line");
+    validate_scenario(s);
 }
 
 // Progress on stderr: an updating line on a terminal, a line per tenth otherwise.
@@ -138,10 +143,10 @@ int command_run(const RunOptions& o) {
             s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(), threads);
     ProgressPrinter printer(o.quiet);
     Progress progress{[&printer](int done, int total) { printer(done, total); }};
+    OutputDir out(o.out);  // checked before hours of simulation, not after
     const ModelRun r = run_model(s, in, kernel, progress);
     const double wall = ProgressPrinter::seconds_since(start);
 
-    OutputDir out(o.out);
     out.stage("profiles.csv", profiles_csv(s, r));
     out.stage("flexibility.csv", flexibility_csv(s, r));
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
@@ -273,7 +278,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        std::cerr << "ewhflex: error: " << e.what() << "\nRun 'ewhflex --help' or 'ewhflex "
+                  << "<command> --help' for usage.\n";
         return EXIT_BAD_INPUT;
     }
     try {

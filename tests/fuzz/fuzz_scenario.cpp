@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // What load_scenario accepted, validate_scenario must accept too.
     try {
-        ewhflex::validate_scenario(s, file.string());
+        ewhflex::validate_scenario(s);
     } catch (const InputError&) {
         fuzz::fail("validate_scenario rejects what load_scenario accepted");
     }
