@@ -62,9 +62,12 @@ void expect_identical(const ModelRun& a, const ModelRun& b) {
         const AreaMonth &x = a.area_months[i], &y = b.area_months[i];
         EXPECT_EQ(x.area, y.area);
         EXPECT_EQ(x.month, y.month);
-        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
             EXPECT_TRUE(same_bits(x.profile_mw[oc], y.profile_mw[oc]))
                 << "area-month " << i << ", " << OC_NAMES[oc];
+            EXPECT_TRUE(same_bits(x.profile_se_mw[oc], y.profile_se_mw[oc]))
+                << "standard errors, area-month " << i << ", " << OC_NAMES[oc];
+        }
         ASSERT_EQ(x.up.size(), y.up.size());
         ASSERT_EQ(x.down.size(), y.down.size());
         for (std::size_t k = 0; k < x.up.size(); ++k) {
