@@ -4,3 +4,8 @@ add_test(NAME cli_bad_inputs
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py
                  $<TARGET_FILE:ewhflex> ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 600 LABELS cli)
+
+# --arch reference and every available SIMD kernel write byte-identical CSVs.
+add_test(NAME cli_arch_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/arch_identical.sh $<TARGET_FILE:ewhflex>)
+set_tests_properties(cli_arch_identical PROPERTIES TIMEOUT 600 LABELS cli)

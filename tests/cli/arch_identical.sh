@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# `ewhflex run --arch reference` and every other kernel this CPU has write byte-identical
+# CSVs (the scalar reference and the SIMD kernels are one computation). Unavailable kernels
+# are reported as skipped.
+set -euo pipefail
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+args=(run --heaters 700 --months 2,8 -q --no-plots)
+"$bin" "${args[@]}" --arch reference --out "$tmp/reference"
+for arch in avx2 avx512bw; do
+    if ! "$bin" "${args[@]}" --arch "$arch" --out "$tmp/$arch" 2>"$tmp/err"; then
+        grep -q "does not support" "$tmp/err" && { echo "skipped $arch: $(cat "$tmp/err")"; continue; }
+        cat "$tmp/err"; exit 1
+    fi
+    for f in profiles flexibility subaggregates energy; do
+        cmp "$tmp/reference/$f.csv" "$tmp/$arch/$f.csv"
+    done
+    echo "$arch: byte-identical to the reference"
+done
