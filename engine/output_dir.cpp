@@ -50,9 +50,10 @@ void OutputDir::commit() {
         std::error_code ec;
         if (std::filesystem::exists(final_name, ec) &&
             !std::filesystem::is_regular_file(final_name, ec))
-            throw InputError(final_name.string(), 0, 0,
-                             "is a folder or another non-regular file; the engine will not replace it "
-                             "(nothing was written)");
+            throw InputError(
+                final_name.string(), 0, 0,
+                "is a folder or another non-regular file; the engine will not replace it "
+                "(nothing was written)");
     }
     for (const auto& [tmp, final_name] : staged_) std::filesystem::rename(tmp, final_name);
     staged_.clear();

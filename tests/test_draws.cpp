@@ -38,7 +38,7 @@ DayDraws draws_of(const DrawModel& m, std::uint32_t seed, Stream stream, std::ui
 }
 
 class Draws : public ::testing::Test {
-protected:
+  protected:
     const Scenario& s = test::paper_scenario();
     const Inputs& in = test::paper_inputs();
     DrawModel model{s, in.hot_water_share_percent};
@@ -68,8 +68,8 @@ TEST_F(Draws, CountsVolumeAndRangesOverManyHeaterDays) {
     double flow_sum = 0.0;
     for (int j = 0; j < HEATER_DAYS; ++j) {
         // Heaters and days both vary: 2000 heaters x 10 days.
-        const DayDraws d = draws_of(model, s.seed, Stream::HeaterDraws, type,
-                                    std::uint32_t(j / 10), std::uint32_t(j % 10));
+        const DayDraws d = draws_of(model, s.seed, Stream::HeaterDraws, type, std::uint32_t(j / 10),
+                                    std::uint32_t(j % 10));
         int previous_hour = 0;
         for (const Draw& x : d.draws) {
             ASSERT_GE(x.start_minute, 0);
@@ -150,7 +150,8 @@ TEST_F(Draws, DifferentIdentitiesGiveIndependentDraws) {
     // Over many heater-days, changing the seed, stream, type, heater or day changes the draws.
     auto signature = [&](std::uint32_t seed, Stream stream, std::uint32_t t, std::uint32_t day) {
         double v = 0.0;
-        for (std::uint32_t j = 0; j < 200; ++j) v += draws_of(model, seed, stream, t, j, day).volume_l;
+        for (std::uint32_t j = 0; j < 200; ++j)
+            v += draws_of(model, seed, stream, t, j, day).volume_l;
         return v;
     };
     const double base = signature(s.seed, Stream::HeaterDraws, type, 0);
@@ -208,9 +209,11 @@ TEST_P(FlowRowsKernel, RowsAreTheSumOfEachHeatersDraws) {
                                     });
             for (int i = 0; i < B; ++i)
                 for (int m = 0; m < rows; ++m)
-                    ASSERT_EQ(std::bit_cast<std::uint32_t>(flows.data()[m * B + i]),
-                              std::bit_cast<std::uint32_t>(expected[std::size_t(i)][std::size_t(m)]))
-                        << k.name << ": heater " << first + i << ", day " << day << ", minute " << m;
+                    ASSERT_EQ(
+                        std::bit_cast<std::uint32_t>(flows.data()[m * B + i]),
+                        std::bit_cast<std::uint32_t>(expected[std::size_t(i)][std::size_t(m)]))
+                        << k.name << ": heater " << first + i << ", day " << day << ", minute "
+                        << m;
             flows.next_day();
             for (auto& e : expected) {
                 std::copy(e.begin() + kernels::MINUTES_PER_DAY, e.end(), e.begin());

@@ -29,7 +29,8 @@ const Scenario& scenario() {
 }
 
 const ModelRun& run() {
-    static const ModelRun r = run_model(scenario(), test::paper_inputs(), kernels::select_kernel(""));
+    static const ModelRun r =
+        run_model(scenario(), test::paper_inputs(), kernels::select_kernel(""));
     return r;
 }
 
@@ -132,8 +133,8 @@ TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
             // One-sided binomial bound: share <= 1 % + Z SE at p = 1 %.
             EXPECT_LE(cold_share(tally), P + Z * std::sqrt(P * (1 - P) / double(n)))
                 << in.zones[r.types[t].zone] << "/" << in.classes[r.types[t].ewh_class].name
-                << ", month " << scenario().months[mi] << ": " << tally.cold_episodes
-                << " of " << n;
+                << ", month " << scenario().months[mi] << ": " << tally.cold_episodes << " of "
+                << n;
         }
     ASSERT_GT(unclamped, 0);
     EXPECT_LE(double(all_cold) / double(all), P + Z * std::sqrt(P * (1 - P) / double(all)));

@@ -53,8 +53,8 @@ TEST(Flexibility, MatchesBruteForceOnRandomMargins) {
 
 TEST(Flexibility, WindowsWrapPastMidnight) {
     std::vector<double> margin(DAY, 5.0);
-    margin[10] = -2.0;    // just after midnight
-    margin[1430] = 1.0;   // just before midnight
+    margin[10] = -2.0;   // just after midnight
+    margin[1430] = 1.0;  // just before midnight
     const std::vector<int> windows{15, 60};
     const auto points = window_flexibility(margin, windows, 15);
     auto at = [&](int window, int start) {

@@ -57,8 +57,8 @@ TEST(Inputs, AmbientColdWaterAndHotWaterTables) {
     EXPECT_DOUBLE_EQ(in.cold_water_c[1], 13.64);         // February
     EXPECT_DOUBLE_EQ(in.cold_water_c[7], 22.89);         // August
     // Renormalised to 100: exactly up to the rounding of 24 additions.
-    const double sum = std::accumulate(in.hot_water_share_percent.begin(),
-                                       in.hot_water_share_percent.end(), 0.0);
+    const double sum =
+        std::accumulate(in.hot_water_share_percent.begin(), in.hot_water_share_percent.end(), 0.0);
     EXPECT_NEAR(sum, 100.0, 24 * 100.0 * 0x1p-52);
     for (int h = 1; h <= 4; ++h) EXPECT_EQ(in.hot_water_share_percent[h], 0.0) << "hour " << h;
     for (double share : in.hot_water_share_percent) EXPECT_GE(share, 0.0);
@@ -86,7 +86,9 @@ std::string cold_water_csv(int skip_month = 0, const std::string& bad_row = {}) 
 }
 
 // Line of hour h in hot_water_csv: one comment, the header, then hours from 0.
-int hot_water_line(int h) { return 3 + h; }
+int hot_water_line(int h) {
+    return 3 + h;
+}
 
 std::string hot_water_csv(double scale = 1.0, int duplicate_hour = -1,
                           const std::string& bad_share = {}) {
@@ -105,11 +107,11 @@ std::string hot_water_csv(double scale = 1.0, int duplicate_hour = -1,
 TEST(InputsErrors, MissingColumn) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.classes_csv = dir.write(
-        "classes.csv",
-        "class,model,capacity_l,power_kw,standing_loss_kwh_per_day,loss_test_water_c,"
-        "loss_test_ambient_c\n"
-        "80l,X,80,1.2,1.35,65,20\n");
+    s.classes_csv =
+        dir.write("classes.csv",
+                  "class,model,capacity_l,power_kw,standing_loss_kwh_per_day,loss_test_water_c,"
+                  "loss_test_ambient_c\n"
+                  "80l,X,80,1.2,1.35,65,20\n");
     expect_input_error([&] { load_inputs(s); },
                        {s.classes_csv.string() + ":1", "header", "diffusion_percent"});
 }
@@ -126,19 +128,18 @@ TEST(InputsErrors, NonNumericCellNamesLineAndColumn) {
     Scenario s = test::paper_scenario();
     s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "4,warm"));
     // Line 6 (comment, header, months 1..3), column 2.
-    expect_input_error([&] { load_inputs(s); },
-                       {s.cold_water_csv.string() + ":6:2:", "'warm'", "cold_water_c",
-                        "not a number"});
+    expect_input_error([&] { load_inputs(s); }, {s.cold_water_csv.string() + ":6:2:", "'warm'",
+                                                 "cold_water_c", "not a number"});
 }
 
 TEST(InputsErrors, NaNIsRejected) {
     TempDir dir;
     Scenario s = test::paper_scenario();
     s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, -1, "nan"));
-    expect_input_error([&] { load_inputs(s); },
-                       {s.hot_water_share_csv.string() + ":" + std::to_string(hot_water_line(7)) +
-                            ":2:",
-                        "nan", "finite"});
+    expect_input_error(
+        [&] { load_inputs(s); },
+        {s.hot_water_share_csv.string() + ":" + std::to_string(hot_water_line(7)) + ":2:", "nan",
+         "finite"});
 }
 
 TEST(InputsErrors, DuplicateHour) {
@@ -147,10 +148,10 @@ TEST(InputsErrors, DuplicateHour) {
     s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, 5));
     // The duplicate follows hour 5's row; hour 5 itself is on line hot_water_line(5).
     const int dup_line = hot_water_line(5) + 1;
-    expect_input_error([&] { load_inputs(s); },
-                       {s.hot_water_share_csv.string() + ":" + std::to_string(dup_line),
-                        "hour 5 appears twice",
-                        "first on line " + std::to_string(hot_water_line(5))});
+    expect_input_error(
+        [&] { load_inputs(s); },
+        {s.hot_water_share_csv.string() + ":" + std::to_string(dup_line), "hour 5 appears twice",
+         "first on line " + std::to_string(hot_water_line(5))});
 }
 
 TEST(InputsErrors, DuplicateAmbientHour) {
@@ -164,8 +165,7 @@ TEST(InputsErrors, DuplicateAmbientHour) {
     t << "C,3,7,16\n";  // line 2 + 5*288 = 1442
     s.ambient_csv = dir.write("ambient.csv", t.str());
     expect_input_error([&] { load_inputs(s); },
-                       {s.ambient_csv.string() + ":1442", "appears twice", "month 3",
-                        "hour 7"});
+                       {s.ambient_csv.string() + ":1442", "appears twice", "month 3", "hour 7"});
 }
 
 TEST(InputsErrors, MissingMonth) {
@@ -211,7 +211,8 @@ TEST(Inputs, ByteOrderMarkAndCrLfAreAccepted) {
     for (char c : cold) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     s.cold_water_csv = dir.write("cold.csv", crlf);
     std::string hot;
-    for (char c : "\xEF\xBB\xBF" + hot_water_csv()) hot += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    for (char c : "\xEF\xBB\xBF" + hot_water_csv())
+        hot += c == '\n' ? std::string("\r\n") : std::string(1, c);
     s.hot_water_share_csv = dir.write("hot.csv", hot);
     Inputs in;
     ASSERT_NO_THROW(in = load_inputs(s));

@@ -27,7 +27,9 @@ using kernels::ThermalBlock;
 
 constexpr int DAYS = 2;
 
-std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
+std::uint32_t bits(float x) {
+    return std::bit_cast<std::uint32_t>(x);
+}
 
 // First lane whose state differs in any bit, or -1.
 int first_difference(const ThermalBlock& a, const ThermalBlock& b, int active) {
@@ -44,10 +46,10 @@ int first_difference(const ThermalBlock& a, const ThermalBlock& b, int active) {
 std::string describe(const ThermalBlock& a, const ThermalBlock& b, int i) {
     std::ostringstream s;
     s.precision(9);
-    s << "lane " << i << ": theta " << a.theta_c[i] << " vs " << b.theta_c[i] << ", on "
-      << a.on[i] << " vs " << b.on[i] << ", f " << a.hot_fraction[i] << " vs "
-      << b.hot_fraction[i] << ", episodes " << a.episodes[i] << " vs " << b.episodes[i]
-      << ", cold " << a.cold_episodes[i] << " vs " << b.cold_episodes[i];
+    s << "lane " << i << ": theta " << a.theta_c[i] << " vs " << b.theta_c[i] << ", on " << a.on[i]
+      << " vs " << b.on[i] << ", f " << a.hot_fraction[i] << " vs " << b.hot_fraction[i]
+      << ", episodes " << a.episodes[i] << " vs " << b.episodes[i] << ", cold "
+      << a.cold_episodes[i] << " vs " << b.cold_episodes[i];
     return s.str();
 }
 
@@ -76,9 +78,9 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
         for (int month : {2, 8})
             for (const char* zone : {"B", "E"})
                 for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
-                    SCOPED_TRACE(testing::Message() << "class " << c.name << ", month " << month
-                                                    << ", zone " << zone << ", heaters " << first
-                                                    << "+" << active);
+                    SCOPED_TRACE(testing::Message()
+                                 << "class " << c.name << ", month " << month << ", zone " << zone
+                                 << ", heaters " << first << "+" << active);
                     ++combinations;
                     const double cold_c = in.cold_water_c[month - 1];
                     const HourlyProfile& ambient = in.ambient_c.at(zone)[month - 1];
@@ -98,13 +100,16 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                     sample_households(s, id, ref_philox, hh, initial);
                     // The kernel's own vectorised generator gives the same households.
                     sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
-                    ASSERT_EQ(std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c), 0);
-                    ASSERT_EQ(std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c), 0);
+                    ASSERT_EQ(
+                        std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c), 0);
+                    ASSERT_EQ(
+                        std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c), 0);
                     ASSERT_EQ(std::memcmp(hh.cooled, hh_kernel.cooled, sizeof hh.cooled), 0);
                     ASSERT_EQ(hh.active_heaters, active);
                     ASSERT_EQ(hh_kernel.active_heaters, active);
                     ASSERT_EQ(first_difference(initial, initial_kernel, BLOCK_HEATERS), -1);
-                    FlowRows flows(model.max_duration_min()), flows_kernel(model.max_duration_min());
+                    FlowRows flows(model.max_duration_min()),
+                        flows_kernel(model.max_duration_min());
                     const std::size_t row_floats =
                         std::size_t(MINUTES_PER_DAY + model.max_duration_min()) * BLOCK_HEATERS;
                     std::array<ThermalBlock, 3> ref, ker, ref_day, ker_day;
@@ -146,15 +151,17 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                             kernels::step_block_reference(
                                 params[oc], hh, ref_day[oc], flows.data(),
                                 {0, MINUTES_PER_DAY, measured ? d_ref.data() : nullptr});
-                            kernel.step_block(params[oc], hh, ker_day[oc], flows.data(),
-                                              {0, MINUTES_PER_DAY, measured ? d_ker.data() : nullptr});
+                            kernel.step_block(
+                                params[oc], hh, ker_day[oc], flows.data(),
+                                {0, MINUTES_PER_DAY, measured ? d_ker.data() : nullptr});
                             const int a = first_difference(ref_day[oc], ker_day[oc], active);
                             const int b = first_difference(ref_day[oc], ref[oc], active);
-                            ASSERT_EQ(a, -1) << "whole-day call, OC " << OC_NAMES[oc] << ", day "
-                                             << day << ": " << describe(ref_day[oc], ker_day[oc], a);
-                            ASSERT_EQ(b, -1) << "whole-day vs minute calls, OC " << OC_NAMES[oc]
-                                             << ", day " << day << ": "
-                                             << describe(ref_day[oc], ref[oc], b);
+                            ASSERT_EQ(a, -1)
+                                << "whole-day call, OC " << OC_NAMES[oc] << ", day " << day << ": "
+                                << describe(ref_day[oc], ker_day[oc], a);
+                            ASSERT_EQ(b, -1)
+                                << "whole-day vs minute calls, OC " << OC_NAMES[oc] << ", day "
+                                << day << ": " << describe(ref_day[oc], ref[oc], b);
                             ASSERT_EQ(d_ref, d_ker);
                             ASSERT_EQ(d_ref, n_ref);
                         }

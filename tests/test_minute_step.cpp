@@ -3,13 +3,12 @@
 // hand computation, the mixing rule (6), episodes, the thermostat (2) and the power count.
 #include <gtest/gtest.h>
 
-#include <xsimd/memory/xsimd_aligned_allocator.hpp>
-
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "kernels.hpp"
 #include "model_run.hpp"
@@ -35,17 +34,17 @@ constexpr double ROOM_C = 22.0;  // between T_e,min and T_e,max: T_e = ambient
 
 // eq. (1), explicit Euler over one minute, in double.
 double euler_c(double t_c, double room_c, double cold_c, double hot_flow_lpm, int q) {
-    return t_c + STEP_S * (-(t_c - room_c) / (R_C_PER_W * SW * V_L * RHO) -
-                           hot_flow_lpm / (60.0 * V_L) * (t_c - cold_c) +
-                           q * P_W / (SW * V_L * RHO));
+    return t_c +
+           STEP_S * (-(t_c - room_c) / (R_C_PER_W * SW * V_L * RHO) -
+                     hot_flow_lpm / (60.0 * V_L) * (t_c - cold_c) + q * P_W / (SW * V_L * RHO));
 }
 
 // Error bound of the float step: every term of eq. (1) is a product of a few float-rounded
 // factors (each off by at most 2^-24 relative) and the sums round once more, so the result
 // is within a few units of 2^-24 times the sum of the magnitudes involved. 16 units covers
 // the at most ~8 roundings on any path with a factor of two to spare.
-double step_tolerance(double theta_c, double t_c, double room_c, double cold_c,
-                      double hot_flow_lpm, int q) {
+double step_tolerance(double theta_c, double t_c, double room_c, double cold_c, double hot_flow_lpm,
+                      int q) {
     const double loss = STEP_S * std::abs(t_c - room_c) / (R_C_PER_W * SW * V_L * RHO);
     const double drain = STEP_S * hot_flow_lpm / (60.0 * V_L) * std::abs(t_c - cold_c);
     const double heat = STEP_S * q * P_W / (SW * V_L * RHO);
@@ -117,8 +116,8 @@ TEST(MinuteStep, NoDrawMatchesExplicitEuler) {
     const int minute = 600;
     b.step(minute, minute + 1);
     for (int i = 0; i < lane; ++i) {
-        SCOPED_TRACE(testing::Message() << "lane " << i << ", theta " << before.theta_c[i]
-                                        << ", q " << before.on[i]);
+        SCOPED_TRACE(testing::Message()
+                     << "lane " << i << ", theta " << before.theta_c[i] << ", q " << before.on[i]);
         const int q = int(before.on[i]);
         const double t = T_SP + double(before.theta_c[i]);
         const double expected = euler_c(t, ROOM_C, b.cold_c, 0.0, q) - T_SP;
@@ -172,8 +171,8 @@ TEST(MinuteStep, TankAtOrBelowDesiredTemperatureGivesUndilutedWaterAndAColdEpiso
         Bench b;
         const float at_desired = float(T_DESIRED - T_SP);  // T = T* exactly: -25
         ASSERT_EQ(double(at_desired), T_DESIRED - T_SP);
-        const float thetas[] = {at_desired, at_desired - 5.0f,
-                                std::nextafter(at_desired, 0.0f), at_desired + 1.0f};
+        const float thetas[] = {at_desired, at_desired - 5.0f, std::nextafter(at_desired, 0.0f),
+                                at_desired + 1.0f};
         const bool cold[] = {true, true, false, false};
         const int minute = 19 * 60;
         for (int i = 0; i < 4; ++i) {
@@ -182,8 +181,8 @@ TEST(MinuteStep, TankAtOrBelowDesiredTemperatureGivesUndilutedWaterAndAColdEpiso
         }
         b.step(minute, minute + 1, measured);
         for (int i = 0; i < 4; ++i) {
-            SCOPED_TRACE(testing::Message() << "lane " << i << ", T - T* = "
-                                            << double(thetas[i]) + T_SP - T_DESIRED);
+            SCOPED_TRACE(testing::Message()
+                         << "lane " << i << ", T - T* = " << double(thetas[i]) + T_SP - T_DESIRED);
             const double t = T_SP + double(thetas[i]);
             const double f = cold[i] ? 1.0 : (T_DESIRED - b.cold_c) / (t - b.cold_c);
             if (cold[i])
@@ -271,15 +270,15 @@ TEST(MinuteStep, ThermostatAtAndAroundBothThresholds) {
         int q_before, q_after;
     };
     const Case cases[] = {
-        {d, 1, 1},                        // exactly +Delta: not above, stays on
-        {d, 0, 0},                        // exactly +Delta, off: stays off
-        {std::nextafter(d, up), 1, 0},    // just above +Delta: turns off
+        {d, 1, 1},                      // exactly +Delta: not above, stays on
+        {d, 0, 0},                      // exactly +Delta, off: stays off
+        {std::nextafter(d, up), 1, 0},  // just above +Delta: turns off
         {std::nextafter(d, up), 0, 0},
         {-d, 0, 0},                       // exactly -Delta: not below, keeps off
         {-d, 1, 1},                       // exactly -Delta: keeps on
         {std::nextafter(-d, -up), 0, 1},  // just below -Delta: turns on
         {std::nextafter(-d, -up), 1, 1},
-        {0.0f, 0, 0},                     // inside the band: keeps its state
+        {0.0f, 0, 0},  // inside the band: keeps its state
         {0.0f, 1, 1},
         {std::nextafter(d, 0.0f), 1, 1},
         {std::nextafter(-d, 0.0f), 0, 0},
@@ -295,7 +294,8 @@ TEST(MinuteStep, ThermostatAtAndAroundBothThresholds) {
     for (int i = n; i < BLOCK_HEATERS; ++i) b.st.theta_c[i] = 0.0f;
     b.step(0, 1);
     for (int i = 0; i < n; ++i) {
-        SCOPED_TRACE(testing::Message() << "theta " << cases[i].theta << " q " << cases[i].q_before);
+        SCOPED_TRACE(testing::Message()
+                     << "theta " << cases[i].theta << " q " << cases[i].q_before);
         EXPECT_EQ(b.st.theta_c[i], cases[i].theta);
         EXPECT_EQ(b.st.on[i], float(cases[i].q_after));
     }

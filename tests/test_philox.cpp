@@ -1,8 +1,7 @@
 // The counter-based generator of SPEC.md section 4: Random123's known-answer vectors for
 // Philox4x32-10, philox() against r123 with key = {seed, stream}, and the uniform maps.
-#include <gtest/gtest.h>
-
 #include <Random123/philox.h>
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <random>
@@ -10,7 +9,6 @@
 #include <vector>
 
 #include "kernel_table.hpp"
-
 #include "random_streams.hpp"
 
 namespace ewhflex {
@@ -29,21 +27,21 @@ Words r123_philox(Words c, std::array<std::uint32_t, 2> k) {
 TEST(Philox, KnownAnswerVectors) {
     EXPECT_EQ(r123_philox({0, 0, 0, 0}, {0, 0}),
               (Words{0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}));
-    EXPECT_EQ(r123_philox({0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
-                          {0xffffffff, 0xffffffff}),
-              (Words{0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}));
-    EXPECT_EQ(r123_philox({0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344},
-                          {0xa4093822, 0x299f31d0}),
-              (Words{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
+    EXPECT_EQ(
+        r123_philox({0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff}, {0xffffffff, 0xffffffff}),
+        (Words{0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}));
+    EXPECT_EQ(
+        r123_philox({0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344}, {0xa4093822, 0x299f31d0}),
+        (Words{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
 }
 
 TEST(Philox, EngineCallIsR123WithSeedAndStreamAsKey) {
     // philox(seed, stream, c0..c3): counter {c0, c1, c2, c3}, key {seed, stream}.
     EXPECT_EQ(philox(0, Stream(0), 0, 0, 0, 0),
               (PhiloxWords{0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}));
-    EXPECT_EQ(philox(0xa4093822, Stream(0x299f31d0), 0x243f6a88, 0x85a308d3, 0x13198a2e,
-                     0x03707344),
-              (PhiloxWords{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
+    EXPECT_EQ(
+        philox(0xa4093822, Stream(0x299f31d0), 0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344),
+        (PhiloxWords{0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}));
     std::mt19937 rng(2024);
     for (int i = 0; i < 20000; ++i) {
         const std::uint32_t seed = rng(), c0 = rng(), c1 = rng(), c2 = rng(), c3 = rng();
@@ -99,7 +97,8 @@ TEST(Philox, UniformBelowIsInRangeAndEven) {
     }
     // Exactly floor(x n / 2^32): each of the 10 values takes 2^32/10 words (+-1).
     for (int k = 0; k < 10; ++k) {
-        const std::uint64_t first = (std::uint64_t(k) << 32) / 10 + ((std::uint64_t(k) << 32) % 10 != 0);
+        const std::uint64_t first =
+            (std::uint64_t(k) << 32) / 10 + ((std::uint64_t(k) << 32) % 10 != 0);
         EXPECT_EQ(uniform_below(std::uint32_t(first), 10), k);
         if (first > 0) {
             EXPECT_EQ(uniform_below(std::uint32_t(first - 1), 10), k - 1);
@@ -116,7 +115,8 @@ TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
     if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
     std::mt19937 rng(31337);
     for (int count : {kernels::PHILOX_BATCH_ALIGN, 64, 128 + kernels::PHILOX_BATCH_ALIGN, 1024}) {
-        std::vector<std::uint32_t> c1(static_cast<std::size_t>(count)), c3(static_cast<std::size_t>(count));
+        std::vector<std::uint32_t> c1(static_cast<std::size_t>(count)),
+            c3(static_cast<std::size_t>(count));
         for (auto& x : c1) x = rng();
         for (auto& x : c3) x = rng();
         const std::uint32_t k0 = rng(), k1 = 1 + rng() % 3, c0 = rng(), c2 = rng();
@@ -124,7 +124,8 @@ TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
         std::vector<std::uint32_t> out(std::size_t(4 * stride), 0xABABABABu);
         k.philox_batch({k0, k1, c0, c2, c1.data(), c3.data(), count, out.data(), stride});
         for (int i = 0; i < count; ++i) {
-            const PhiloxWords want = philox(k0, Stream(k1), c0, c1[std::size_t(i)], c2, c3[std::size_t(i)]);
+            const PhiloxWords want =
+                philox(k0, Stream(k1), c0, c1[std::size_t(i)], c2, c3[std::size_t(i)]);
             for (int w = 0; w < 4; ++w)
                 ASSERT_EQ(out[std::size_t(w * stride + i)], want[std::size_t(w)])
                     << k.name << ": counter " << i << " of " << count << ", word " << w;
@@ -135,7 +136,8 @@ TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
                 EXPECT_EQ(out[std::size_t(w * stride + i)], 0xABABABABu);
     }
     // Known answer through the batch path.
-    std::vector<std::uint32_t> c1(kernels::PHILOX_BATCH_ALIGN, 0), c3(kernels::PHILOX_BATCH_ALIGN, 0);
+    std::vector<std::uint32_t> c1(kernels::PHILOX_BATCH_ALIGN, 0),
+        c3(kernels::PHILOX_BATCH_ALIGN, 0);
     std::vector<std::uint32_t> out(4 * kernels::PHILOX_BATCH_ALIGN);
     k.philox_batch({0, 0, 0, 0, c1.data(), c3.data(), kernels::PHILOX_BATCH_ALIGN, out.data(),
                     kernels::PHILOX_BATCH_ALIGN});

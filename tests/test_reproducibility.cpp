@@ -2,7 +2,6 @@
 // bits for any thread count and any kernel, and a sub-aggregate type is the same households in
 // every area that contains its zone.
 #include <gtest/gtest.h>
-
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -38,9 +37,9 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 void expect_identical(const ModelRun& a, const ModelRun& b) {
     ASSERT_EQ(a.types.size(), b.types.size());
-    for (std::size_t t = 0; t < a.types.size(); ++t) EXPECT_EQ(a.types[t].type_id, b.types[t].type_id);
-    EXPECT_EQ(std::memcmp(a.quarter_p99_l.data(), b.quarter_p99_l.data(),
-                          sizeof(a.quarter_p99_l)),
+    for (std::size_t t = 0; t < a.types.size(); ++t)
+        EXPECT_EQ(a.types[t].type_id, b.types[t].type_id);
+    EXPECT_EQ(std::memcmp(a.quarter_p99_l.data(), b.quarter_p99_l.data(), sizeof(a.quarter_p99_l)),
               0);
     ASSERT_EQ(a.set_points.size(), b.set_points.size());
     for (std::size_t c = 0; c < a.set_points.size(); ++c)
@@ -77,7 +76,9 @@ void expect_identical(const ModelRun& a, const ModelRun& b) {
     }
 }
 
-const kernels::Kernel& reference_kernel() { return kernels::select_kernel("reference"); }
+const kernels::Kernel& reference_kernel() {
+    return kernels::select_kernel("reference");
+}
 
 const ModelRun& reference_one_thread() {
     static const ModelRun r = run_with(small_scenario(), reference_kernel(), 1);

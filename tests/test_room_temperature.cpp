@@ -3,10 +3,9 @@
 // room temperature T_e the kernel used can be read back from the change.
 #include <gtest/gtest.h>
 
-#include <xsimd/memory/xsimd_aligned_allocator.hpp>
-
 #include <cmath>
 #include <vector>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "block_inputs.hpp"
 #include "kernel_table.hpp"
@@ -21,7 +20,9 @@ namespace {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-double float_ulp(double x) { return std::ldexp(1.0, std::ilogb(float(x)) - 23); }
+double float_ulp(double x) {
+    return std::ldexp(1.0, std::ilogb(float(x)) - 23);
+}
 
 struct Lane {
     float room_min, room_max;
@@ -30,8 +31,8 @@ struct Lane {
 
 // Room thresholds of the lanes: T_e,min in [18,20], T_e,max in [24,26].
 const Lane LANES[] = {
-    {19.0f, 25.0f, false}, {19.0f, 25.0f, true},  {18.2f, 24.1f, true},
-    {19.8f, 25.9f, false}, {19.8f, 25.9f, true},  {18.2f, 24.1f, false},
+    {19.0f, 25.0f, false}, {19.0f, 25.0f, true}, {18.2f, 24.1f, true},
+    {19.8f, 25.9f, false}, {19.8f, 25.9f, true}, {18.2f, 24.1f, false},
 };
 constexpr int N_LANES = 6;
 
@@ -43,7 +44,7 @@ double expected_room_c(const Lane& l, double ambient) {
 }
 
 class RoomTemperature : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         const Inputs& in = test::paper_inputs();
         // Each hour's ambient value tests one branch for some of the lanes.
@@ -98,9 +99,12 @@ TEST_F(RoomTemperature, EveryBranchOfTheRuleThroughTheKernel) {
             const Lane& l = LANES[i % N_LANES];
             const double a = ambient_[hour];
             const double expected = expected_room_c(l, a);
-            if (a < l.room_min) ++below;
-            else if (a > l.room_max) (l.cooled ? above_cooled : above_not_cooled)++;
-            else ++between;
+            if (a < l.room_min)
+                ++below;
+            else if (a > l.room_max)
+                (l.cooled ? above_cooled : above_not_cooled)++;
+            else
+                ++between;
             ASSERT_EQ(st.on[i], 0.0f);
             EXPECT_NEAR(room_used_c(THETA0, st.theta_c[i]), expected, tolerance_c(expected))
                 << "hour " << hour << ", ambient " << a << ", lane " << i << " (T_e,min "
@@ -144,9 +148,9 @@ TEST(RoomTemperatureInputs, SampledHouseholdsFollowSection3) {
     kernels::HouseholdBlock hh;
     kernels::ThermalBlock st;
     for (int b = 0; b < BLOCKS; ++b) {
-        sample_households(s, {s.seed, subaggregate_type_id("B", "80l"), long(b) * BLOCK_HEATERS,
-                              BLOCK_HEATERS},
-                          kernels::select_kernel("reference").philox_batch, hh, st);
+        sample_households(
+            s, {s.seed, subaggregate_type_id("B", "80l"), long(b) * BLOCK_HEATERS, BLOCK_HEATERS},
+            kernels::select_kernel("reference").philox_batch, hh, st);
         for (int i = 0; i < BLOCK_HEATERS; ++i) {
             ASSERT_GE(hh.room_min_c[i], 18.0f);
             ASSERT_LE(hh.room_min_c[i], 20.0f);

@@ -44,8 +44,8 @@ TEST(Scenario, PaperFile) {
     EXPECT_EQ(s.water_specific_heat, 4186.0);
     EXPECT_EQ(s.water_density, 1.0);
     // Data paths resolved against the scenario's folder, and present.
-    for (const auto& p : {s.classes_csv, s.areas_csv, s.ambient_csv, s.cold_water_csv,
-                          s.hot_water_share_csv})
+    for (const auto& p :
+         {s.classes_csv, s.areas_csv, s.ambient_csv, s.cold_water_csv, s.hot_water_share_csv})
         EXPECT_TRUE(std::filesystem::is_regular_file(p)) << p;
     EXPECT_EQ(s.hot_water_share_csv.filename(), "en12831_3_zero_01_05.csv");
 }
@@ -64,15 +64,13 @@ void expect_scenario_error(const std::string& toml, int line,
                            std::initializer_list<std::string> fragments) {
     TempDir dir;
     const auto file = dir.write("bad.toml", toml);
-    const std::string message =
-        expect_input_error([&] { load_scenario(file); }, fragments);
+    const std::string message = expect_input_error([&] { load_scenario(file); }, fragments);
     EXPECT_NE(message.find(file.string() + ":" + std::to_string(line) + ":"), std::string::npos)
         << "expected '" << file.string() << ":" << line << ":' in: " << message;
 }
 
 TEST(ScenarioErrors, UnknownKeySuggestsTheNearestOne) {
-    expect_scenario_error("[run]\nseed = 1\nheatrs = 5\n", 3,
-                          {"heatrs", "did you mean 'heaters'"});
+    expect_scenario_error("[run]\nseed = 1\nheatrs = 5\n", 3, {"heatrs", "did you mean 'heaters'"});
 }
 
 TEST(ScenarioErrors, UnknownTableSuggestsTheNearestOne) {
@@ -83,7 +81,8 @@ TEST(ScenarioErrors, UnknownTableSuggestsTheNearestOne) {
 TEST(ScenarioErrors, WrongType) {
     expect_scenario_error("[run]\nheaters = \"many\"\n", 2, {"run.heaters", "whole number"});
     expect_scenario_error("[run]\nheaters = 12.5\n", 2, {"run.heaters", "whole number"});
-    expect_scenario_error("[thermal]\ndeadband_c = \"wide\"\n", 2, {"thermal.deadband_c", "number"});
+    expect_scenario_error("[thermal]\ndeadband_c = \"wide\"\n", 2,
+                          {"thermal.deadband_c", "number"});
     expect_scenario_error("[run]\nareas = \"Sicily\"\n", 2, {"run.areas", "array"});
 }
 

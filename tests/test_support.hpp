@@ -19,11 +19,11 @@ namespace ewhflex::test {
 
 // A fresh folder per test (ctest may run tests of this binary in parallel processes).
 class TempDir {
-public:
+  public:
     TempDir() {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = std::string("ewhflex_") + (info ? info->test_suite_name() : "x") +
-                           "_" + (info ? info->name() : "y") + "_" + std::to_string(::getpid());
+        std::string name = std::string("ewhflex_") + (info ? info->test_suite_name() : "x") + "_" +
+                           (info ? info->name() : "y") + "_" + std::to_string(::getpid());
         for (char& c : name)
             if (c == '/') c = '_';
         path_ = std::filesystem::temp_directory_path() / name;
@@ -46,7 +46,7 @@ public:
         return p;
     }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 

@@ -2,7 +2,6 @@
 // root, the maximum over quarters, and the nearest-rank 99th percentile of the quarter volumes
 // against a brute force that keeps every value.
 #include <gtest/gtest.h>
-
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -80,7 +79,7 @@ TEST(T0min, DayValueIsTheMaximumOverAllQuarters) {
     for (int trial = 0; trial < 50; ++trial) {
         for (int q = 0; q < QUARTERS_PER_DAY; ++q)
             v[q] = double((q * 7919 + trial * 104729) % 997) / 10.0;  // 0 .. 99.6 l
-        const int peak = (trial * 37) % QUARTERS_PER_DAY;  // odd and even quarters alike
+        const int peak = (trial * 37) % QUARTERS_PER_DAY;             // odd and even quarters alike
         v[peak] = 120.0 + trial;
         double expected = 40.0;
         for (int q = 0; q < QUARTERS_PER_DAY; ++q)
