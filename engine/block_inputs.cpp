@@ -34,8 +34,7 @@ void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatc
 }
 
 FlowRows::FlowRows(int max_duration_min)
-    : tail_rows_(max_duration_min),
-      rows_(std::size_t(MINUTES_PER_DAY + max_duration_min) * BLOCK_HEATERS, 0.0f) {}
+    : rows_(std::size_t(MINUTES_PER_DAY + max_duration_min) * BLOCK_HEATERS, 0.0f) {}
 
 void FlowRows::add_day(const DrawModel& model, const BlockId& id, std::uint32_t day,
                        kernels::PhiloxBatchFn philox) {

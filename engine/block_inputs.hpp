@@ -50,7 +50,6 @@ class FlowRows {
     const float* data() const { return rows_.data(); }
 
   private:
-    int tail_rows_;
     std::vector<float, xsimd::aligned_allocator<float, 64>> rows_;
     std::vector<Span> written_;
     CounterBatch counts_, draws_;  // reused from day to day
