@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -17,8 +18,12 @@ struct FlexPoint {
     // flex_mw is the same clipped at zero.
     double raw_lo_mw = 0.0;
     double raw_hi_mw = 0.0;
-    double flex_lo_mw() const { return std::max(0.0, raw_lo_mw); }
-    double flex_hi_mw() const { return std::max(0.0, raw_hi_mw); }
+    double flex_lo_mw() const { return clip(raw_lo_mw); }
+    double flex_hi_mw() const { return clip(raw_hi_mw); }
+
+  private:
+    // NaN (no interval) stays NaN: std::max(0, NaN) would print a misleading 0.
+    static double clip(double v) { return std::isnan(v) ? v : std::max(0.0, v); }
 };
 
 // margin_mw[t] is P^max - P^b (upward) or P^b - P^min (downward), t = 0..1439; the typical
