@@ -228,7 +228,12 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
         const bool finished = std::filesystem::exists(folder / DONE_MARKER);
         if (!finished) {
             const auto start = std::chrono::steady_clock::now();
-            const ModelRun r = run_model(c.scenario, c.inputs, kernel, {}, &cache);
+            Progress simulations;
+            if (progress.on_simulation_done)
+                simulations.on_simulation_done = [&](int done, int total) {
+                    progress.on_simulation_done(c, done, total);
+                };
+            const ModelRun r = run_model(c.scenario, c.inputs, kernel, simulations, &cache);
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             OutputDir out(folder);

@@ -33,6 +33,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
 
 struct SweepProgress {
     std::function<void(const SweepCase&, bool skipped, int done, int total)> on_case_done;
+    // Sub-aggregate simulations finished within the case being run.
+    std::function<void(const SweepCase&, int done, int total)> on_simulation_done;
 };
 
 // Runs the cases not yet finished in `out_dir` and assembles the combined tables. Throws

@@ -92,8 +92,11 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
          {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
         std::filesystem::remove(resumed / t);
     int skipped = 0, ran = 0;
-    run_sweep(sw, resumed, k, 2,
-              {[&](const SweepCase&, bool was_done, int, int) { (was_done ? skipped : ran)++; }});
+    SweepProgress count;
+    count.on_case_done = [&](const SweepCase&, bool was_done, int, int) {
+        (was_done ? skipped : ran)++;
+    };
+    run_sweep(sw, resumed, k, 2, count);
     EXPECT_EQ(skipped, 3);
     EXPECT_EQ(ran, 1);
     for (const char* t :

@@ -174,8 +174,13 @@ int command_sweep(const RunOptions& o) {
                      sweep.cases.size(), sweep.axes.size(), std::string(kernel.name).c_str(),
                      threads);
     const bool tty = ::isatty(STDERR_FILENO);
-    SweepProgress progress{[&](const SweepCase& c, bool skipped, int done, int total) {
+    // On a terminal one updating line (cases, and simulations within the running case);
+    // otherwise a plain line per case.
+    std::mutex print_mutex;
+    SweepProgress progress;
+    progress.on_case_done = [&](const SweepCase& c, bool skipped, int done, int total) {
         if (o.quiet) return;
+        std::lock_guard lock(print_mutex);
         const double elapsed = ProgressPrinter::seconds_since(start);
         std::string values;
         for (std::size_t a = 0; a < sweep.axes.size(); ++a)
@@ -184,7 +189,15 @@ int command_sweep(const RunOptions& o) {
                      tty ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
                      values.c_str(), elapsed, elapsed / done * (total - done),
                      tty && done < total ? "" : "\n");
-    }};
+    };
+    if (tty)
+        progress.on_simulation_done = [&](const SweepCase& c, int done, int total) {
+            if (o.quiet) return;
+            std::lock_guard lock(print_mutex);
+            std::fprintf(stderr, "\r\033[Kcase %d/%zu running: simulations %d/%d, %.1f s elapsed",
+                         c.index + 1, sweep.cases.size(), done, total,
+                         ProgressPrinter::seconds_since(start));
+        };
     run_sweep(sweep, o.out, kernel, threads, progress);
     // Sweep-level figures only; per-case figures on demand: tools/plot.py OUT --per-case.
     if (!o.no_plots) draw_figures(o.out, o.quiet, "--no-per-case");
