@@ -225,11 +225,7 @@ TEST_P(FlowRowsKernel, RowsAreTheSumOfEachHeatersDraws) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, FlowRowsKernel,
-                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
-                         [](const auto& info) {
-                             return std::string(kernels::kernel_table()[info.param].name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Kernels, FlowRowsKernel, test::every_kernel(), test::kernel_name);
 
 }  // namespace
 }  // namespace ewhflex

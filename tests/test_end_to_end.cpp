@@ -18,13 +18,7 @@ using kernels::MINUTES_PER_DAY;
 constexpr double Z = 4.5;  // standard errors allowed for statistical comparisons
 
 const Scenario& scenario() {
-    static const Scenario s = [] {
-        Scenario x = test::paper_scenario();
-        x.heaters = 2000;
-        x.t0min_profiles = 20000;
-        x.months = {2, 8};
-        return x;
-    }();
+    static const Scenario s = test::small_paper_scenario(2000, 20000, {2, 8});
     return s;
 }
 

@@ -35,10 +35,7 @@ TEST(WindowEnergy, MatchesBruteForceIntegralIncludingMidnight) {
 }
 
 TEST(DailyEnergy, IntegratesTheProfilesAndOrdersTheOperatingConditions) {
-    Scenario s = test::paper_scenario();
-    s.heaters = 640;
-    s.t0min_profiles = 2000;
-    s.months = {8};
+    const Scenario s = test::small_paper_scenario(640, 2000, {8});
     const Inputs& in = test::paper_inputs();
     const ModelRun r = run_model(s, in, kernels::select_kernel(""));
     std::istringstream csv(energy_csv(s, in, r));

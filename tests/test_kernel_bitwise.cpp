@@ -181,11 +181,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     RecordProperty("cold_episodes", int(cold));
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, KernelBitwise,
-                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
-                         [](const auto& info) {
-                             return std::string(kernels::kernel_table()[info.param].name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Kernels, KernelBitwise, test::every_kernel(), test::kernel_name);
 
 }  // namespace
 }  // namespace ewhflex

@@ -10,6 +10,7 @@
 
 #include "kernel_table.hpp"
 #include "random_streams.hpp"
+#include "test_support.hpp"
 
 namespace ewhflex {
 namespace {
@@ -147,11 +148,7 @@ TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
     EXPECT_EQ(out[std::size_t(3 * kernels::PHILOX_BATCH_ALIGN)], 0x9b00dbd8u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, PhiloxBatchKernel,
-                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
-                         [](const auto& info) {
-                             return std::string(kernels::kernel_table()[info.param].name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Kernels, PhiloxBatchKernel, test::every_kernel(), test::kernel_name);
 
 }  // namespace
 }  // namespace ewhflex

@@ -15,11 +15,7 @@ namespace ewhflex {
 namespace {
 
 Scenario small_scenario() {
-    Scenario s = test::paper_scenario();
-    s.heaters = 300;  // four full blocks and a partial one of 44
-    s.t0min_profiles = 2000;
-    s.months = {2, 8};
-    return s;
+    return test::small_paper_scenario(300, 2000, {2, 8});  // four full blocks and one of 44
 }
 
 ModelRun run_with(const Scenario& s, const kernels::Kernel& k, int threads) {
@@ -108,11 +104,7 @@ TEST_P(EveryKernel, BitIdenticalToReference) {
     expect_identical(reference_one_thread(), run_with(small_scenario(), k, 2));
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, EveryKernel,
-                         ::testing::Range<std::size_t>(0, kernels::kernel_table().size()),
-                         [](const auto& info) {
-                             return std::string(kernels::kernel_table()[info.param].name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Kernels, EveryKernel, test::every_kernel(), test::kernel_name);
 
 TEST(CommonRandomNumbers, ATypeIsTheSameHouseholdsInEveryArea) {
     Scenario alone = small_scenario();

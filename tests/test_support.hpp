@@ -10,9 +10,11 @@
 #include <functional>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "input_error.hpp"
 #include "inputs.hpp"
+#include "kernel_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex::test {
@@ -73,6 +75,24 @@ inline std::string expect_input_error(const std::function<void()>& f,
 inline const Scenario& paper_scenario() {
     static const Scenario s = load_scenario(default_scenario_path());
     return s;
+}
+
+// The paper's scenario made small enough for a test: N heaters, L T_0^min profiles, months.
+inline Scenario small_paper_scenario(long heaters, long t0min_profiles, std::vector<int> months) {
+    Scenario s = paper_scenario();
+    s.heaters = heaters;
+    s.t0min_profiles = t0min_profiles;
+    s.months = std::move(months);
+    return s;
+}
+
+// Parameters of a test over every compiled kernel (index into kernels::kernel_table()), and
+// their names in test output: INSTANTIATE_TEST_SUITE_P(Kernels, X, every_kernel(), kernel_name).
+inline auto every_kernel() {
+    return ::testing::Range<std::size_t>(0, kernels::kernel_table().size());
+}
+inline std::string kernel_name(const ::testing::TestParamInfo<std::size_t>& info) {
+    return std::string(kernels::kernel_table()[info.param].name);
 }
 
 inline const Inputs& paper_inputs() {

@@ -115,10 +115,7 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
 }
 
 TEST(Sweep, CasesThatDifferOnlyInAreasShareSimulations) {
-    Scenario s = test::paper_scenario();
-    s.heaters = 256;
-    s.t0min_profiles = 500;
-    s.months = {5};
+    const Scenario s = test::small_paper_scenario(256, 500, {5});
     const Inputs& in = test::paper_inputs();
     const kernels::Kernel& k = kernels::select_kernel("");
     SimulationCache cache;
