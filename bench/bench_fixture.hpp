@@ -1,6 +1,9 @@
-// Real scenario data for the benchmarks: the paper's scenario, zone B, class 80 l, August,
-// households and one day of draws of one block, exactly as a run would make them.
+// Real scenario data for the benchmarks: the paper's scenario, zone B, class 80 l, households
+// and one day of draws of one block, exactly as a run would make them, and the base-OC
+// constants of the paper's four months (August first).
 #pragma once
+
+#include <array>
 
 #include "block_inputs.hpp"
 #include "draw_model.hpp"
@@ -15,7 +18,7 @@ struct PaperBlock {
     Scenario scenario;
     Inputs inputs;
     DrawModel draws;
-    kernels::StepParams params;
+    std::array<kernels::StepParams, 4> months;  // Aug, Feb, May, Nov
     BlockId id;
     kernels::HouseholdBlock households;
     kernels::ThermalBlock initial;
@@ -31,13 +34,17 @@ struct PaperBlock {
         : scenario(load_scenario(default_scenario_path())),
           inputs(load_inputs(scenario)),
           draws(scenario, inputs.hot_water_share_percent),
-          params(make_step_params(scenario, inputs.classes[1], inputs.cold_water_c[7],
-                                  inputs.ambient_c.at("B")[7], scenario.base_setpoint_c)),
+          months{month_params(8), month_params(2), month_params(5), month_params(11)},
           id{scenario.seed, subaggregate_type_id("B", "80l"), 0, kernels::BLOCK_HEATERS},
           flows(draws.max_duration_min()) {
         const kernels::Kernel& k = kernels::select_kernel("reference");
         sample_households(scenario, id, k.philox_batch, households, initial);
         flows.add_day(draws, id, 0, k.philox_batch);
+    }
+
+    kernels::StepParams month_params(int month) const {
+        return make_step_params(scenario, inputs.classes[1], inputs.cold_water_c[month - 1],
+                                inputs.ambient_c.at("B")[month - 1], scenario.base_setpoint_c);
     }
 };
 

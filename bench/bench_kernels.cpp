@@ -9,24 +9,31 @@ namespace {
 
 using namespace ewhflex;
 
-// One block of 64 heaters through one day (1440 minutes) under one operating condition,
-// the measured variant (per-minute power counts and episode counts).
-void BM_step_day(benchmark::State& state, std::string_view arch) {
+// One block of 64 heaters through one day (1440 minutes), the measured variant (per-minute
+// power counts and episode counts), under 1 condition or under 4 conditions in one call as a
+// run steps them (the block's conditions share one pass over the flows).
+void BM_step_day(benchmark::State& state) {
     const kernels::Kernel& kernel = kernels::kernel_table()[std::size_t(state.range(0))];
     if (!kernel.available()) {
         state.SkipWithError("kernel not available on this CPU");
         return;
     }
-    (void)arch;
+    const int conditions = int(state.range(1));
     bench::PaperBlock& b = bench::PaperBlock::get();
-    kernels::ThermalBlock st = b.initial;
-    std::array<std::int32_t, kernels::MINUTES_PER_DAY> on{};
+    std::array<kernels::ThermalBlock, 4> st;
+    std::array<std::array<std::int32_t, kernels::MINUTES_PER_DAY>, 4> on{};
+    std::array<kernels::BlockCondition, 4> pass;
+    for (int c = 0; c < conditions; ++c) {
+        st[c] = b.initial;
+        pass[c] = {&b.months[c], &st[c], on[c].data()};
+    }
     for (auto _ : state) {
-        kernel.step_block(b.params, b.households, st, b.flows.data(),
-                          {0, kernels::MINUTES_PER_DAY, on.data()});
+        kernel.step_block(b.households, b.flows.data(), {0, kernels::MINUTES_PER_DAY}, pass.data(),
+                          conditions);
         benchmark::DoNotOptimize(st);
     }
-    const double heater_minutes = double(kernels::BLOCK_HEATERS) * kernels::MINUTES_PER_DAY;
+    const double heater_minutes =
+        double(kernels::BLOCK_HEATERS) * kernels::MINUTES_PER_DAY * conditions;
     state.counters["heater_minutes_per_s"] = benchmark::Counter(
         double(state.iterations()) * heater_minutes, benchmark::Counter::kIsRate);
     state.counters["ns_per_heater_minute"] =
@@ -63,8 +70,10 @@ void register_all() {
     const auto table = kernels::kernel_table();
     for (std::size_t i = 0; i < table.size(); ++i) {
         const std::string name(table[i].name);
-        benchmark::RegisterBenchmark(("step_day/" + name).c_str(), BM_step_day, table[i].name)
-            ->Arg(long(i));
+        benchmark::RegisterBenchmark(("step_day/" + name).c_str(), BM_step_day)
+            ->ArgNames({"kernel", "conditions"})
+            ->Args({long(i), 1})
+            ->Args({long(i), 4});
         benchmark::RegisterBenchmark(("generate_day/" + name).c_str(), BM_generate_day)
             ->Arg(long(i));
     }

@@ -26,12 +26,14 @@ struct Workspace {
         : flows(max_duration),
           state(conditions),
           on_count(conditions),
+          pass(conditions),
           tally(std::size_t(replicas), std::vector<ConditionTally>(conditions)) {}
     FlowRows flows;
     kernels::HouseholdBlock households{};
     kernels::ThermalBlock initial{};
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
+    std::vector<kernels::BlockCondition> pass;       // every condition, stepped in one kernel call
     std::vector<std::vector<ConditionTally>> tally;  // [replica][condition]
 };
 
@@ -46,11 +48,11 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
     for (int day = 0; day < days; ++day) {
         w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
         const bool measured = day >= s.warmup_days;
-        for (std::size_t c = 0; c < conditions; ++c) {
-            const kernels::MinuteSpan span{0, MINUTES_PER_DAY,
-                                           measured ? w.on_count[c].data() : nullptr};
-            kernel.step_block(setup.conditions[c], w.households, w.state[c], w.flows.data(), span);
-        }
+        for (std::size_t c = 0; c < conditions; ++c)
+            w.pass[c] = {&setup.conditions[c], &w.state[c],
+                         measured ? w.on_count[c].data() : nullptr};
+        kernel.step_block(w.households, w.flows.data(), {0, MINUTES_PER_DAY}, w.pass.data(),
+                          int(conditions));
         w.flows.next_day();
     }
     for (std::size_t c = 0; c < conditions; ++c) {

@@ -49,13 +49,19 @@ struct StepParams {
     float ambient_c[HOURS_PER_DAY];  // mean outside temperature per hour of this zone-month
 };
 
-// Minutes [begin, end) of one day. on_count, when not null, receives per minute the number of
-// heaters that were on during that minute (added), and episodes are counted: these are the
-// measured minutes. A null on_count is warm-up.
-struct MinuteSpan {
+// Minutes [begin, end) of one day.
+struct MinuteRange {
     int begin = 0;
     int end = MINUTES_PER_DAY;
-    std::int32_t* on_count = nullptr;
+};
+
+// One operating condition of a block in a kernel call: its constants, its state and, in
+// measured minutes, where the number of heaters on during each minute is added. A null
+// on_count is warm-up: nothing is counted, episodes neither.
+struct BlockCondition {
+    const StepParams* params;
+    ThermalBlock* state;
+    std::int32_t* on_count;
 };
 
 // A batch of Philox4x32-10 counters {c0, c1[i], c2, c3[i]} with one key {k0, k1}: the random
@@ -72,8 +78,11 @@ struct PhiloxBatch {
 };
 using PhiloxBatchFn = void (*)(const PhiloxBatch&);
 
-// flow_rows: minute-major mixed flows of the block, flow_rows[m * BLOCK_HEATERS + heater].
-using StepBlockFn = void (*)(const StepParams&, const HouseholdBlock&, ThermalBlock&,
-                             const float* flow_rows, MinuteSpan);
+// Steps `count` conditions of one block through the minutes of `range`. The conditions share
+// the block's households and flows (SPEC.md section 4), so a kernel may step several of them
+// in the same pass over the flow rows; each condition's results are those of stepping it
+// alone. flow_rows: minute-major mixed flows, flow_rows[m * BLOCK_HEATERS + heater].
+using StepBlockFn = void (*)(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                             const BlockCondition* conditions, int count);
 
 }  // namespace ewhflex::kernels

@@ -6,9 +6,9 @@
 
 namespace ewhflex::kernels {
 
-void step_block_avx512bw(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
-                         const float* flow_rows, MinuteSpan span) {
-    step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(p, hh, st, flow_rows, span);
+void step_block_avx512bw(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                         const BlockCondition* conditions, int count) {
+    step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(hh, flow_rows, range, conditions, count);
 }
 
 void philox_batch_avx512bw(const PhiloxBatch& b) {

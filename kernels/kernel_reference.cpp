@@ -5,9 +5,9 @@
 
 namespace ewhflex::kernels {
 
-void step_block_reference(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
-                          const float* flow_rows, MinuteSpan span) {
-    step_block<float, 1>(p, hh, st, flow_rows, span);
+void step_block_reference(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                          const BlockCondition* conditions, int count) {
+    step_block<float, 1>(hh, flow_rows, range, conditions, count);
 }
 
 void philox_batch_reference(const PhiloxBatch& b) {

@@ -6,12 +6,12 @@
 
 namespace ewhflex::kernels {
 
-void step_block_reference(const StepParams&, const HouseholdBlock&, ThermalBlock&,
-                          const float* flow_rows, MinuteSpan);
-void step_block_avx2(const StepParams&, const HouseholdBlock&, ThermalBlock&,
-                     const float* flow_rows, MinuteSpan);
-void step_block_avx512bw(const StepParams&, const HouseholdBlock&, ThermalBlock&,
-                         const float* flow_rows, MinuteSpan);
+void step_block_reference(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                          const BlockCondition* conditions, int count);
+void step_block_avx2(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                     const BlockCondition* conditions, int count);
+void step_block_avx512bw(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                         const BlockCondition* conditions, int count);
 
 void philox_batch_reference(const PhiloxBatch&);
 void philox_batch_avx2(const PhiloxBatch&);

@@ -25,109 +25,203 @@ inline F room_offset_c(const StepParams& p, const HouseholdBlock& hh, int first_
     return F(p.setpoint_c) - room;
 }
 
-// The state of one lane group that stays in registers across the minutes of a call.
+// The constants of one condition in lanes, copied out of StepParams before the minute loop:
+// the loop's stores (episode counts, power counts) then cannot alias them, and the compiler
+// keeps them in registers instead of reloading them every minute.
+template <class F>
+struct StepConstants {
+    F loss_per_min, draw_per_lpm, heat_c_per_min, half_band_c, minus_half_band_c, cold_offset_c,
+        desired_offset_c, desired_minus_cold_c;
+};
+template <class F>
+inline StepConstants<F> step_constants(const StepParams& p) {
+    return {F(p.loss_per_min),     F(p.draw_per_lpm),          F(p.heat_c_per_min),
+            F(p.half_band_c),      F(0.0f) - F(p.half_band_c), F(p.cold_offset_c),
+            F(p.desired_offset_c), F(p.desired_minus_cold_c)};
+}
+
+// The state of one lane group (one condition, LANES<F> heaters) that stays in registers
+// across the minutes of a call.
 template <class F>
 struct LaneGroup {
     F theta_c;
     F hot_fraction;
-    Mask<F> was_drawing;  // the previous minute had a draw
     F room_offset_c;
     Mask<F> on;
 };
 
-// Steps 1-5 of SPEC.md section 2. Returns nothing: the power of the minute is the `on` mask
-// as it was before this call (step 6), which the caller counts.
+// Steps 1-2 of SPEC.md section 2 for the lanes where an episode starts.
 template <class F, bool Measure>
-inline void minute_step(const StepParams& p, LaneGroup<F>& g, F flow_lpm, ThermalBlock& st,
-                        int first_heater) {
-    const F zero(0.0f);
-    const Mask<F> drawing = flow_lpm > zero;
-    const Mask<F> start = mask_and(drawing, mask_not(g.was_drawing));
-    if (any_lane(start)) {
-        // eq. (6): the mix is set by the tank temperature at the episode's first minute; a
-        // tank at or below T* delivers undiluted water and the episode counts as cold.
-        const Mask<F> hot_enough = g.theta_c > F(p.desired_offset_c);
-        const F mix = F(p.desired_minus_cold_c) / (g.theta_c + F(p.cold_offset_c));
-        g.hot_fraction = select(start, select(hot_enough, mix, F(1.0f)), g.hot_fraction);
-        if constexpr (Measure) {
-            float* episodes = st.episodes + first_heater;
-            float* cold = st.cold_episodes + first_heater;
-            const F one(1.0f);
-            store_lanes(episodes, load_lanes(episodes, F{}) + select(start, one, zero));
-            store_lanes(cold, load_lanes(cold, F{}) +
-                                  select(mask_and(start, mask_not(hot_enough)), one, zero));
-        }
+inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> start,
+                           ThermalBlock& st, int first_heater) {
+    // eq. (6): the mix is set by the tank temperature at the episode's first minute; a tank at
+    // or below T* delivers undiluted water and the episode counts as cold.
+    const Mask<F> hot_enough = g.theta_c > p.desired_offset_c;
+    const F mix = p.desired_minus_cold_c / (g.theta_c + p.cold_offset_c);
+    g.hot_fraction = select(start, select(hot_enough, mix, F(1.0f)), g.hot_fraction);
+    if constexpr (Measure) {
+        float* episodes = st.episodes + first_heater;
+        float* cold = st.cold_episodes + first_heater;
+        const F one(1.0f), zero(0.0f);
+        store_lanes(episodes, load_lanes(episodes, F{}) + select(start, one, zero));
+        store_lanes(
+            cold, load_lanes(cold, F{}) + select(mask_and(start, mask_not(hot_enough)), one, zero));
     }
-    g.was_drawing = drawing;
+}
+
+// Steps 3-5 of SPEC.md section 2. The power of the minute is the `on` mask as it was before
+// this call (step 6), which the caller counts.
+template <class F>
+inline void heat_and_switch(const StepConstants<F>& p, LaneGroup<F>& g, F flow_lpm) {
     // eq. (1), explicit Euler over t_s = 60 s. heat - (loss + drain) is, bit for bit, SPEC.md's
     // (-loss - drain) + heat (negation is exact), with one dependent operation fewer.
     const F hot_flow_lpm = g.hot_fraction * flow_lpm;
-    const F loss = (g.theta_c + g.room_offset_c) * F(p.loss_per_min);
-    const F drain = (hot_flow_lpm * F(p.draw_per_lpm)) * (g.theta_c + F(p.cold_offset_c));
-    const F heat = select(g.on, F(p.heat_c_per_min), zero);
+    const F loss = (g.theta_c + g.room_offset_c) * p.loss_per_min;
+    const F drain = (hot_flow_lpm * p.draw_per_lpm) * (g.theta_c + p.cold_offset_c);
+    const F heat = select(g.on, p.heat_c_per_min, F(0.0f));
     g.theta_c = g.theta_c + (heat - (loss + drain));
     // eq. (2), hysteresis on the new temperature.
-    const F band(p.half_band_c);
-    g.on = mask_or(g.theta_c < zero - band, mask_and(g.on, mask_not(g.theta_c > band)));
+    g.on = mask_or(g.theta_c < p.minus_half_band_c,
+                   mask_and(g.on, mask_not(g.theta_c > p.half_band_c)));
 }
 
-// Steps GROUPS lane groups of a block through a span of minutes, keeping their state in
-// registers from the first minute to the last.
-template <class F, int GROUPS, bool Measure>
-inline void step_lane_groups(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
-                             const float* flow_rows, MinuteSpan span, int first_heater) {
+template <class F>
+inline unsigned active_lane_bits(const HouseholdBlock& hh, int first_heater) {
     constexpr int W = LANES<F>;
-    LaneGroup<F> g[GROUPS];
-    unsigned active_bits[GROUPS];
-    for (int k = 0; k < GROUPS; ++k) {
-        const int h = first_heater + k * W;
-        g[k].theta_c = load_lanes(st.theta_c + h, F{});
-        g[k].hot_fraction = load_lanes(st.hot_fraction + h, F{});
-        g[k].was_drawing = load_lanes(st.was_drawing + h, F{}) > F(0.0f);
-        g[k].on = load_lanes(st.on + h, F{}) > F(0.5f);
-        const int active = hh.active_heaters - h;
-        active_bits[k] = active >= W ? (W == 32 ? ~0u : (1u << W) - 1u)
-                                     : (active <= 0 ? 0u : (1u << active) - 1u);
+    const int active = hh.active_heaters - first_heater;
+    if (active >= W) return W == 32 ? ~0u : (1u << W) - 1u;
+    return active <= 0 ? 0u : (1u << active) - 1u;
+}
+
+// Steps CONDS conditions x HEATER_GROUPS lane groups of heaters through a range of minutes,
+// keeping their state in registers from the first minute to the last. Each minute's flows
+// and episode starts are read once and serve all CONDS conditions: the starts depend on the
+// flows only, so one branch decides for every condition.
+template <class F, int CONDS, int HEATER_GROUPS, bool Measure>
+inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                             const BlockCondition* cond, int first_heater) {
+    constexpr int W = LANES<F>;
+    LaneGroup<F> g[CONDS][HEATER_GROUPS];
+    Mask<F> was_drawing[HEATER_GROUPS];  // the previous minute had a draw
+    unsigned active_bits[HEATER_GROUPS];
+    StepConstants<F> constants[CONDS];
+    std::int32_t* on_count[CONDS];
+    for (int c = 0; c < CONDS; ++c) {
+        constants[c] = step_constants<F>(*cond[c].params);
+        on_count[c] = cond[c].on_count;
     }
-    for (int m = span.begin; m < span.end;) {
-        const int hour = m / 60;
-        const int hour_end = std::min(span.end, (hour + 1) * 60);
-        for (int k = 0; k < GROUPS; ++k)
-            g[k].room_offset_c = room_offset_c<F>(p, hh, first_heater + k * W, p.ambient_c[hour]);
-        for (; m < hour_end; ++m) {
-            const float* row = flow_rows + m * BLOCK_HEATERS + first_heater;
-            int on_now = 0;
-#pragma GCC unroll 8
-            for (int k = 0; k < GROUPS; ++k) {
-                if constexpr (Measure) on_now += std::popcount(lane_bits(g[k].on) & active_bits[k]);
-                minute_step<F, Measure>(p, g[k], load_lanes(row + k * W, F{}), st,
-                                        first_heater + k * W);
-            }
-            if constexpr (Measure) span.on_count[m] += on_now;
+    for (int j = 0; j < HEATER_GROUPS; ++j) {
+        const int h = first_heater + j * W;
+        // Every condition saw the same flows, so the first one's previous-minute flag is all's.
+        was_drawing[j] = load_lanes(cond[0].state->was_drawing + h, F{}) > F(0.0f);
+        active_bits[j] = active_lane_bits<F>(hh, h);
+        for (int c = 0; c < CONDS; ++c) {
+            const ThermalBlock& st = *cond[c].state;
+            g[c][j].theta_c = load_lanes(st.theta_c + h, F{});
+            g[c][j].hot_fraction = load_lanes(st.hot_fraction + h, F{});
+            g[c][j].on = load_lanes(st.on + h, F{}) > F(0.5f);
         }
     }
-    for (int k = 0; k < GROUPS; ++k) {
-        const int h = first_heater + k * W;
-        store_lanes(st.theta_c + h, g[k].theta_c);
-        store_lanes(st.hot_fraction + h, g[k].hot_fraction);
-        store_lanes(st.was_drawing + h, select(g[k].was_drawing, F(1.0f), F(0.0f)));
-        store_lanes(st.on + h, select(g[k].on, F(1.0f), F(0.0f)));
+    for (int m = range.begin; m < range.end;) {
+        const int hour = m / 60;
+        const int hour_end = std::min(range.end, (hour + 1) * 60);
+        for (int c = 0; c < CONDS; ++c)
+            for (int j = 0; j < HEATER_GROUPS; ++j)
+                g[c][j].room_offset_c = room_offset_c<F>(*cond[c].params, hh, first_heater + j * W,
+                                                         cond[c].params->ambient_c[hour]);
+        for (; m < hour_end; ++m) {
+            const float* row = flow_rows + m * BLOCK_HEATERS + first_heater;
+            F flow[HEATER_GROUPS];
+#pragma GCC unroll 4
+            for (int j = 0; j < HEATER_GROUPS; ++j) {
+                flow[j] = load_lanes(row + j * W, F{});
+                const Mask<F> drawing = flow[j] > F(0.0f);
+                const Mask<F> start = mask_and(drawing, mask_not(was_drawing[j]));
+                if (any_lane(start))
+#pragma GCC unroll 4
+                    for (int c = 0; c < CONDS; ++c)
+                        start_episodes<F, Measure>(constants[c], g[c][j], start, *cond[c].state,
+                                                   first_heater + j * W);
+                was_drawing[j] = drawing;
+            }
+#pragma GCC unroll 4
+            for (int c = 0; c < CONDS; ++c) {
+                int on_now = 0;
+#pragma GCC unroll 4
+                for (int j = 0; j < HEATER_GROUPS; ++j) {
+                    if constexpr (Measure)
+                        on_now += std::popcount(lane_bits(g[c][j].on) & active_bits[j]);
+                    heat_and_switch<F>(constants[c], g[c][j], flow[j]);
+                }
+                if constexpr (Measure) on_count[c][m] += on_now;
+            }
+        }
+    }
+    for (int j = 0; j < HEATER_GROUPS; ++j) {
+        const int h = first_heater + j * W;
+        for (int c = 0; c < CONDS; ++c) {
+            ThermalBlock& st = *cond[c].state;
+            store_lanes(st.theta_c + h, g[c][j].theta_c);
+            store_lanes(st.hot_fraction + h, g[c][j].hot_fraction);
+            store_lanes(st.was_drawing + h, select(was_drawing[j], F(1.0f), F(0.0f)));
+            store_lanes(st.on + h, select(g[c][j].on, F(1.0f), F(0.0f)));
+        }
     }
 }
 
-// The whole block, GROUPS lane groups at a time. This is the function every kernel TU
-// instantiates; the scalar reference is F = float, GROUPS = 1.
-template <class F, int GROUPS>
-inline void step_block(const StepParams& p, const HouseholdBlock& hh, ThermalBlock& st,
-                       const float* flow_rows, MinuteSpan span) {
-    constexpr int STRIDE = LANES<F> * GROUPS;
+// CONDS conditions over the whole block, CONDS x HEATER_GROUPS lane groups at a time.
+template <class F, int CONDS, int HEATER_GROUPS, bool Measure>
+inline void step_conditions(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                            const BlockCondition* cond) {
+    constexpr int STRIDE = LANES<F> * HEATER_GROUPS;
     static_assert(BLOCK_HEATERS % STRIDE == 0, "a block must hold whole lane groups");
     for (int h = 0; h < BLOCK_HEATERS; h += STRIDE) {
         if (h >= hh.active_heaters) break;  // padding lanes of a partial block stay untouched
-        if (span.on_count)
-            step_lane_groups<F, GROUPS, true>(p, hh, st, flow_rows, span, h);
+        step_lane_groups<F, CONDS, HEATER_GROUPS, Measure>(hh, flow_rows, range, cond, h);
+    }
+}
+
+// How many of the conditions from `first` on can share a pass: a power of two up to
+// `most`, all measured or all warm-up.
+inline int conditions_per_pass(const BlockCondition* cond, int first, int count, int most) {
+    int n = 1;
+    while (n < most && first + 2 * n <= count) {
+        bool same = true;
+        for (int c = first + n; c < first + 2 * n; ++c)
+            same = same && (cond[c].on_count != nullptr) == (cond[first].on_count != nullptr);
+        if (!same) break;
+        n *= 2;
+    }
+    return n;
+}
+
+// One pass of n (a power of two, at most GROUPS) conditions.
+template <class F, int GROUPS, bool Measure>
+inline void step_pass(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                      const BlockCondition* cond, int n) {
+    if constexpr (GROUPS >= 4)
+        if (n == 4) return step_conditions<F, 4, GROUPS / 4, Measure>(hh, flow_rows, range, cond);
+    if constexpr (GROUPS >= 2)
+        if (n == 2) return step_conditions<F, 2, GROUPS / 2, Measure>(hh, flow_rows, range, cond);
+    step_conditions<F, 1, GROUPS, Measure>(hh, flow_rows, range, cond);
+}
+
+// Every condition of a block, GROUPS lane groups in registers at a time: up to GROUPS
+// conditions per pass over the flows, GROUPS / conditions lane groups of heaters each. This
+// is the function every kernel TU instantiates; the scalar reference is F = float,
+// GROUPS = 1, one condition and one heater at a time.
+template <class F, int GROUPS>
+inline void step_block(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                       const BlockCondition* cond, int count) {
+    static_assert(GROUPS == 1 || GROUPS == 2 || GROUPS == 4, "passes of 1, 2 or 4 conditions");
+    for (int first = 0; first < count;) {
+        const int n = conditions_per_pass(cond, first, count, GROUPS);
+        const BlockCondition* c = cond + first;
+        if (c->on_count != nullptr)
+            step_pass<F, GROUPS, true>(hh, flow_rows, range, c, n);
         else
-            step_lane_groups<F, GROUPS, false>(p, hh, st, flow_rows, span, h);
+            step_pass<F, GROUPS, false>(hh, flow_rows, range, c, n);
+        first += n;
     }
 }
 

@@ -1,7 +1,8 @@
 // Every compiled kernel against the scalar reference (SPEC.md section 6), bit for bit, on real
 // scenario data: the paper's classes, a winter and a summer month, the three operating
 // conditions (min-OC from the real T_0^min), real households and draws, minute by minute over
-// the whole two-day horizon, for a full and a partial block.
+// the whole two-day horizon, for a full and a partial block. The kernel steps all conditions
+// in one call, the reference one at a time.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -64,6 +65,20 @@ const QuarterVolumes& small_p99() {
 
 class KernelBitwise : public ::testing::TestWithParam<std::size_t> {};
 
+// The conditions of one sub-aggregate type stepped together by the kernel, as a run does:
+// Feb and Aug under the three operating conditions (min-OC from the real T_0^min) and May
+// under base-OC. Seven conditions make passes of 4, 2 and 1 conditions.
+struct Condition {
+    int month;
+    int oc;
+};
+constexpr std::array<Condition, 7> CONDITIONS = {
+    {{2, BASE}, {2, MAX}, {2, MIN}, {8, BASE}, {8, MAX}, {8, MIN}, {5, BASE}}};
+constexpr int N_CONDITIONS = int(CONDITIONS.size());
+// On the measured day this one is stepped as warm-up, so that one call mixes measured and
+// warm-up conditions.
+constexpr int UNMEASURED = 5;
+
 TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
     if (!kernel.available())
@@ -75,107 +90,118 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     long switches = 0, episodes = 0, cold = 0, combinations = 0;
 
     for (const EwhClass& c : in.classes)
-        for (int month : {2, 8})
-            for (const char* zone : {"B", "E"})
-                for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
-                    SCOPED_TRACE(testing::Message()
-                                 << "class " << c.name << ", month " << month << ", zone " << zone
-                                 << ", heaters " << first << "+" << active);
-                    ++combinations;
+        for (const char* zone : {"B", "E"})
+            for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
+                SCOPED_TRACE(testing::Message() << "class " << c.name << ", zone " << zone
+                                                << ", heaters " << first << "+" << active);
+                ++combinations;
+                std::array<kernels::StepParams, N_CONDITIONS> params;
+                for (int k = 0; k < N_CONDITIONS; ++k) {
+                    const int month = CONDITIONS[k].month;
                     const double cold_c = in.cold_water_c[month - 1];
-                    const HourlyProfile& ambient = in.ambient_c.at(zone)[month - 1];
                     const double t0min =
                         t0min_c(small_p99(), c.capacity_l, cold_c, s.desired_temp_c);
                     const double setpoints[3] = {s.base_setpoint_c, s.max_temp_c - delta,
                                                  std::min(t0min + delta, s.base_setpoint_c)};
-                    std::array<kernels::StepParams, 3> params;
-                    for (int oc = 0; oc < 3; ++oc)
-                        params[oc] = make_step_params(s, c, cold_c, ambient, setpoints[oc]);
-
-                    const BlockId id{s.seed, subaggregate_type_id(zone, c.name), first, active};
-                    const kernels::PhiloxBatchFn ref_philox =
-                        kernels::select_kernel("reference").philox_batch;
-                    kernels::HouseholdBlock hh, hh_kernel;
-                    ThermalBlock initial, initial_kernel;
-                    sample_households(s, id, ref_philox, hh, initial);
-                    // The kernel's own vectorised generator gives the same households.
-                    sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
-                    ASSERT_EQ(
-                        std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c), 0);
-                    ASSERT_EQ(
-                        std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c), 0);
-                    ASSERT_EQ(std::memcmp(hh.cooled, hh_kernel.cooled, sizeof hh.cooled), 0);
-                    ASSERT_EQ(hh.active_heaters, active);
-                    ASSERT_EQ(hh_kernel.active_heaters, active);
-                    ASSERT_EQ(first_difference(initial, initial_kernel, BLOCK_HEATERS), -1);
-                    FlowRows flows(model.max_duration_min()),
-                        flows_kernel(model.max_duration_min());
-                    const std::size_t row_floats =
-                        std::size_t(MINUTES_PER_DAY + model.max_duration_min()) * BLOCK_HEATERS;
-                    std::array<ThermalBlock, 3> ref, ker, ref_day, ker_day;
-                    ref.fill(initial);
-                    ker.fill(initial);
-                    ref_day.fill(initial);
-                    ker_day.fill(initial);
-                    for (int day = 0; day < DAYS; ++day) {
-                        flows.add_day(model, id, std::uint32_t(day), ref_philox);
-                        flows_kernel.add_day(model, id, std::uint32_t(day), kernel.philox_batch);
-                        ASSERT_EQ(std::memcmp(flows.data(), flows_kernel.data(),
-                                              row_floats * sizeof(float)),
-                                  0)
-                            << "draws of day " << day << " differ with the kernel's generator";
-                        const bool measured = day == DAYS - 1;  // day 0 is warm-up
-                        for (int oc = 0; oc < 3; ++oc) {
-                            std::array<std::int32_t, MINUTES_PER_DAY> n_ref{}, n_ker{};
-                            for (int m = 0; m < MINUTES_PER_DAY; ++m) {
-                                const float on_before = ref[oc].on[0];
-                                kernels::step_block_reference(
-                                    params[oc], hh, ref[oc], flows.data(),
-                                    {m, m + 1, measured ? n_ref.data() : nullptr});
-                                kernel.step_block(params[oc], hh, ker[oc], flows.data(),
-                                                  {m, m + 1, measured ? n_ker.data() : nullptr});
-                                switches += ref[oc].on[0] != on_before;
-                                const int lane = first_difference(ref[oc], ker[oc], active);
-                                if (lane >= 0 || n_ref[m] != n_ker[m]) {
-                                    ADD_FAILURE()
-                                        << kernel.name << " differs from reference: OC "
-                                        << OC_NAMES[oc] << ", day " << day << ", minute " << m
-                                        << ", on_count " << n_ref[m] << " vs " << n_ker[m]
-                                        << (lane >= 0 ? ", " + describe(ref[oc], ker[oc], lane)
-                                                      : std::string());
-                                    return;
-                                }
-                            }
-                            // The same day in one call: state kept in registers throughout.
-                            std::array<std::int32_t, MINUTES_PER_DAY> d_ref{}, d_ker{};
-                            kernels::step_block_reference(
-                                params[oc], hh, ref_day[oc], flows.data(),
-                                {0, MINUTES_PER_DAY, measured ? d_ref.data() : nullptr});
-                            kernel.step_block(
-                                params[oc], hh, ker_day[oc], flows.data(),
-                                {0, MINUTES_PER_DAY, measured ? d_ker.data() : nullptr});
-                            const int a = first_difference(ref_day[oc], ker_day[oc], active);
-                            const int b = first_difference(ref_day[oc], ref[oc], active);
-                            ASSERT_EQ(a, -1)
-                                << "whole-day call, OC " << OC_NAMES[oc] << ", day " << day << ": "
-                                << describe(ref_day[oc], ker_day[oc], a);
-                            ASSERT_EQ(b, -1)
-                                << "whole-day vs minute calls, OC " << OC_NAMES[oc] << ", day "
-                                << day << ": " << describe(ref_day[oc], ref[oc], b);
-                            ASSERT_EQ(d_ref, d_ker);
-                            ASSERT_EQ(d_ref, n_ref);
-                        }
-                        flows.next_day();
-                        flows_kernel.next_day();
-                    }
-                    for (int oc = 0; oc < 3; ++oc)
-                        for (int i = 0; i < active; ++i) {
-                            episodes += long(ref[oc].episodes[i]);
-                            cold += long(ref[oc].cold_episodes[i]);
-                        }
+                    params[k] = make_step_params(s, c, cold_c, in.ambient_c.at(zone)[month - 1],
+                                                 setpoints[CONDITIONS[k].oc]);
                 }
+
+                const BlockId id{s.seed, subaggregate_type_id(zone, c.name), first, active};
+                const kernels::PhiloxBatchFn ref_philox =
+                    kernels::select_kernel("reference").philox_batch;
+                kernels::HouseholdBlock hh, hh_kernel;
+                ThermalBlock initial, initial_kernel;
+                sample_households(s, id, ref_philox, hh, initial);
+                // The kernel's own vectorised generator gives the same households.
+                sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
+                ASSERT_EQ(std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c),
+                          0);
+                ASSERT_EQ(std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c),
+                          0);
+                ASSERT_EQ(std::memcmp(hh.cooled, hh_kernel.cooled, sizeof hh.cooled), 0);
+                ASSERT_EQ(hh.active_heaters, active);
+                ASSERT_EQ(hh_kernel.active_heaters, active);
+                ASSERT_EQ(first_difference(initial, initial_kernel, BLOCK_HEATERS), -1);
+                FlowRows flows(model.max_duration_min()), flows_kernel(model.max_duration_min());
+                const std::size_t row_floats =
+                    std::size_t(MINUTES_PER_DAY + model.max_duration_min()) * BLOCK_HEATERS;
+                // Reference (one condition per call), kernel (all conditions per call), each
+                // minute by minute and a whole day per call (state kept in registers).
+                std::array<ThermalBlock, N_CONDITIONS> ref, ker, ref_day, ker_day;
+                ref.fill(initial);
+                ker.fill(initial);
+                ref_day.fill(initial);
+                ker_day.fill(initial);
+                using Counts = std::array<std::int32_t, MINUTES_PER_DAY>;
+                for (int day = 0; day < DAYS; ++day) {
+                    flows.add_day(model, id, std::uint32_t(day), ref_philox);
+                    flows_kernel.add_day(model, id, std::uint32_t(day), kernel.philox_batch);
+                    ASSERT_EQ(
+                        std::memcmp(flows.data(), flows_kernel.data(), row_floats * sizeof(float)),
+                        0)
+                        << "draws of day " << day << " differ with the kernel's generator";
+                    auto measured = [&](int k) { return day == DAYS - 1 && k != UNMEASURED; };
+                    std::array<Counts, N_CONDITIONS> n_ref{}, n_ker{}, d_ref{}, d_ker{};
+                    auto conditions = [&](std::array<ThermalBlock, N_CONDITIONS>& states,
+                                          std::array<Counts, N_CONDITIONS>& counts) {
+                        std::array<kernels::BlockCondition, N_CONDITIONS> out;
+                        for (int k = 0; k < N_CONDITIONS; ++k)
+                            out[k] = {&params[k], &states[k],
+                                      measured(k) ? counts[k].data() : nullptr};
+                        return out;
+                    };
+                    const auto ref_minute = conditions(ref, n_ref),
+                               ker_minute = conditions(ker, n_ker);
+                    for (int m = 0; m < MINUTES_PER_DAY; ++m) {
+                        const float on_before = ref[0].on[0];
+                        for (const kernels::BlockCondition& one : ref_minute)
+                            kernels::step_block_reference(hh, flows.data(), {m, m + 1}, &one, 1);
+                        kernel.step_block(hh, flows.data(), {m, m + 1}, ker_minute.data(),
+                                          N_CONDITIONS);
+                        switches += ref[0].on[0] != on_before;
+                        for (int k = 0; k < N_CONDITIONS; ++k) {
+                            const int lane = first_difference(ref[k], ker[k], active);
+                            if (lane >= 0 || n_ref[k][m] != n_ker[k][m]) {
+                                ADD_FAILURE()
+                                    << kernel.name << " differs from reference: month "
+                                    << CONDITIONS[k].month << ", OC " << OC_NAMES[CONDITIONS[k].oc]
+                                    << ", day " << day << ", minute " << m << ", on_count "
+                                    << n_ref[k][m] << " vs " << n_ker[k][m]
+                                    << (lane >= 0 ? ", " + describe(ref[k], ker[k], lane)
+                                                  : std::string());
+                                return;
+                            }
+                        }
+                    }
+                    const auto ref_whole = conditions(ref_day, d_ref),
+                               ker_whole = conditions(ker_day, d_ker);
+                    for (const kernels::BlockCondition& one : ref_whole)
+                        kernels::step_block_reference(hh, flows.data(), {0, MINUTES_PER_DAY}, &one,
+                                                      1);
+                    kernel.step_block(hh, flows.data(), {0, MINUTES_PER_DAY}, ker_whole.data(),
+                                      N_CONDITIONS);
+                    for (int k = 0; k < N_CONDITIONS; ++k) {
+                        const int a = first_difference(ref_day[k], ker_day[k], active);
+                        const int b = first_difference(ref_day[k], ref[k], active);
+                        ASSERT_EQ(a, -1) << "whole-day call, condition " << k << ", day " << day
+                                         << ": " << describe(ref_day[k], ker_day[k], a);
+                        ASSERT_EQ(b, -1) << "whole-day vs minute calls, condition " << k << ", day "
+                                         << day << ": " << describe(ref_day[k], ref[k], b);
+                        ASSERT_EQ(d_ref[k], d_ker[k]);
+                        ASSERT_EQ(d_ref[k], n_ref[k]);
+                    }
+                    flows.next_day();
+                    flows_kernel.next_day();
+                }
+                for (int k = 0; k < N_CONDITIONS; ++k)
+                    for (int i = 0; i < active; ++i) {
+                        episodes += long(ref[k].episodes[i]);
+                        cold += long(ref[k].cold_episodes[i]);
+                    }
+            }
     // The data exercised what matters: thermostat switches and withdrawal episodes.
-    EXPECT_EQ(combinations, 24);
+    EXPECT_EQ(combinations, 12);
     EXPECT_GT(switches, 100);
     EXPECT_GT(episodes, 1000);
     RecordProperty("cold_episodes", int(cold));

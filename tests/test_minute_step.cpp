@@ -86,8 +86,8 @@ struct Bench {
         flows[std::size_t(minute) * BLOCK_HEATERS + std::size_t(lane)] = flow_lpm;
     }
     void step(int begin, int end, bool measured = true) {
-        kernels::step_block_reference(p, hh, st, flows.data(),
-                                      {begin, end, measured ? on_count.data() : nullptr});
+        test::step_one(kernels::step_block_reference, p, hh, st, flows.data(), begin, end,
+                       measured ? on_count.data() : nullptr);
     }
 };
 
@@ -194,7 +194,7 @@ TEST(MinuteStep, TankAtOrBelowDesiredTemperatureGivesUndilutedWaterAndAColdEpiso
             // The step is 'heater off' here: the thermostat was 0 before the minute.
             EXPECT_NEAR(b.st.theta_c[i], euler_c(t, ROOM_C, b.cold_c, hot, 0) - T_SP,
                         step_tolerance(thetas[i], t, ROOM_C, b.cold_c, hot, 0));
-            // Episodes are counted in measured minutes only (MinuteSpan::on_count set).
+            // Episodes are counted in measured minutes only (BlockCondition::on_count set).
             EXPECT_EQ(b.st.episodes[i], measured ? 1.0f : 0.0f);
             EXPECT_EQ(b.st.cold_episodes[i], measured && cold[i] ? 1.0f : 0.0f);
         }

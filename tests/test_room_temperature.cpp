@@ -94,7 +94,8 @@ TEST_F(RoomTemperature, EveryBranchOfTheRuleThroughTheKernel) {
     for (int hour = 0; hour < 24; ++hour) {
         kernels::ThermalBlock st = fresh();
         const int minute = 60 * hour + 17;
-        kernels::step_block_reference(p_, hh_, st, flows_.data(), {minute, minute + 1, nullptr});
+        test::step_one(kernels::step_block_reference, p_, hh_, st, flows_.data(), minute,
+                       minute + 1, nullptr);
         for (int i = 0; i < BLOCK_HEATERS; ++i) {
             const Lane& l = LANES[i % N_LANES];
             const double a = ambient_[hour];
@@ -121,11 +122,14 @@ TEST_F(RoomTemperature, EveryBranchOfTheRuleThroughTheKernel) {
 TEST_F(RoomTemperature, TheRoomChangesAtTheHourBoundaryWithinOneCall) {
     // Minutes 119 and 120 straddle hours 1 (30 degC) and 2 (22 degC).
     kernels::ThermalBlock one_call = fresh();
-    kernels::step_block_reference(p_, hh_, one_call, flows_.data(), {119, 121, nullptr});
+    test::step_one(kernels::step_block_reference, p_, hh_, one_call, flows_.data(), 119, 121,
+                   nullptr);
     kernels::ThermalBlock two_calls = fresh();
-    kernels::step_block_reference(p_, hh_, two_calls, flows_.data(), {119, 120, nullptr});
+    test::step_one(kernels::step_block_reference, p_, hh_, two_calls, flows_.data(), 119, 120,
+                   nullptr);
     kernels::ThermalBlock after_119 = two_calls;
-    kernels::step_block_reference(p_, hh_, two_calls, flows_.data(), {120, 121, nullptr});
+    test::step_one(kernels::step_block_reference, p_, hh_, two_calls, flows_.data(), 120, 121,
+                   nullptr);
     for (int i = 0; i < BLOCK_HEATERS; ++i) {
         EXPECT_EQ(std::bit_cast<std::uint32_t>(one_call.theta_c[i]),
                   std::bit_cast<std::uint32_t>(two_calls.theta_c[i]))

@@ -95,6 +95,15 @@ inline std::string kernel_name(const ::testing::TestParamInfo<std::size_t>& info
     return std::string(kernels::kernel_table()[info.param].name);
 }
 
+// One condition of a block through minutes [begin, end) with a kernel's step function;
+// on_count null is warm-up.
+inline void step_one(kernels::StepBlockFn step, const kernels::StepParams& p,
+                     const kernels::HouseholdBlock& hh, kernels::ThermalBlock& st,
+                     const float* flow_rows, int begin, int end, std::int32_t* on_count) {
+    const kernels::BlockCondition condition{&p, &st, on_count};
+    step(hh, flow_rows, {begin, end}, &condition, 1);
+}
+
 inline const Inputs& paper_inputs() {
     static const Inputs in = load_inputs(paper_scenario());
     return in;
