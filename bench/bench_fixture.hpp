@@ -1,6 +1,6 @@
 // Real scenario data for the benchmarks: the paper's scenario, zone B, class 80 l, households
 // and one day of draws of one block, exactly as a run would make them, and the base-OC
-// constants of the paper's four months (August first).
+// constants of the paper's four months (August first) under base-OC and max-OC.
 #pragma once
 
 #include <array>
@@ -18,7 +18,8 @@ struct PaperBlock {
     Scenario scenario;
     Inputs inputs;
     DrawModel draws;
-    std::array<kernels::StepParams, 4> months;  // Aug, Feb, May, Nov
+    // Base-OC then max-OC in Aug, Feb, May, Nov.
+    std::array<kernels::StepParams, 8> conditions;
     BlockId id;
     kernels::HouseholdBlock households;
     kernels::ThermalBlock initial;
@@ -34,7 +35,9 @@ struct PaperBlock {
         : scenario(load_scenario(default_scenario_path())),
           inputs(load_inputs(scenario)),
           draws(scenario, inputs.hot_water_share_percent),
-          months{month_params(8), month_params(2), month_params(5), month_params(11)},
+          conditions{condition(8, false),  condition(2, false), condition(5, false),
+                     condition(11, false), condition(8, true),  condition(2, true),
+                     condition(5, true),   condition(11, true)},
           id{scenario.seed, subaggregate_type_id("B", "80l"), 0, kernels::BLOCK_HEATERS},
           flows(draws.max_duration_min()) {
         const kernels::Kernel& k = kernels::select_kernel("reference");
@@ -42,9 +45,11 @@ struct PaperBlock {
         flows.add_day(draws, id, 0, k.philox_batch);
     }
 
-    kernels::StepParams month_params(int month) const {
+    kernels::StepParams condition(int month, bool max_oc) const {
+        const double setpoint =
+            max_oc ? scenario.max_temp_c - scenario.half_band_c() : scenario.base_setpoint_c;
         return make_step_params(scenario, inputs.classes[1], inputs.cold_water_c[month - 1],
-                                inputs.ambient_c.at("B")[month - 1], scenario.base_setpoint_c);
+                                inputs.ambient_c.at("B")[month - 1], setpoint);
     }
 };
 

@@ -10,8 +10,8 @@ namespace {
 using namespace ewhflex;
 
 // One block of 64 heaters through one day (1440 minutes), the measured variant (per-minute
-// power counts and episode counts), under 1 condition or under 4 conditions in one call as a
-// run steps them (the block's conditions share one pass over the flows).
+// power counts and episode counts), under 1, 4 or 8 conditions in one call as a run steps
+// them (the block's conditions share passes over the flows).
 void BM_step_day(benchmark::State& state) {
     const kernels::Kernel& kernel = kernels::kernel_table()[std::size_t(state.range(0))];
     if (!kernel.available()) {
@@ -20,12 +20,12 @@ void BM_step_day(benchmark::State& state) {
     }
     const int conditions = int(state.range(1));
     bench::PaperBlock& b = bench::PaperBlock::get();
-    std::array<kernels::ThermalBlock, 4> st;
-    std::array<std::array<std::int32_t, kernels::MINUTES_PER_DAY>, 4> on{};
-    std::array<kernels::BlockCondition, 4> pass;
+    std::array<kernels::ThermalBlock, 8> st;
+    std::array<std::array<std::int32_t, kernels::MINUTES_PER_DAY>, 8> on{};
+    std::array<kernels::BlockCondition, 8> pass;
     for (int c = 0; c < conditions; ++c) {
         st[c] = b.initial;
-        pass[c] = {&b.months[c], &st[c], on[c].data()};
+        pass[c] = {&b.conditions[c], &st[c], on[c].data()};
     }
     for (auto _ : state) {
         kernel.step_block(b.households, b.flows.data(), {0, kernels::MINUTES_PER_DAY}, pass.data(),
@@ -73,7 +73,8 @@ void register_all() {
         benchmark::RegisterBenchmark(("step_day/" + name).c_str(), BM_step_day)
             ->ArgNames({"kernel", "conditions"})
             ->Args({long(i), 1})
-            ->Args({long(i), 4});
+            ->Args({long(i), 4})
+            ->Args({long(i), 8});
         benchmark::RegisterBenchmark(("generate_day/" + name).c_str(), BM_generate_day)
             ->Arg(long(i));
     }

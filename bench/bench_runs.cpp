@@ -13,7 +13,8 @@ using namespace ewhflex;
 void BM_subaggregate_simulation(benchmark::State& state) {
     bench::PaperBlock& b = bench::PaperBlock::get();
     const kernels::Kernel& kernel = kernels::select_kernel("");
-    const SimulationSetup setup{b.id.type_id, {b.months[0], b.months[0], b.months[0]}};  // 3 OCs
+    const SimulationSetup setup{b.id.type_id,
+                                {b.conditions[0], b.conditions[0], b.conditions[0]}};  // 3 OCs
     for (auto _ : state) benchmark::DoNotOptimize(simulate(b.scenario, b.draws, setup, kernel));
     const double heater_minutes = double(b.scenario.heaters) * OPERATING_CONDITIONS *
                                   (b.scenario.warmup_days + b.scenario.measured_days) *

@@ -4,7 +4,9 @@
 // speed, never results.
 #pragma once
 
+#include <algorithm>
 #include <bit>
+#include <cassert>
 
 #include "heater_block.hpp"
 #include "lane_ops.hpp"
@@ -12,32 +14,19 @@
 namespace ewhflex::kernels {
 namespace {
 
-// Room temperature of Sec. II.C for one hour, returned as T_sp - T_e.
-template <class F>
-inline F room_offset_c(const StepParams& p, const HouseholdBlock& hh, int first_heater,
-                       float ambient_c) {
-    const F ambient(ambient_c);
-    const F room_min = load_lanes(hh.room_min_c + first_heater, F{});
-    const F room_max = load_lanes(hh.room_max_c + first_heater, F{});
-    const Mask<F> cooled = load_lanes(hh.cooled + first_heater, F{}) > F(0.5f);
-    const F room = select(ambient < room_min, room_min,
-                          select(mask_and(ambient > room_max, cooled), room_max, ambient));
-    return F(p.setpoint_c) - room;
-}
-
 // The constants of one condition in lanes, copied out of StepParams before the minute loop:
 // the loop's stores (episode counts, power counts) then cannot alias them, and the compiler
 // keeps them in registers instead of reloading them every minute.
 template <class F>
 struct StepConstants {
     F loss_per_min, draw_per_lpm, heat_c_per_min, half_band_c, minus_half_band_c, cold_offset_c,
-        desired_offset_c, desired_minus_cold_c;
+        desired_offset_c, desired_minus_cold_c, setpoint_c;
 };
 template <class F>
 inline StepConstants<F> step_constants(const StepParams& p) {
     return {F(p.loss_per_min),     F(p.draw_per_lpm),          F(p.heat_c_per_min),
             F(p.half_band_c),      F(0.0f) - F(p.half_band_c), F(p.cold_offset_c),
-            F(p.desired_offset_c), F(p.desired_minus_cold_c)};
+            F(p.desired_offset_c), F(p.desired_minus_cold_c),  F(p.setpoint_c)};
 }
 
 // The state of one lane group (one condition, LANES<F> heaters) that stays in registers
@@ -45,10 +34,30 @@ inline StepConstants<F> step_constants(const StepParams& p) {
 template <class F>
 struct LaneGroup {
     F theta_c;
-    F hot_fraction;
-    F room_offset_c;
+    F hot_draw;     // f * draw_per_lpm: the episode's withdrawal coefficient per l/min mixed
+    F room_gain_c;  // -(T_sp - T_e) t_s/(R S_w V rho): the hour's room-loss term of eq. (1)
     Mask<F> on;
 };
+
+// Room temperature of Sec. II.C for one hour, and from it the hour's room-loss term.
+template <class F>
+inline void enter_hour(const StepConstants<F>& p, const HouseholdBlock& hh, int first_heater,
+                       float ambient_c, LaneGroup<F>& g) {
+    const F ambient(ambient_c);
+    const F room_min = load_lanes(hh.room_min_c + first_heater, F{});
+    const F room_max = load_lanes(hh.room_max_c + first_heater, F{});
+    const Mask<F> cooled = load_lanes(hh.cooled + first_heater, F{}) > F(0.5f);
+    const F room = select(ambient < room_min, room_min,
+                          select(mask_and(ambient > room_max, cooled), room_max, ambient));
+    g.room_gain_c = F(0.0f) - (p.setpoint_c - room) * p.loss_per_min;
+}
+
+// The episode's withdrawal coefficient from its hot fraction; the same operation wherever an
+// episode's coefficient is formed, so that call boundaries do not change bits.
+template <class F>
+inline F hot_draw_of(const StepConstants<F>& p, F hot_fraction) {
+    return hot_fraction * p.draw_per_lpm;
+}
 
 // Steps 1-2 of SPEC.md section 2 for the lanes where an episode starts.
 template <class F, bool Measure>
@@ -58,7 +67,10 @@ inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> s
     // or below T* delivers undiluted water and the episode counts as cold.
     const Mask<F> hot_enough = g.theta_c > p.desired_offset_c;
     const F mix = p.desired_minus_cold_c / (g.theta_c + p.cold_offset_c);
-    g.hot_fraction = select(start, select(hot_enough, mix, F(1.0f)), g.hot_fraction);
+    float* hot_fraction = st.hot_fraction + first_heater;
+    const F f = select(start, select(hot_enough, mix, F(1.0f)), load_lanes(hot_fraction, F{}));
+    store_lanes(hot_fraction, f);
+    g.hot_draw = select(start, hot_draw_of(p, f), g.hot_draw);
     if constexpr (Measure) {
         float* episodes = st.episodes + first_heater;
         float* cold = st.cold_episodes + first_heater;
@@ -73,16 +85,19 @@ inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> s
 // this call (step 6), which the caller counts.
 template <class F>
 inline void heat_and_switch(const StepConstants<F>& p, LaneGroup<F>& g, F flow_lpm) {
-    // eq. (1), explicit Euler over t_s = 60 s. heat - (loss + drain) is, bit for bit, SPEC.md's
-    // (-loss - drain) + heat (negation is exact), with one dependent operation fewer.
-    const F hot_flow_lpm = g.hot_fraction * flow_lpm;
-    const F loss = (g.theta_c + g.room_offset_c) * p.loss_per_min;
-    const F drain = (hot_flow_lpm * p.draw_per_lpm) * (g.theta_c + p.cold_offset_c);
-    const F heat = select(g.on, p.heat_c_per_min, F(0.0f));
-    g.theta_c = g.theta_c + (heat - (loss + drain));
+    // eq. (1), explicit Euler over t_s = 60 s, regrouped as
+    //   (theta - (T_sp - T_e) loss + q heat) - (theta loss + f w~ draw (T - T_o)),
+    // where (T_sp - T_e) loss is fixed for the hour: three multiplies and four adds a minute,
+    // and the chains from theta and from q to the new theta are three operations long. The
+    // price is two more roundings at the scale of theta per minute; test_rounding.cpp holds
+    // the result to a double-precision integration (docs/model.md section 15).
+    const F drain = (g.hot_draw * flow_lpm) * (g.theta_c + p.cold_offset_c);
+    const F loss = g.theta_c * p.loss_per_min;
+    const F after_room_loss = g.theta_c + g.room_gain_c;
+    const F gained = select(g.on, after_room_loss + p.heat_c_per_min, after_room_loss);
+    g.theta_c = gained - (loss + drain);
     // eq. (2), hysteresis on the new temperature.
-    g.on = mask_or(g.theta_c < p.minus_half_band_c,
-                   mask_and(g.on, mask_not(g.theta_c > p.half_band_c)));
+    g.on = mask_or(g.theta_c < p.minus_half_band_c, mask_and(g.on, g.theta_c <= p.half_band_c));
 }
 
 template <class F>
@@ -113,12 +128,16 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
     for (int j = 0; j < HEATER_GROUPS; ++j) {
         const int h = first_heater + j * W;
         // Every condition saw the same flows, so the first one's previous-minute flag is all's.
+        assert(std::all_of(cond, cond + CONDS, [&](const BlockCondition& c) {
+            return std::equal(c.state->was_drawing + h, c.state->was_drawing + h + W,
+                              cond[0].state->was_drawing + h);
+        }));
         was_drawing[j] = load_lanes(cond[0].state->was_drawing + h, F{}) > F(0.0f);
         active_bits[j] = active_lane_bits<F>(hh, h);
         for (int c = 0; c < CONDS; ++c) {
             const ThermalBlock& st = *cond[c].state;
             g[c][j].theta_c = load_lanes(st.theta_c + h, F{});
-            g[c][j].hot_fraction = load_lanes(st.hot_fraction + h, F{});
+            g[c][j].hot_draw = hot_draw_of(constants[c], load_lanes(st.hot_fraction + h, F{}));
             g[c][j].on = load_lanes(st.on + h, F{}) > F(0.5f);
         }
     }
@@ -127,8 +146,8 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
         const int hour_end = std::min(range.end, (hour + 1) * 60);
         for (int c = 0; c < CONDS; ++c)
             for (int j = 0; j < HEATER_GROUPS; ++j)
-                g[c][j].room_offset_c = room_offset_c<F>(*cond[c].params, hh, first_heater + j * W,
-                                                         cond[c].params->ambient_c[hour]);
+                enter_hour<F>(constants[c], hh, first_heater + j * W,
+                              cond[c].params->ambient_c[hour], g[c][j]);
         for (; m < hour_end; ++m) {
             const float* row = flow_rows + m * BLOCK_HEATERS + first_heater;
             F flow[HEATER_GROUPS];
@@ -162,7 +181,6 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
         for (int c = 0; c < CONDS; ++c) {
             ThermalBlock& st = *cond[c].state;
             store_lanes(st.theta_c + h, g[c][j].theta_c);
-            store_lanes(st.hot_fraction + h, g[c][j].hot_fraction);
             store_lanes(st.was_drawing + h, select(was_drawing[j], F(1.0f), F(0.0f)));
             store_lanes(st.on + h, select(g[c][j].on, F(1.0f), F(0.0f)));
         }
