@@ -29,7 +29,11 @@ for name in ("kernels.json", "runs.json"):
                     if k in ("heater_minutes_per_s", "ns_per_heater_minute", "ns_per_heater_day")}
         rows.append((b["run_name"] if "run_name" in b else b["name"], b.get("label", ""),
                      b["real_time"], b["cpu_time"], b["time_unit"], counters))
-ref = {r[1]: r[5].get("ns_per_heater_minute") for r in rows if r[0].startswith("step_day")}
+# The reference of the same benchmark arguments (step_day/<kernel>/kernel:i/conditions:n).
+def args(name):
+    return name.split("/conditions:")[-1] if "/conditions:" in name else ""
+ref = {args(r[0]): r[5].get("ns_per_heater_minute") for r in rows
+       if r[0].startswith("step_day") and r[1] == "reference"}
 lines = ["# Benchmarks", "",
          f"Written by `tools/run-benchmarks.sh` on {datetime.date.today()} ({platform.node()}, "
          f"{os.cpu_count()} cores). Medians of 5 repetitions for the kernels; one run for whole runs.",
@@ -39,8 +43,8 @@ for name, label, real, cpu, unit, c in rows:
     hm = c.get("heater_minutes_per_s")
     nhm = c.get("ns_per_heater_minute")
     ratio = ""
-    if nhm and ref.get("reference") and name.startswith("step_day"):
-        ratio = f"{ref['reference'] / nhm:.1f}x"
+    if nhm and ref.get(args(name)) and name.startswith("step_day"):
+        ratio = f"{ref[args(name)] / nhm:.1f}x"
     lines.append(f"| {name} | {label} | {real:.4g} {unit} | {cpu:.4g} {unit} | "
                  f"{hm / 1e9:.3g} G/s | " if hm else f"| {name} | {label} | {real:.4g} {unit} | {cpu:.4g} {unit} | | ")
     lines[-1] += (f"{nhm * 1e9:.3f} | " if nhm else " | ") + \
