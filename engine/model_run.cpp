@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "interval.hpp"
 
@@ -226,6 +227,10 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });
+    // Every type ran. Reading the count also orders this thread after every task in a way
+    // ThreadSanitizer sees: Debian's libtbb is not instrumented, so TBB's own join is not.
+    if (done.load(std::memory_order_acquire) != total)
+        throw std::logic_error("run_model: not every sub-aggregate type was simulated");
 
     r.nominal_mw =
         Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));

@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
+#include <stdexcept>
 
 #include "block_inputs.hpp"
 
@@ -74,6 +76,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
     const int replicas = replicas_used(s);
     tbb::enumerable_thread_specific<Workspace> workspaces(
         [&] { return Workspace(draws.max_duration_min(), conditions, replicas); });
+    std::atomic<long> blocks_done{0};
     tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
         Workspace& w = workspaces.local();
         for (long b = range.begin(); b < range.end(); ++b) {
@@ -82,7 +85,12 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
                              int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};
             simulate_block(s, draws, setup, kernel, id, int(b % replicas), w);
         }
+        blocks_done.fetch_add(long(range.size()), std::memory_order_release);
     });
+    // Every block ran once. Reading the count also orders this thread after every block in a
+    // way ThreadSanitizer sees: Debian's libtbb is not instrumented, so TBB's own join is not.
+    if (blocks_done.load(std::memory_order_acquire) != blocks)
+        throw std::logic_error("simulate: not every heater block was simulated");
     SimulationResult result{std::vector<ConditionTally>(conditions),
                             std::vector<std::vector<ConditionTally>>(
                                 std::size_t(replicas), std::vector<ConditionTally>(conditions))};
