@@ -15,7 +15,7 @@ option(EWHFLEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EWHFLEX_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(EWHFLEX_BUILD_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
-# Debian's xsimd config links a non-existent "xtl" target (TOOLCHAIN.md G1).
+# Debian's xsimd 8.1 config links a non-existent "xtl" target; nothing needs it.
 find_package(xsimd 8.1 REQUIRED)
 set_target_properties(xsimd PROPERTIES INTERFACE_LINK_LIBRARIES "")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,14 +34,30 @@ target_include_directories(Random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 add_library(ewhflex_flags INTERFACE)
 target_compile_options(ewhflex_flags INTERFACE -Wall -Wextra -ffp-contract=off
                        $<$<BOOL:${EWHFLEX_WERROR}>:-Werror>)
-target_compile_definitions(ewhflex_flags INTERFACE
-  EWHFLEX_VERSION="${PROJECT_VERSION}"
-  EWHFLEX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  EWHFLEX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+target_compile_definitions(ewhflex_flags INTERFACE EWHFLEX_VERSION="${PROJECT_VERSION}")
+
+# No path of the source tree is compiled in (engine/data_location.hpp): the program finds its
+# data and plotter relative to its own executable, in the installed layout
+# (PREFIX/bin/ewhflex, PREFIX/share/ewhflex/, PREFIX/libexec/ewhflex/plot.py) or in the build
+# tree's (BUILD/bin/ewhflex, BUILD/data and BUILD/tools, links to the source tree made here).
+include(GNUInstallDirs)
+set(EWHFLEX_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ewhflex)
+set(EWHFLEX_INSTALL_LIBEXECDIR ${CMAKE_INSTALL_LIBEXECDIR}/ewhflex)
+file(RELATIVE_PATH EWHFLEX_INSTALL_DATA_REL /${CMAKE_INSTALL_BINDIR} /${EWHFLEX_INSTALL_DATADIR})
+file(RELATIVE_PATH EWHFLEX_INSTALL_LIBEXEC_REL /${CMAKE_INSTALL_BINDIR}
+     /${EWHFLEX_INSTALL_LIBEXECDIR})
+if(NOT CMAKE_BINARY_DIR STREQUAL PROJECT_SOURCE_DIR)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/data SYMBOLIC)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools ${CMAKE_BINARY_DIR}/tools SYMBOLIC)
+endif()
 
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(tools)
+
+install(TARGETS ewhflex RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY data/ DESTINATION ${EWHFLEX_INSTALL_DATADIR})
+install(PROGRAMS tools/plot.py DESTINATION ${EWHFLEX_INSTALL_LIBEXECDIR})
 
 if(EWHFLEX_BUILD_TESTS)
   enable_testing()

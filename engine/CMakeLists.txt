@@ -2,6 +2,7 @@
 add_library(ewhflex_engine STATIC
   block_inputs.cpp
   csv_table.cpp
+  data_location.cpp
   draw_model.cpp
   flexibility.cpp
   input_error.cpp
@@ -20,3 +21,6 @@ target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ewhflex_engine
   PUBLIC ewhflex_flags ewhflex_kernels Eigen3::Eigen TBB::tbb Random123 xsimd
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Boost::headers)
+# The installed layout, relative to the executable's folder (the top-level CMakeLists.txt).
+set_source_files_properties(data_location.cpp PROPERTIES COMPILE_DEFINITIONS
+  "EWHFLEX_INSTALL_DATA_REL=\"${EWHFLEX_INSTALL_DATA_REL}\";EWHFLEX_INSTALL_LIBEXEC_REL=\"${EWHFLEX_INSTALL_LIBEXEC_REL}\"")

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "data_location.hpp"
 #include "input_error.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"
@@ -194,7 +195,7 @@ class Reader {
 }  // namespace
 
 std::filesystem::path default_scenario_path() {
-    return std::filesystem::path(EWHFLEX_DATA_DIR) / "scenarios" / "paper.toml";
+    return data_dir().path / "scenarios" / "paper.toml";
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
@@ -228,7 +229,7 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
 
     s.file = file;
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
-    const std::filesystem::path data = std::filesystem::path(EWHFLEX_DATA_DIR);
+    const std::filesystem::path& data = data_dir().path;
     s.classes_csv = data / "ewh_classes.csv";
     s.areas_csv = data / "areas.csv";
     s.ambient_csv = data / "ambient_zone_month_hour.csv";

@@ -78,7 +78,7 @@ struct Scenario {
     }
 };
 
-// The built-in scenario: data/scenarios/paper.toml of the source tree.
+// The built-in scenario: scenarios/paper.toml of the data folder (data_location.hpp).
 std::filesystem::path default_scenario_path();
 
 // Reads and validates a scenario file; throws InputError naming the file, line and key.

@@ -19,6 +19,7 @@ add_executable(ewhflex_tests
   test_sweep.cpp
   test_rounding.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# ewhflex_flags brings -ffp-contract=off and EWHFLEX_DATA_DIR (the source tree's data/).
+# ewhflex_flags brings -ffp-contract=off; the data folder is found as the program finds it
+# (engine/data_location.hpp): BUILD/bin/../data.
 target_link_libraries(ewhflex_tests PRIVATE ewhflex_flags ewhflex_engine GTest::gtest_main TBB::tbb)
 gtest_discover_tests(ewhflex_tests DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "data_location.hpp"
 #include "model_run.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
@@ -21,7 +22,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& axes) {
-    const std::string data = std::string(EWHFLEX_DATA_DIR);
+    const std::string data = data_dir().path.string();
     return dir.write("sweep.toml", "scenario = \"" + data +
                                        "/scenarios/paper.toml\"\n[set]\n"
                                        "\"run.heaters\" = 128\n\"run.t0min_profiles\" = 200\n"
@@ -33,13 +34,13 @@ const auto NO_OVERRIDES = [](Scenario&) {};
 
 TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     test::TempDir dir;
-    std::filesystem::copy(std::string(EWHFLEX_DATA_DIR) + "/hot_water/en12831_3.csv",
+    std::filesystem::copy(data_dir().path.string() + "/hot_water/en12831_3.csv",
                           dir.path() / "profile.csv");
     const Sweep sw = load_sweep(
         write_sweep(dir,
                     "\"room.cooled_share\" = [0.1, 0.2, 0.3]\n"
                     "\"data.hot_water_share\" = [\"profile.csv\", \"" +
-                        std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv\"]\n"),
+                        data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv\"]\n"),
         NO_OVERRIDES);
     ASSERT_EQ(sw.axes.size(), 2u);
     EXPECT_EQ(sw.axes[0], "data.hot_water_share");  // axes in key order
@@ -55,8 +56,7 @@ TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     EXPECT_DOUBLE_EQ(sw.cases[3].scenario.cooled_share, 0.1);
     EXPECT_EQ(sw.cases[0].scenario.hot_water_share_csv,
               (dir.path() / "profile.csv").lexically_normal());
-    EXPECT_EQ(sw.cases[4].values[0],
-              std::string(EWHFLEX_DATA_DIR) + "/hot_water/dhwcalc_weekday.csv");
+    EXPECT_EQ(sw.cases[4].values[0], data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv");
     EXPECT_EQ(sw.cases[0].values[0], "profile.csv");  // shown as written
 }
 

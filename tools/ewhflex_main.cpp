@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 
+#include "data_location.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
@@ -36,6 +37,7 @@ struct RunOptions {
     int threads = 0;
     std::string arch;
     std::string out;
+    std::string data_dir;
     bool quiet = false;
     bool no_plots = false;
 };
@@ -116,7 +118,14 @@ class ProgressPrinter {
 // Figures are a convenience on top of the tables: a missing matplotlib is a warning, never a
 // failed run (the CSVs are already in place).
 void draw_figures(const std::filesystem::path& dir, bool quiet, const std::string& options = "") {
-    const std::string script = std::string(EWHFLEX_TOOLS_DIR) + "/plot.py";
+    const Location plotter = plotter_script();
+    if (plotter.path.empty()) {
+        if (!quiet)
+            std::fprintf(stderr, "ewhflex: warning: figures not drawn: plotter %s\n",
+                         plotter.found_by.c_str());
+        return;
+    }
+    const std::string script = plotter.path.string();
     const std::string command = "python3 '" + script + "' '" + dir.string() + "' " + options +
                                 (quiet ? " >/dev/null 2>&1" : " >/dev/null");
     if (std::system(command.c_str()) != 0 && !quiet)
@@ -128,6 +137,7 @@ void draw_figures(const std::filesystem::path& dir, bool quiet, const std::strin
 
 int command_run(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
+    set_data_dir_option(o.data_dir);
     const std::filesystem::path scenario_path =
         o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
     Scenario s = load_scenario(scenario_path);
@@ -165,6 +175,7 @@ int command_run(const RunOptions& o) {
 
 int command_sweep(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
+    set_data_dir_option(o.data_dir);
     const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
     const Sweep sweep = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
     const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
@@ -207,7 +218,8 @@ int command_sweep(const RunOptions& o) {
     return 0;
 }
 
-int command_info() {
+int command_info(const RunOptions& o) {
+    set_data_dir_option(o.data_dir);
     std::cout << "ewhflex " << EWHFLEX_VERSION << "\n";
     std::cout << "kernels (best first):\n";
     const kernels::Kernel& best = kernels::select_kernel("best");
@@ -224,12 +236,28 @@ int command_info() {
         std::cout << "selected: none: EWHFLEX_ARCH: " << e.what() << "\n";
     }
     std::cout << "threads: " << tbb::info::default_concurrency() << " (default; --threads N)\n";
-    std::cout << "data: " << EWHFLEX_DATA_DIR << "\n";
+    try {
+        const Location& data = data_dir();
+        std::cout << "data: " << data.path.string() << " (" << data.found_by << ")\n";
+    } catch (const InputError& e) {
+        std::cout << "data: none: " << e.what() << "\n";
+    }
+    const Location plotter = plotter_script();
+    std::cout << "plotter: " << (plotter.path.empty() ? "none" : plotter.path.string()) << " ("
+              << plotter.found_by << ")\n";
     return 0;
+}
+
+// Every command takes the data folder (data_location.hpp says where it is looked for otherwise).
+void add_data_dir_option(CLI::App& command, RunOptions& o) {
+    command.add_option("--data-dir", o.data_dir,
+                       "Folder of the data tables and scenarios/paper.toml (default: "
+                       "EWHFLEX_DATA_DIR, else the one installed beside the program)");
 }
 
 // The options that `run` and `sweep` share: they override every scenario they run.
 void add_common_options(CLI::App& command, RunOptions& o) {
+    add_data_dir_option(command, o);
     command.add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
         ->check(CLI::Range(1L, 100000000L));
     command.add_option("--seed", o.seed, "Random seed (0..4294967295)")
@@ -282,7 +310,8 @@ int main(int argc, char** argv) {
 
     CLI::App* info = app.add_subcommand("info",
                                         "Print compiled, available and selected kernels, "
-                                        "threads and version");
+                                        "threads, version, and the data folder in use");
+    add_data_dir_option(*info, o);
 
     try {
         app.parse(argc, argv);
@@ -298,7 +327,7 @@ int main(int argc, char** argv) {
     try {
         if (*run) return command_run(o);
         if (*sweep) return command_sweep(o);
-        if (*info) return command_info();
+        if (*info) return command_info(o);
     } catch (const InputError& e) {
         std::cerr << "ewhflex: error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;

@@ -14,3 +14,9 @@ set_tests_properties(cli_arch_identical PROPERTIES TIMEOUT 600 LABELS cli)
 add_test(NAME cli_paper_bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bytes.sh $<TARGET_FILE:ewhflex>)
 set_tests_properties(cli_paper_bytes PROPERTIES TIMEOUT 900 LABELS cli)
+
+# `cmake --install` gives a program that runs without the source and build trees.
+add_test(NAME cli_installed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_installed PROPERTIES TIMEOUT 300 LABELS cli)

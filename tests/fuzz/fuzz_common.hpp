@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "data_location.hpp"
 #include "input_error.hpp"
 
 namespace fuzz {
@@ -64,7 +65,7 @@ inline const std::vector<std::string>& data_files() {
 // Copies the source tree's data tables into scratch_dir()/data once; returns that folder.
 inline const fs::path& data_copy() {
     static const fs::path dir = [] {
-        const fs::path src(EWHFLEX_DATA_DIR);
+        const fs::path src = ewhflex::data_dir().path;
         const fs::path dst = scratch_dir() / "data";
         for (const std::string& f : data_files()) {
             fs::create_directories((dst / f).parent_path());

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The installed program is self-contained: `cmake --install` into an empty prefix, then run
+# the paper's case (small N) from an empty folder with no hint where the data are. Where the
+# kernel allows a private mount namespace (root, or user namespaces), the source and build
+# trees are hidden behind an empty tmpfs, as if they had been deleted.
+set -euo pipefail
+build=$1 source=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+mkdir "$tmp/empty"
+run_installed() {
+    cd "$tmp/empty"
+    env -u EWHFLEX_DATA_DIR -u EWHFLEX_PLOTTER "$tmp/prefix/bin/ewhflex" info >info.txt
+    grep -qx "data: $tmp/prefix/share/ewhflex (installed)" info.txt
+    grep -qx "plotter: $tmp/prefix/libexec/ewhflex/plot.py (installed)" info.txt
+    env -u EWHFLEX_DATA_DIR "$tmp/prefix/bin/ewhflex" run -q --no-plots --heaters 256 \
+        --months 2 --out out
+    test -s out/flexibility.csv && test -s out/profiles.csv
+    echo "installed ewhflex ran from an empty folder"
+}
+if unshare --mount true 2>/dev/null; then
+    export -f run_installed
+    export tmp
+    unshare --mount bash -c "mount -t tmpfs none '$source' && run_installed"
+    echo "(source tree $source hidden)"
+else
+    run_installed
+fi
