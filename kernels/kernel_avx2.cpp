@@ -1,5 +1,5 @@
-// AVX2 kernel: this TU alone is compiled with -march=x86-64-v3. Four 8-lane groups (32
-// heaters) stay in registers across the minutes.
+// AVX2 kernel: this TU alone is compiled with the AVX2 flags (kernels/CMakeLists.txt). Four 8-lane
+// groups (32 heaters) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"

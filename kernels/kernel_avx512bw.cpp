@@ -1,5 +1,5 @@
-// AVX-512 kernel: this TU alone is compiled with -march=x86-64-v4. Four 16-lane groups (the
-// whole 64-heater block) stay in registers across the minutes.
+// AVX-512 kernel: this TU alone is compiled with the AVX-512 flags (kernels/CMakeLists.txt). Four
+// 16-lane groups (the whole 64-heater block) stay in registers across the minutes.
 #include "kernels.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"

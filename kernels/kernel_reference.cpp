@@ -1,4 +1,4 @@
-// The scalar reference: the templated step at width one, baseline x86-64 flags.
+// The scalar reference: the templated step at width one, the target's baseline flags.
 #include "kernels.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"

@@ -11,11 +11,11 @@
 namespace ewhflex::kernels {
 
 struct Kernel {
-    std::string_view name;  // "reference", "avx2", "avx512bw"
+    std::string_view name;  // "reference", "avx2", "avx512bw", "neon64"
     int lanes;              // heaters per vector register
     StepBlockFn step_block;
     PhiloxBatchFn philox_batch;
-    bool (*available)();  // CPUID and XCR0 (OS saves the registers)
+    bool (*available)();  // exactly the extensions its flags enable (cpu_features.hpp)
 };
 
 // Best first; the reference is last and always available.

@@ -1,6 +1,7 @@
 // The overload set that lets one template body run on a float (the scalar reference) or on
 // an xsimd batch. Everything here has internal linkage or is a template, so no function is
-// shared between translation units compiled for different instruction sets (TOOLCHAIN G8).
+// shared between translation units compiled for different instruction sets: the linker
+// would keep one copy, compiled for whichever set came first.
 // Only exactly rounded operations appear: the scalar and vector results are bit-identical.
 #pragma once
 
@@ -87,6 +88,13 @@ inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::avx512f) {
 template <class A>
 inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::avx) {
     return unsigned(_mm256_movemask_ps(m));
+}
+#endif
+#if XSIMD_WITH_NEON64
+template <class A>
+inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::neon64) {
+    const uint32x4_t lane_bit = {1u, 2u, 4u, 8u};  // a true lane is all ones
+    return vaddvq_u32(vandq_u32(m, lane_bit));
 }
 #endif
 template <class A>

@@ -47,6 +47,19 @@ inline void mulhilo_tag(std::uint32_t m, xsimd::batch<std::uint32_t, A> x,
     hi = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xAA);
 }
 #endif
+#if XSIMD_WITH_NEON64
+template <class A>
+inline void mulhilo_tag(std::uint32_t m, xsimd::batch<std::uint32_t, A> x,
+                        xsimd::batch<std::uint32_t, A>& hi, xsimd::batch<std::uint32_t, A>& lo,
+                        xsimd::neon64) {
+    const uint32x4_t xv = x;
+    const uint64x2_t low = vmull_u32(vget_low_u32(xv), vdup_n_u32(m));  // lanes 0, 1
+    const uint64x2_t high = vmull_high_u32(xv, vdupq_n_u32(m));         // lanes 2, 3
+    // Little-endian: each 64-bit product is (low word, high word) in 32-bit lanes.
+    lo = vuzp1q_u32(vreinterpretq_u32_u64(low), vreinterpretq_u32_u64(high));
+    hi = vuzp2q_u32(vreinterpretq_u32_u64(low), vreinterpretq_u32_u64(high));
+}
+#endif
 template <class A>
 inline void mulhilo(std::uint32_t m, xsimd::batch<std::uint32_t, A> x,
                     xsimd::batch<std::uint32_t, A>& hi, xsimd::batch<std::uint32_t, A>& lo) {

@@ -265,8 +265,9 @@ void add_common_options(CLI::App& command, RunOptions& o) {
     command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));
     command.add_option("--arch", o.arch,
-                       "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
-                       "the EWHFLEX_ARCH environment variable)");
+                       "Kernel: best, or one that 'ewhflex info' lists (avx512bw, avx2, neon64, "
+                       "reference); default: best available, or the EWHFLEX_ARCH environment "
+                       "variable");
     command.add_option("--out", o.out, "Output folder (created; files replaced only on success)")
         ->required();
     command.add_flag("-q,--quiet", o.quiet, "No progress and no summary");

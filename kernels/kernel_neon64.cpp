@@ -1,0 +1,18 @@
+// NEON kernel (AArch64 Advanced SIMD, part of the baseline: no extra flags). Four 4-lane
+// groups (16 heaters) stay in registers across the minutes; AArch64 has 32 vector registers.
+#include "kernels.hpp"
+#include "minute_step.hpp"
+#include "philox_batch.hpp"
+
+namespace ewhflex::kernels {
+
+void step_block_neon64(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                       const BlockCondition* conditions, int count) {
+    step_block<xsimd::batch<float, xsimd::neon64>, 4>(hh, flow_rows, range, conditions, count);
+}
+
+void philox_batch_neon64(const PhiloxBatch& b) {
+    philox_batch<xsimd::batch<std::uint32_t, xsimd::neon64>>(b);
+}
+
+}  // namespace ewhflex::kernels
