@@ -39,7 +39,8 @@ target_compile_definitions(ewhflex_flags INTERFACE EWHFLEX_VERSION="${PROJECT_VE
 # No path of the source tree is compiled in (engine/data_location.hpp): the program finds its
 # data and plotter relative to its own executable, in the installed layout
 # (PREFIX/bin/ewhflex, PREFIX/share/ewhflex/, PREFIX/libexec/ewhflex/plot.py) or in the build
-# tree's (BUILD/bin/ewhflex, BUILD/data and BUILD/tools, links to the source tree made here).
+# tree's (BUILD/bin/ewhflex, BUILD/data and BUILD/plot.py, links into the source tree made
+# here).
 include(GNUInstallDirs)
 set(EWHFLEX_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ewhflex)
 set(EWHFLEX_INSTALL_LIBEXECDIR ${CMAKE_INSTALL_LIBEXECDIR}/ewhflex)
@@ -48,7 +49,7 @@ file(RELATIVE_PATH EWHFLEX_INSTALL_LIBEXEC_REL /${CMAKE_INSTALL_BINDIR}
      /${EWHFLEX_INSTALL_LIBEXECDIR})
 if(NOT CMAKE_BINARY_DIR STREQUAL PROJECT_SOURCE_DIR)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/data SYMBOLIC)
-  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools ${CMAKE_BINARY_DIR}/tools SYMBOLIC)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools/plot.py ${CMAKE_BINARY_DIR}/plot.py SYMBOLIC)
 endif()
 
 add_subdirectory(kernels)

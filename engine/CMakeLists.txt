@@ -4,6 +4,7 @@ add_library(ewhflex_engine STATIC
   csv_table.cpp
   data_location.cpp
   draw_model.cpp
+  file_text.cpp
   flexibility.cpp
   input_error.cpp
   inputs.cpp

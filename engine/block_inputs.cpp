@@ -67,7 +67,7 @@ void FlowRows::add_day(const DrawModel& model, const BlockId& id, std::uint32_t 
         for (int r = draws_of_heater[std::size_t(i)]; r < draws_of_heater[std::size_t(i) + 1];
              ++r) {
             const Draw d = model.draw(draws_.words(r), draw_hour_[std::size_t(r)]);
-            // Overlapping draws add (SPEC.md section 3).
+            // Overlapping draws add (docs/model.md §4).
             for (int m = d.start_minute; m < d.start_minute + d.duration_min; ++m)
                 column[m * BLOCK_HEATERS] += d.flow_lpm;
             written_.push_back({i, d.start_minute, d.start_minute + d.duration_min});

@@ -1,4 +1,4 @@
-// The random inputs of one SoA block of heaters: households (Sec. II.C, SPEC.md section 3)
+// The random inputs of one SoA block of heaters: households (Sec. II.C, docs/model.md §3)
 // and the minute-by-minute mixed flows of each simulated day (Sec. II.D).
 #pragma once
 
@@ -27,7 +27,7 @@ void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatc
                        kernels::HouseholdBlock& households, kernels::ThermalBlock& initial);
 
 // Mixed flows of a block, minute-major, with room after midnight for draws that run into the
-// next day (SPEC.md section 3).
+// next day (docs/model.md §4).
 class FlowRows {
   public:
     explicit FlowRows(int max_duration_min);

@@ -2,9 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "input_error.hpp"
 
 namespace ewhflex {
@@ -49,11 +49,7 @@ CsvTable CsvTable::read(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) t.fail_file("file not found");
     if (std::filesystem::is_directory(path, ec)) t.fail_file("is a directory, expected a CSV file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) t.fail_file("cannot be opened for reading");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string text = buffer.str();
+    std::string text = read_file(path);
     if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
     if (text.find('\0') != std::string::npos)
         t.fail_file("contains NUL bytes: not a text CSV file");

@@ -1,5 +1,7 @@
 #include "data_location.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <optional>
 #include <vector>
@@ -56,16 +58,16 @@ Location find_data_dir() {
         return {*env, "EWHFLEX_DATA_DIR"};
     }
     std::vector<Location> tried;
+    std::vector<std::string> looked{"--data-dir", "EWHFLEX_DATA_DIR"};
     if (const auto bin = executable_dir()) {
         tried = {{(*bin / EWHFLEX_INSTALL_DATA_REL).lexically_normal(), "installed"},
                  {(*bin / ".." / "data").lexically_normal(), "build tree"}};
         for (const Location& candidate : tried)
             if (holds_data(candidate.path)) return candidate;
     }
-    std::string looked;
-    for (const Location& candidate : tried) looked += ", " + candidate.path.string();
+    for (const Location& candidate : tried) looked.push_back(candidate.path.string());
     throw InputError("data folder", 0, 0,
-                     "not found (looked in --data-dir, EWHFLEX_DATA_DIR" + looked +
+                     "not found (looked in " + fmt::format("{}", fmt::join(looked, ", ")) +
                          "); pass --data-dir DIR or set EWHFLEX_DATA_DIR");
 }
 
@@ -86,7 +88,7 @@ Location plotter_script() {
     if (!bin) return {{}, "not found (/proc/self/exe unreadable)"};
     const Location candidates[] = {
         {(*bin / EWHFLEX_INSTALL_LIBEXEC_REL / "plot.py").lexically_normal(), "installed"},
-        {(*bin / ".." / "tools" / "plot.py").lexically_normal(), "build tree"}};
+        {(*bin / ".." / "plot.py").lexically_normal(), "build tree"}};
     std::error_code ec;
     for (const Location& candidate : candidates)
         if (fs::is_regular_file(candidate.path, ec)) return candidate;

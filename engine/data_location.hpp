@@ -3,7 +3,7 @@
 // --data-dir option, the environment variable EWHFLEX_DATA_DIR, the installed layout next to
 // the executable (BIN/../share/ewhflex), the build tree's layout (BIN/../data, a link CMake
 // makes to the source tree's data/). The plotter: EWHFLEX_PLOTTER, BIN/../libexec/ewhflex/
-// plot.py, BIN/../tools/plot.py. HACKING.md describes both layouts.
+// plot.py, BIN/../plot.py (a link to tools/plot.py). HACKING.md describes both layouts.
 #pragma once
 
 #include <filesystem>

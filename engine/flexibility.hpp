@@ -1,4 +1,4 @@
-// Sliding-window flexibility of SPEC.md section 5 on an area's summed profiles.
+// Sliding-window flexibility of docs/model.md §10 on an area's summed profiles.
 #pragma once
 
 #include <algorithm>

@@ -49,7 +49,7 @@ std::vector<EwhClass> load_classes(const CsvTable& t) {
             t.fail(row, 5,
                    "standing-loss test water temperature must be above the test room "
                    "temperature");
-        // SPEC.md section 1: R from the standing loss measured at 65 degC in a 20 degC room.
+        // docs/model.md §1: R from the standing loss measured at 65 degC in a 20 degC room.
         c.shell_resistance_c_per_w = (water_c - room_c) / (loss_kwh_day * 1000.0 / 24.0);
         c.diffusion_percent = t.number_in(row, 7, 0.0, 100.0);
         diffusion_sum += c.diffusion_percent;
@@ -207,7 +207,7 @@ Inputs load_inputs(const Scenario& s) {
                                  "no ambient temperatures for zone '" + in.zones[z] +
                                      "', which area '" + name + "' uses");
     }
-    // Physical guards (SPEC.md section 2): the mixing rule (6) needs T_o < T* < T_max.
+    // Physical guards (docs/model.md §13): the mixing rule (6) needs T_o < T* < T_max.
     for (int month : s.months) {
         const double cold = in.cold_water_c[month - 1];
         if (cold >= s.desired_temp_c) {

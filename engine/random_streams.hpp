@@ -1,4 +1,4 @@
-// Where every random number of a run comes from (SPEC.md section 4). Philox4x32-10 is a pure
+// Where every random number of a run comes from (docs/model.md §5). Philox4x32-10 is a pure
 // function of (counter, key): key = (seed, stream), counter = (sub-aggregate type, heater or
 // profile index, day, slot). A number therefore depends only on its identity, never on the
 // thread, block, lane or instruction set that asks for it.
@@ -42,7 +42,7 @@ inline constexpr std::uint32_t draw_slot(int hour, int draw) {
 inline constexpr std::uint32_t HOUSEHOLD_SLOT_ROOM = 0;   // T_e,min, T_e,max, cooled, T_0
 inline constexpr std::uint32_t HOUSEHOLD_SLOT_STATE = 1;  // initial thermostat
 
-// Uniform in (0, 1), exactly representable: ((x >> 8) | 1) * 2^-24 (TOOLCHAIN.md section 6).
+// Uniform in (0, 1), exactly representable: ((x >> 8) | 1) * 2^-24 (docs/model.md §5).
 inline float uniform01(std::uint32_t x) {
     return float((x >> 8) | 1u) * 0x1p-24f;
 }

@@ -303,9 +303,13 @@ void validate_scenario(const Scenario& s) {
         fail_at("flexibility.start_step_min",
                 "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
                     " does not divide the 1440 minutes of a day");
-    for (int m : s.months)
-        if (m < 1 || m > 12)
-            fail_at("run.months", "month " + std::to_string(m) + " is not in 1..12");
+    // The one check of the months, wherever they came from (file, --months, sweep axis).
+    for (auto m = s.months.begin(); m != s.months.end(); ++m) {
+        if (*m < 1 || *m > 12)
+            fail_at("run.months", "month " + std::to_string(*m) + " is not in 1..12");
+        if (std::find(s.months.begin(), m, *m) != m)
+            fail_at("run.months", "month " + std::to_string(*m) + " is listed twice");
+    }
     for (int w : s.windows_min)
         if (w < 1 || w > 180)
             fail_at("flexibility.windows_min",

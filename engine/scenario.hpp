@@ -58,7 +58,7 @@ struct Scenario {
     std::filesystem::path cold_water_csv;
     std::filesystem::path hot_water_share_csv;
 
-    // Physical constants of eq. (1), SPEC.md section 1.
+    // Physical constants of eq. (1), docs/model.md §1.
     double step_s = 60.0;
     double water_specific_heat = 4186.0;  // S_w, J/(kg degC)
     double water_density = 1.0;           // rho, kg/l

@@ -4,8 +4,8 @@
 #include <array>
 #include <bit>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
+
+#include "file_text.hpp"
 
 namespace ewhflex {
 namespace {
@@ -65,10 +65,7 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file_hex(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return sha256_hex(buffer.str());
+    return sha256_hex(read_file(path));
 }
 
 }  // namespace ewhflex

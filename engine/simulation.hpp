@@ -1,6 +1,6 @@
 // One Monte Carlo simulation: N heaters of one sub-aggregate type (zone, class), stepped under
 // several conditions (months x operating conditions) on the same households and the same
-// draws (SPEC.md section 4: common random numbers). The draws are generated once per block
+// draws (docs/model.md §5: common random numbers). The draws are generated once per block
 // and day and shared by every condition.
 #pragma once
 

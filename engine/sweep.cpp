@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "file_text.hpp"
 #include "input_error.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
@@ -83,13 +83,6 @@ void assign(toml::table& root, const std::string& table, const std::string& key,
     value.visit([&](const auto& v) { t->insert_or_assign(key, v); });
 }
 
-std::string read_file(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
 std::string case_folder(int index) {
     return fmt::format("{:04d}", index);
 }
@@ -103,6 +96,13 @@ void append_rows(std::string& out, const std::string& table_text, const std::str
 }
 
 }  // namespace
+
+std::string case_values(const Sweep& sweep, const SweepCase& c) {
+    std::vector<std::string> pairs;
+    for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+        pairs.push_back(sweep.axes[a] + " = " + c.values[a]);
+    return fmt::format("{}", fmt::join(pairs, ", "));
+}
 
 Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust) {
     const std::string name = file.string();
@@ -180,13 +180,9 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             adjust(c.scenario);
             c.inputs = load_inputs(c.scenario);
         } catch (const InputError& e) {
-            std::string which;
-            for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-                if (!which.empty()) which += ", ";
-                which += sweep.axes[a] + " = " + c.values[a];
-            }
-            throw InputError(name, 0, 0,
-                             "case " + std::to_string(index) + " (" + which + "): " + e.what());
+            throw InputError(
+                name, 0, 0,
+                "case " + std::to_string(index) + " (" + case_values(sweep, c) + "): " + e.what());
         }
         definition += simulation_key(c.scenario, c.inputs) +
                       " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +

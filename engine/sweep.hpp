@@ -28,6 +28,9 @@ struct Sweep {
     std::string definition_sha256;  // of every case's resolved parameters and input data
 };
 
+// The case's axis values for messages: "run.months = 2, room.cooled_share = 0.5".
+std::string case_values(const Sweep& sweep, const SweepCase& c);
+
 // `adjust` applies command-line overrides to every case before validation.
 Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust);
 

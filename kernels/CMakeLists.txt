@@ -3,7 +3,7 @@
 # baseline, so the reference builds and runs on any 64-bit Linux.
 add_library(ewhflex_kernels STATIC kernel_reference.cpp kernel_table.cpp)
 target_include_directories(ewhflex_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ewhflex_kernels PUBLIC ewhflex_flags xsimd Random123)
+target_link_libraries(ewhflex_kernels PUBLIC ewhflex_flags xsimd Random123 PRIVATE fmt::fmt)
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   # Each list is both its kernel's flags (-m<name> each) and what its CPU check verifies

@@ -79,7 +79,7 @@ struct PhiloxBatch {
 using PhiloxBatchFn = void (*)(const PhiloxBatch&);
 
 // Steps `count` conditions of one block through the minutes of `range`. The conditions share
-// the block's households and flows (SPEC.md section 4), so a kernel may step several of them
+// the block's households and flows (docs/model.md §5), so a kernel may step several of them
 // in the same pass over the flow rows; each condition's results are those of stepping it
 // alone. flow_rows: minute-major mixed flows, flow_rows[m * BLOCK_HEATERS + heater].
 using StepBlockFn = void (*)(const HouseholdBlock&, const float* flow_rows, MinuteRange,

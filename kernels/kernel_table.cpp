@@ -1,8 +1,10 @@
 #include "kernel_table.hpp"
 
-#include <array>
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <stdexcept>
+#include <vector>
 
 #include "cpu_features.hpp"
 #include "kernels.hpp"
@@ -42,13 +44,10 @@ std::span<const Kernel> kernel_table() {
 }
 
 std::string available_kernel_names() {
-    std::string names;
-    for (const Kernel& k : TABLE) {
-        if (!k.available()) continue;
-        if (!names.empty()) names += ", ";
-        names += k.name;
-    }
-    return names;
+    std::vector<std::string_view> names;
+    for (const Kernel& k : TABLE)
+        if (k.available()) names.push_back(k.name);
+    return fmt::format("{}", fmt::join(names, ", "));
 }
 
 const Kernel& select_kernel(std::string_view requested) {
@@ -73,10 +72,10 @@ const Kernel& select_kernel(std::string_view requested) {
                                         available_kernel_names());
         return k;
     }
-    std::string known = "best";
-    for (const Kernel& k : TABLE) known += ", " + std::string(k.name);
+    std::vector<std::string_view> known{"best"};
+    for (const Kernel& k : TABLE) known.push_back(k.name);
     throw std::invalid_argument(origin + ": unknown kernel '" + std::string(requested) +
-                                "'; expected one of: " + known);
+                                "'; expected one of: " + fmt::format("{}", fmt::join(known, ", ")));
 }
 
 }  // namespace ewhflex::kernels

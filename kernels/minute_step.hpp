@@ -1,4 +1,4 @@
-// The physics of one heater for one minute (SPEC.md section 2), written once as a template on
+// The physics of one heater for one minute (docs/model.md §2), written once as a template on
 // the lane type F: float for the scalar reference, xsimd::batch<float, A> for the SIMD kernels.
 // Branches are masks; the only branch is "does any lane start an episode", which changes
 // speed, never results.
@@ -59,7 +59,7 @@ inline F hot_draw_of(const StepConstants<F>& p, F hot_fraction) {
     return hot_fraction * p.draw_per_lpm;
 }
 
-// Steps 1-2 of SPEC.md section 2 for the lanes where an episode starts.
+// Steps 1-2 of docs/model.md §2 for the lanes where an episode starts.
 template <class F, bool Measure>
 inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> start,
                            ThermalBlock& st, int first_heater) {
@@ -81,7 +81,7 @@ inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> s
     }
 }
 
-// Steps 3-5 of SPEC.md section 2. The power of the minute is the `on` mask as it was before
+// Steps 3-5 of docs/model.md §2. The power of the minute is the `on` mask as it was before
 // this call (step 6), which the caller counts.
 template <class F>
 inline void heat_and_switch(const StepConstants<F>& p, LaneGroup<F>& g, F flow_lpm) {

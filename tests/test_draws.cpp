@@ -1,4 +1,4 @@
-// The draw model of Sec. II.D (SPEC.md section 3) over many heater-days: Poisson counts per
+// The draw model of Sec. II.D (docs/model.md §4) over many heater-days: Poisson counts per
 // hour with mean (5), the mixed daily volume, the ranges of start, duration and flow, and
 // determinism of the counter-based streams.
 #include <gtest/gtest.h>
@@ -182,11 +182,10 @@ TEST_F(Draws, PoissonInversionMatchesTheCumulativeDistribution) {
 
 // The block's minute-major flow rows (built with the kernels' batched generator) against the
 // draws of for_each_draw added one by one, including what runs past midnight into the next day.
-class FlowRowsKernel : public ::testing::TestWithParam<std::size_t> {};
+class FlowRowsKernel : public test::KernelTest {};
 
 TEST_P(FlowRowsKernel, RowsAreTheSumOfEachHeatersDraws) {
-    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
-    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    const kernels::Kernel& k = kernel();
     const Scenario& s = test::paper_scenario();
     const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
     const int tail = model.max_duration_min();

@@ -1,6 +1,6 @@
-// The whole method on the paper scenario (Sec. IV-V sanity of SPEC.md section 6): daily energy
+// The whole method on the paper scenario (Sec. IV-V sanity of docs/model.md §18): daily energy
 // P^min <= P^b <= P^max, shorter windows offer at least as much flexibility, the min-OC keeps
-// cold episodes near or below 1 %, and the set-points follow section 5.
+// cold episodes near or below 1 %, and the set-points follow docs/model.md §8.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -108,7 +108,7 @@ TEST(EndToEnd, ShortWindowsOfferAtLeastAsMuchAsLongOnes) {
 TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
     // T_0^min is the initial temperature that keeps 99 % of quarter-hour withdrawals above
     // T*. Where T_0^min + Delta exceeds the base set-point, the min-OC is clamped to the base
-    // (SPEC.md section 5) and cannot reach 1 %; those sub-aggregates are not asserted here.
+    // (docs/model.md §8) and cannot reach 1 %; those sub-aggregates are not asserted here.
     const ModelRun& r = run();
     const Inputs& in = test::paper_inputs();
     constexpr double P = 0.01;

@@ -1,4 +1,4 @@
-// Sliding-window flexibility (SPEC.md section 5) against a brute-force minimum over the
+// Sliding-window flexibility (docs/model.md §10) against a brute-force minimum over the
 // periodic day, including windows that wrap past midnight and negative margins.
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@ TEST(Inputs, TableIClassesAndShellResistance) {
     const char* names[] = {"50l", "80l", "100l"};
     const double capacity[] = {50, 80, 100};
     const double power_w[] = {1200, 1200, 1500};
-    const double r[] = {1.0909, 0.8000, 0.6923};  // SPEC.md section 1
+    const double r[] = {1.0909, 0.8000, 0.6923};  // docs/model.md §1
     const double diffusion[] = {22, 60, 18};
     for (int c = 0; c < 3; ++c) {
         SCOPED_TRACE(names[c]);

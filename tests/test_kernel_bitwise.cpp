@@ -1,4 +1,4 @@
-// Every compiled kernel against the scalar reference (SPEC.md section 6), bit for bit, on real
+// Every compiled kernel against the scalar reference (docs/model.md §18), bit for bit, on real
 // scenario data: the paper's classes, a winter and a summer month, the three operating
 // conditions (min-OC from the real T_0^min), real households and draws, minute by minute over
 // the whole two-day horizon, for a full and a partial block. The kernel steps all conditions
@@ -63,7 +63,7 @@ const QuarterVolumes& small_p99() {
     return v;
 }
 
-class KernelBitwise : public ::testing::TestWithParam<std::size_t> {};
+class KernelBitwise : public test::KernelTest {};
 
 // The conditions of one sub-aggregate type stepped together by the kernel, as a run does:
 // Feb and Aug under the three operating conditions (min-OC from the real T_0^min) and May
@@ -80,9 +80,7 @@ constexpr int N_CONDITIONS = int(CONDITIONS.size());
 constexpr int UNMEASURED = 5;
 
 TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
-    const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
-    if (!kernel.available())
-        GTEST_SKIP() << "kernel '" << kernel.name << "' is not supported on this CPU/OS";
+    const kernels::Kernel& tested = kernel();
     const Scenario& s = test::paper_scenario();
     const Inputs& in = test::paper_inputs();
     const DrawModel model(s, in.hot_water_share_percent);
@@ -114,7 +112,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                 ThermalBlock initial, initial_kernel;
                 sample_households(s, id, ref_philox, hh, initial);
                 // The kernel's own vectorised generator gives the same households.
-                sample_households(s, id, kernel.philox_batch, hh_kernel, initial_kernel);
+                sample_households(s, id, tested.philox_batch, hh_kernel, initial_kernel);
                 ASSERT_EQ(std::memcmp(hh.room_min_c, hh_kernel.room_min_c, sizeof hh.room_min_c),
                           0);
                 ASSERT_EQ(std::memcmp(hh.room_max_c, hh_kernel.room_max_c, sizeof hh.room_max_c),
@@ -136,7 +134,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                 using Counts = std::array<std::int32_t, MINUTES_PER_DAY>;
                 for (int day = 0; day < DAYS; ++day) {
                     flows.add_day(model, id, std::uint32_t(day), ref_philox);
-                    flows_kernel.add_day(model, id, std::uint32_t(day), kernel.philox_batch);
+                    flows_kernel.add_day(model, id, std::uint32_t(day), tested.philox_batch);
                     ASSERT_EQ(
                         std::memcmp(flows.data(), flows_kernel.data(), row_floats * sizeof(float)),
                         0)
@@ -157,14 +155,14 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                         const float on_before = ref[0].on[0];
                         for (const kernels::BlockCondition& one : ref_minute)
                             kernels::step_block_reference(hh, flows.data(), {m, m + 1}, &one, 1);
-                        kernel.step_block(hh, flows.data(), {m, m + 1}, ker_minute.data(),
+                        tested.step_block(hh, flows.data(), {m, m + 1}, ker_minute.data(),
                                           N_CONDITIONS);
                         switches += ref[0].on[0] != on_before;
                         for (int k = 0; k < N_CONDITIONS; ++k) {
                             const int lane = first_difference(ref[k], ker[k], active);
                             if (lane >= 0 || n_ref[k][m] != n_ker[k][m]) {
                                 ADD_FAILURE()
-                                    << kernel.name << " differs from reference: month "
+                                    << tested.name << " differs from reference: month "
                                     << CONDITIONS[k].month << ", OC " << OC_NAMES[CONDITIONS[k].oc]
                                     << ", day " << day << ", minute " << m << ", on_count "
                                     << n_ref[k][m] << " vs " << n_ker[k][m]
@@ -179,7 +177,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                     for (const kernels::BlockCondition& one : ref_whole)
                         kernels::step_block_reference(hh, flows.data(), {0, MINUTES_PER_DAY}, &one,
                                                       1);
-                    kernel.step_block(hh, flows.data(), {0, MINUTES_PER_DAY}, ker_whole.data(),
+                    tested.step_block(hh, flows.data(), {0, MINUTES_PER_DAY}, ker_whole.data(),
                                       N_CONDITIONS);
                     for (int k = 0; k < N_CONDITIONS; ++k) {
                         const int a = first_difference(ref_day[k], ker_day[k], active);

@@ -1,4 +1,4 @@
-// The templated minute step of SPEC.md section 2, through the scalar reference kernel, on
+// The templated minute step of docs/model.md §2, through the scalar reference kernel, on
 // hand-built blocks of the 80 l class: explicit Euler of eq. (1) against a double-precision
 // hand computation, the mixing rule (6), episodes, the thermostat (2) and the power count.
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ namespace {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-// SPEC.md section 1, written out here rather than taken from the engine.
+// docs/model.md §1, written out here rather than taken from the engine.
 constexpr double STEP_S = 60.0;
 constexpr double SW = 4186.0;  // J/(kg degC)
 constexpr double RHO = 1.0;    // kg/l

@@ -1,4 +1,4 @@
-// The counter-based generator of SPEC.md section 4: Random123's known-answer vectors for
+// The counter-based generator of docs/model.md §5: Random123's known-answer vectors for
 // Philox4x32-10, philox() against r123 with key = {seed, stream}, and the uniform maps.
 #include <Random123/philox.h>
 #include <gtest/gtest.h>
@@ -109,11 +109,10 @@ TEST(Philox, UniformBelowIsInRangeAndEven) {
 
 // The kernels' vectorised generator: counters {c0, c1[i], c2, c3[i]}, key {k0, k1}, word w
 // of counter i at out[w * stride + i]; the same words as philox() for every kernel.
-class PhiloxBatchKernel : public ::testing::TestWithParam<std::size_t> {};
+class PhiloxBatchKernel : public test::KernelTest {};
 
 TEST_P(PhiloxBatchKernel, MatchesScalarPhilox) {
-    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
-    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    const kernels::Kernel& k = kernel();
     std::mt19937 rng(31337);
     for (int count : {kernels::PHILOX_BATCH_ALIGN, 64, 128 + kernels::PHILOX_BATCH_ALIGN, 1024}) {
         std::vector<std::uint32_t> c1(static_cast<std::size_t>(count)),

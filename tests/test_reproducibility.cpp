@@ -1,4 +1,4 @@
-// Common random numbers and bit-reproducibility (SPEC.md section 4): run_model gives the same
+// Common random numbers and bit-reproducibility (docs/model.md §5): run_model gives the same
 // bits for any thread count and any kernel, and a sub-aggregate type is the same households in
 // every area that contains its zone.
 #include <gtest/gtest.h>
@@ -96,11 +96,10 @@ TEST_P(ThreadCount, BestKernelBitIdenticalToOneThreadReference) {
 INSTANTIATE_TEST_SUITE_P(Threads, ThreadCount, ::testing::Values(1, 2, 3, 8),
                          [](const auto& info) { return std::to_string(info.param) + "threads"; });
 
-class EveryKernel : public ::testing::TestWithParam<std::size_t> {};
+class EveryKernel : public test::KernelTest {};
 
 TEST_P(EveryKernel, BitIdenticalToReference) {
-    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
-    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported on this CPU/OS";
+    const kernels::Kernel& k = kernel();
     expect_identical(reference_one_thread(), run_with(small_scenario(), k, 2));
 }
 

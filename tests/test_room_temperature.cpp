@@ -1,4 +1,4 @@
-// The room temperature rule of SPEC.md section 3 (Sec. II.C), observed through the kernel:
+// The room temperature rule of docs/model.md §3 (Sec. II.C), observed through the kernel:
 // with no draw and the heater off, one minute changes theta by the shell loss only, so the
 // room temperature T_e the kernel used can be read back from the change.
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ const Lane LANES[] = {
 };
 constexpr int N_LANES = 6;
 
-// SPEC.md section 3: T_e = T_e,min below it; T_e,max above it when cooled; else ambient.
+// docs/model.md §3: T_e = T_e,min below it; T_e,max above it when cooled; else ambient.
 double expected_room_c(const Lane& l, double ambient) {
     if (ambient < l.room_min) return l.room_min;
     if (ambient > l.room_max && l.cooled) return l.room_max;

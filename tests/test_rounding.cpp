@@ -1,7 +1,7 @@
 // The float32 step against the same model in double (docs/model.md section 15): on real
 // households and draws, the thermostat states and temperatures of the scalar reference (and
 // so of every kernel, which are bit-identical to it) must follow a double-precision Euler
-// integration of SPEC.md section 2 written here independently of the kernel's arithmetic.
+// integration of docs/model.md §2 written here independently of the kernel's arithmetic.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -21,7 +21,7 @@ namespace {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-// One heater of SPEC.md section 2 in double.
+// One heater of docs/model.md §2 in double.
 struct DoubleHeater {
     double t_c;
     int q;
@@ -46,7 +46,7 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
     const DrawModel model(s, in.hot_water_share_percent);
     const kernels::StepParams p = make_step_params(s, c, cold_c, ambient, setpoint_c);
     const kernels::PhiloxBatchFn philox = kernels::select_kernel("reference").philox_batch;
-    // eq. (1) in SI units (SPEC.md section 1).
+    // eq. (1) in SI units (docs/model.md §1).
     const double heat_capacity = s.water_specific_heat * c.capacity_l * s.water_density;
     const double delta = s.half_band_c();
 
@@ -107,7 +107,7 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
 
 // Limits about ten times what the engine measures (docs/model.md section 15), and two to
 // three orders of magnitude below the Monte Carlo noise of a duty at N = 10^5,
-// sqrt(d (1 - d) / N) ~ 1e-3 (SPEC.md section 6): a wrong coefficient, a missing term or a
+// sqrt(d (1 - d) / N) ~ 1e-3 (docs/model.md §18): a wrong coefficient, a missing term or a
 // float state with a coarser resolution fails them.
 TEST(Rounding, FloatStepFollowsDoublePrecisionModel) {
     for (const double setpoint : {65.0, 72.5, 56.0}) {

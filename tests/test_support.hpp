@@ -86,8 +86,19 @@ inline Scenario small_paper_scenario(long heaters, long t0min_profiles, std::vec
     return s;
 }
 
-// Parameters of a test over every compiled kernel (index into kernels::kernel_table()), and
-// their names in test output: INSTANTIATE_TEST_SUITE_P(Kernels, X, every_kernel(), kernel_name).
+// A test over every compiled kernel: derive the suite from KernelTest, use kernel() in the
+// body, and INSTANTIATE_TEST_SUITE_P(Kernels, X, every_kernel(), kernel_name). A kernel this
+// CPU or OS cannot run is skipped before the body, with its name.
+class KernelTest : public ::testing::TestWithParam<std::size_t> {
+  protected:
+    void SetUp() override {
+        if (!kernel().available())
+            GTEST_SKIP() << "kernel '" << kernel().name << "' is not supported on this CPU/OS";
+    }
+    const kernels::Kernel& kernel() const { return kernels::kernel_table()[GetParam()]; }
+};
+
+// The parameters of a KernelTest (indices into kernels::kernel_table()) and their names.
 inline auto every_kernel() {
     return ::testing::Range<std::size_t>(0, kernels::kernel_table().size());
 }

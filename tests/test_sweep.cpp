@@ -4,22 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "data_location.hpp"
+#include "file_text.hpp"
 #include "model_run.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream b;
-    b << in.rdbuf();
-    return b.str();
-}
 
 std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& axes) {
     const std::string data = data_dir().path.string();
@@ -101,8 +94,8 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     EXPECT_EQ(ran, 1);
     for (const char* t :
          {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
-        EXPECT_EQ(slurp(whole / t), slurp(resumed / t)) << t;
-    EXPECT_NE(slurp(whole / "cases.csv")
+        EXPECT_EQ(read_file(whole / t), read_file(resumed / t)) << t;
+    EXPECT_NE(read_file(whole / "cases.csv")
                   .find("case,run.areas,run.months\n0,Sicily,2\n1,Sicily,8\n2,Italy,2\n"),
               std::string::npos);
 

@@ -1,4 +1,4 @@
-// T_0^min of Sec. II.E (SPEC.md section 5): the closed form of eq. (10) against a numerical
+// T_0^min of Sec. II.E (docs/model.md §7): the closed form of eq. (10) against a numerical
 // root, the maximum over quarters, and the nearest-rank 99th percentile of the quarter volumes
 // against a brute force that keeps every value.
 #include <gtest/gtest.h>

@@ -67,13 +67,11 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
         for (const std::string& item : split_list(o.months)) {
             int month = 0;
             const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
-            if (ec != std::errc{} || ptr != item.data() + item.size() || month < 1 || month > 12)
+            if (ec != std::errc{} || ptr != item.data() + item.size())
                 throw InputError("--months", 0, 0,
                                  "'" + item +
                                      "' is not a month; expected numbers 1..12 "
                                      "separated by commas, e.g. --months 2,8");
-            if (std::find(s.months.begin(), s.months.end(), month) != s.months.end())
-                throw InputError("--months", 0, 0, "month " + item + " is listed twice");
             s.months.push_back(month);
         }
         if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
@@ -193,9 +191,7 @@ int command_sweep(const RunOptions& o) {
         if (o.quiet) return;
         std::lock_guard lock(print_mutex);
         const double elapsed = ProgressPrinter::seconds_since(start);
-        std::string values;
-        for (std::size_t a = 0; a < sweep.axes.size(); ++a)
-            values += (a ? ", " : "") + sweep.axes[a] + "=" + c.values[a];
+        const std::string values = case_values(sweep, c);
         std::fprintf(stderr, "%scase %d/%d %s (%s), %.1f s elapsed, ~%.0f s left%s",
                      tty ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
                      values.c_str(), elapsed, elapsed / done * (total - done),
