@@ -11,6 +11,7 @@ add_library(ewhflex_engine STATIC
   output_dir.cpp
   result_tables.cpp
   scenario.cpp
+  scenario_params.cpp
   sha256.cpp
   simulation.cpp
   suggest.cpp

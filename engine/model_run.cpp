@@ -1,13 +1,12 @@
 #include "model_run.hpp"
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <stdexcept>
 
 #include "interval.hpp"
+#include "scenario_params.hpp"
 
 namespace ewhflex {
 
@@ -131,17 +130,7 @@ void SimulationCache::insert(const std::string& key, Entry entry) {
 }
 
 std::string simulation_key(const Scenario& s, const Inputs& in) {
-    std::string key = fmt::format(
-        "seed={} N={} R={} L={} days={}+{} months={} T*={} base={} Tmax={} band={} wd={} "
-        "dur={}-{} flow={}-{} pc={} room={}-{},{}-{} step={} Sw={} rho={}",
-        s.seed, s.heaters, s.replicas, s.t0min_profiles, s.warmup_days, s.measured_days,
-        fmt::join(s.months, ","), s.desired_temp_c, s.base_setpoint_c, s.max_temp_c, s.deadband_c,
-        s.daily_volume_l, s.draw_min_duration_min, s.draw_max_duration_min, s.draw_min_flow_lpm,
-        s.draw_max_flow_lpm, s.cooled_share, s.room_min_c.lo, s.room_min_c.hi, s.room_max_c.lo,
-        s.room_max_c.hi, s.step_s, s.water_specific_heat, s.water_density);
-    for (const auto& c : in.checksums)
-        if (c.role != "areas") key += " " + c.role + "=" + c.sha256;
-    return key;
+    return parameters_key(s, in, true);
 }
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "scenario_params.hpp"
+
 namespace ewhflex {
 namespace {
 
@@ -97,29 +99,20 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
     j["wall_seconds"] = info.wall_seconds;
     nlohmann::ordered_json sc;
     sc["file"] = s.file.string();
-    sc["run"] = {{"seed", s.seed},
-                 {"heaters", s.heaters},
-                 {"t0min_profiles", s.t0min_profiles},
-                 {"warmup_days", s.warmup_days},
-                 {"measured_days", s.measured_days},
-                 {"replicas", s.replicas},
-                 {"months", s.months},
-                 {"areas", s.areas}};
-    sc["thermal"] = {{"desired_temp_c", s.desired_temp_c},
-                     {"base_setpoint_c", s.base_setpoint_c},
-                     {"max_temp_c", s.max_temp_c},
-                     {"deadband_c", s.deadband_c}};
-    sc["demand"] = {{"daily_volume_l", s.daily_volume_l},
-                    {"draw_duration_min", {s.draw_min_duration_min, s.draw_max_duration_min}},
-                    {"draw_flow_lpm", {s.draw_min_flow_lpm, s.draw_max_flow_lpm}}};
-    sc["room"] = {{"cooled_share", s.cooled_share},
-                  {"min_temp_c", {s.room_min_c.lo, s.room_min_c.hi}},
-                  {"max_temp_c", {s.room_max_c.lo, s.room_max_c.hi}}};
-    sc["flexibility"] = {{"windows_min", s.windows_min}, {"start_step_min", s.start_step_min}};
+    nlohmann::ordered_json parameters;
+    for (const ScenarioParam& p : scenario_params()) {
+        sc[p.table][p.key] = nlohmann::ordered_json::parse(param_value_json(p, s));
+        nlohmann::ordered_json d{
+            {"label", p.label}, {"unit", p.unit}, {"type", p.type()}, {"simulation", p.simulation}};
+        if (p.has_range()) d["range"] = {p.lo, p.hi};
+        parameters[p.name()] = d;
+    }
     sc["constants"] = {{"step_s", s.step_s},
                        {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
                        {"water_density_kg_per_l", s.water_density}};
     j["scenario"] = sc;
+    // What each "table.key" is, for the plots' axis labels (tools/plot.py).
+    j["parameters"] = parameters;
     nlohmann::ordered_json classes = nlohmann::ordered_json::array();
     for (const EwhClass& c : in.classes)
         classes.push_back({{"class", c.name},

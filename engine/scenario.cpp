@@ -9,24 +9,20 @@
 #include <sstream>
 
 #include "input_error.hpp"
+#include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"
 
 namespace ewhflex {
 namespace {
 
-// The schema: every table and key a scenario may contain.
+// The schema: every table and key a scenario may contain, from the parameter descriptors.
 const std::map<std::string, std::vector<std::string>>& schema() {
-    static const std::map<std::string, std::vector<std::string>> s{
-        {"run",
-         {"seed", "heaters", "t0min_profiles", "warmup_days", "measured_days", "replicas", "months",
-          "areas"}},
-        {"thermal", {"desired_temp_c", "base_setpoint_c", "max_temp_c", "deadband_c"}},
-        {"demand", {"daily_volume_l", "draw_duration_min", "draw_flow_lpm"}},
-        {"room", {"cooled_share", "min_temp_c", "max_temp_c"}},
-        {"flexibility", {"windows_min", "start_step_min"}},
-        {"data", {"classes", "areas", "ambient", "cold_water", "hot_water_share"}},
-    };
+    static const std::map<std::string, std::vector<std::string>> s = [] {
+        std::map<std::string, std::vector<std::string>> tables;
+        for (const ScenarioParam& p : scenario_params()) tables[p.table].push_back(p.key);
+        return tables;
+    }();
     return s;
 }
 
@@ -137,6 +133,31 @@ class Reader {
         out = p.lexically_normal();
     }
 
+    // One parameter by its descriptor's member type.
+    void read(const ScenarioParam& p, Scenario& s, const std::filesystem::path& dir) const {
+        const auto lo = static_cast<long long>(p.lo);
+        const auto hi = static_cast<long long>(p.hi);
+        std::visit(
+            Overloaded{
+                [&](Field<double> m) { real(p.table, p.key, s.*m, p.lo, p.hi); },
+                [&](Field<Range> m) { range(p.table, p.key, s.*m, p.lo, p.hi); },
+                [&](IntPair m) { int_range(p.table, p.key, s.*m.lo, s.*m.hi, int(lo), int(hi)); },
+                [&](RealPair m) {
+                    Range r{s.*m.lo, s.*m.hi};
+                    range(p.table, p.key, r, p.lo, p.hi);
+                    s.*m.lo = r.lo;
+                    s.*m.hi = r.hi;
+                },
+                [&](Field<std::vector<int>> m) {
+                    int_list(p.table, p.key, s.*m, int(lo), int(hi));
+                },
+                [&](Field<std::vector<std::string>> m) { string_list(p.table, p.key, s.*m); },
+                [&](Field<std::filesystem::path> m) { path(p.table, p.key, s.*m, dir); },
+                [&](auto m) { integer(p.table, p.key, s.*m, lo, hi); },
+            },
+            p.member);
+    }
+
   private:
     static std::string name(const char* table, const char* key) {
         return std::string(table) + "." + key;
@@ -220,7 +241,7 @@ const std::map<std::string, std::vector<std::string>>& scenario_schema() {
     return schema();
 }
 
-Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
+Scenario read_scenario_table(const toml::table& root, const std::filesystem::path& file) {
     const std::string name = file.string();
     Scenario s;
     Reader r(name, root, s.sources);
@@ -235,41 +256,12 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
     s.cold_water_csv = data / "cold_water_monthly.csv";
     s.hot_water_share_csv = data / "hot_water" / "en12831_3_zero_01_05.csv";
 
-    r.integer("run", "seed", s.seed, 0, 4294967295LL);
-    r.integer("run", "heaters", s.heaters, 1, 100000000);
-    r.integer("run", "t0min_profiles", s.t0min_profiles, 100, 10000000);
-    r.integer("run", "warmup_days", s.warmup_days, 0, 60);
-    r.integer("run", "measured_days", s.measured_days, 1, 60);
-    r.integer("run", "replicas", s.replicas, 1, 1000);
-    r.int_list("run", "months", s.months, 1, 12);
-    r.string_list("run", "areas", s.areas);
+    for (const ScenarioParam& p : scenario_params()) r.read(p, s, dir);
+    return s;
+}
 
-    r.real("thermal", "desired_temp_c", s.desired_temp_c, 1.0, 99.0);
-    r.real("thermal", "base_setpoint_c", s.base_setpoint_c, 1.0, 99.0);
-    r.real("thermal", "max_temp_c", s.max_temp_c, 1.0, 99.0);
-    r.real("thermal", "deadband_c", s.deadband_c, 0.1, 20.0);
-
-    r.real("demand", "daily_volume_l", s.daily_volume_l, 0.0, 2000.0);
-    r.int_range("demand", "draw_duration_min", s.draw_min_duration_min, s.draw_max_duration_min, 1,
-                120);
-    Range flow{s.draw_min_flow_lpm, s.draw_max_flow_lpm};
-    r.range("demand", "draw_flow_lpm", flow, 0.01, 100.0);
-    s.draw_min_flow_lpm = flow.lo;
-    s.draw_max_flow_lpm = flow.hi;
-
-    r.real("room", "cooled_share", s.cooled_share, 0.0, 1.0);
-    r.range("room", "min_temp_c", s.room_min_c, -30.0, 60.0);
-    r.range("room", "max_temp_c", s.room_max_c, -30.0, 60.0);
-
-    r.int_list("flexibility", "windows_min", s.windows_min, 1, 180);
-    r.integer("flexibility", "start_step_min", s.start_step_min, 1, 1440);
-
-    r.path("data", "classes", s.classes_csv, dir);
-    r.path("data", "areas", s.areas_csv, dir);
-    r.path("data", "ambient", s.ambient_csv, dir);
-    r.path("data", "cold_water", s.cold_water_csv, dir);
-    r.path("data", "hot_water_share", s.hot_water_share_csv, dir);
-
+Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
+    Scenario s = read_scenario_table(root, file);
     validate_scenario(s);
     return s;
 }
@@ -279,6 +271,8 @@ void validate_scenario(const Scenario& s) {
         const Scenario::Source where = s.source_of(key);
         throw InputError(where.where, where.line, 0, msg);
     };
+    // Ranges again, first: command-line overrides set values after reading.
+    for (const ScenarioParam& p : scenario_params()) check_param_range(p, s);
     const double delta = s.half_band_c();
     if (s.base_setpoint_c > s.max_temp_c - delta) {
         std::ostringstream m;
@@ -302,16 +296,6 @@ void validate_scenario(const Scenario& s) {
         fail_at("flexibility.start_step_min",
                 "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
                     " does not divide the 1440 minutes of a day");
-    for (int m : s.months)
-        if (m < 1 || m > 12)
-            fail_at("run.months", "month " + std::to_string(m) + " is not in 1..12");
-    for (int w : s.windows_min)
-        if (w < 1 || w > 180)
-            fail_at("flexibility.windows_min",
-                    "window " + std::to_string(w) + " min is not in 1..180");
-    if (s.heaters < 1 || s.heaters > 100000000)
-        fail_at("run.heaters",
-                "heaters = " + std::to_string(s.heaters) + " is out of range, expected 1 to 10^8");
     for (std::size_t i = 0; i < s.areas.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (s.areas[i] == s.areas[j])

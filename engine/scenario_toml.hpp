@@ -19,6 +19,10 @@ toml::table parse_toml_file(const std::filesystem::path& file);
 // of `file`, which also names the scenario in messages.
 Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file);
 
+// The same without the cross-parameter rules of validate_scenario: every key read and
+// checked against its own range only.
+Scenario read_scenario_table(const toml::table& root, const std::filesystem::path& file);
+
 // Every table of a scenario and its keys.
 const std::map<std::string, std::vector<std::string>>& scenario_schema();
 

@@ -12,6 +12,7 @@
 #include "model_run.hpp"
 #include "output_dir.hpp"
 #include "result_tables.hpp"
+#include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
@@ -188,10 +189,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             throw InputError(name, 0, 0,
                              "case " + std::to_string(index) + " (" + which + "): " + e.what());
         }
-        definition += simulation_key(c.scenario, c.inputs) +
-                      " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
-                      " windows=" + fmt::format("{}", fmt::join(c.scenario.windows_min, ";")) +
-                      " step=" + std::to_string(c.scenario.start_step_min) + "\n";
+        definition += parameters_key(c.scenario, c.inputs, false) + "\n";
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);

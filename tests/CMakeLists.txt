@@ -14,6 +14,10 @@ add_executable(ewhflex_tests
   test_kernel_bitwise.cpp
   test_end_to_end.cpp
   test_scenario.cpp
+  test_scenario_params.cpp
+  test_switching_timing.cpp
+  test_simulation_wiring.cpp
+  test_household_distributions.cpp
   test_interval.cpp
   test_energy.cpp
   test_sweep.cpp

@@ -204,7 +204,8 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     EXPECT_EQ(combinations, 12);
     EXPECT_GT(switches, 100);
     EXPECT_GT(episodes, 1000);
-    RecordProperty("cold_episodes", int(cold));
+    // ... and the cold branch of eq. (6): tanks at or below T* at an episode's start.
+    EXPECT_GT(cold, 0) << "no cold episode: the undiluted-draw branch was not compared";
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, KernelBitwise, test::every_kernel(), test::kernel_name);

@@ -321,7 +321,12 @@ TEST(MinuteStep, ThermostatActsOnTheUpdatedTemperatureAndPowerIsTheStateBefore) 
     EXPECT_EQ(b.on_count[300], 1);  // lane 0's q before the update
     b.step(301, 302);
     EXPECT_EQ(b.on_count[301], 1);  // now lane 1
-    EXPECT_EQ(b.on_count[302], 0);
+    // A third minute, stepped: lane 1 keeps heating inside the band, lane 0 stays off.
+    ASSERT_EQ(b.st.on[0], 0.0f);
+    ASSERT_EQ(b.st.on[1], 1.0f);
+    b.step(302, 303);
+    EXPECT_EQ(b.on_count[302], 1);
+    EXPECT_EQ(b.on_count[303], 0) << "a minute not stepped is not counted";
 }
 
 TEST(MinuteStep, OnCountAddsToWhatIsThereAndWarmupCountsNothing) {

@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <cstring>
 #include <map>
 
@@ -142,21 +143,44 @@ TEST(CommonRandomNumbers, ATypeIsTheSameHouseholdsInEveryArea) {
             }
 }
 
-TEST(CommonRandomNumbers, OperatingConditionsShareHouseholds) {
-    // Where the min-OC set-point is clamped to the base set-point, the two simulations differ
-    // in nothing but their label: same households, same draws, same bits.
+// Every condition of a type's shared simulation (months x operating conditions, stepped in
+// one pass on the same households and draws) has the bits of that condition simulated alone.
+// A min-OC clamped to the base set-point, which the run steps once for both, is simulated
+// alone too, so that the base tally is not compared with itself.
+TEST(CommonRandomNumbers, EachConditionIsItsOwnSimulationOnTheSameHouseholds) {
+    const Scenario s = small_scenario();
+    const Inputs& in = test::paper_inputs();
     const ModelRun& r = reference_one_thread();
-    int clamped = 0;
-    for (std::size_t t = 0; t < r.types.size(); ++t)
-        for (std::size_t m = 0; m < r.tallies[t].size(); ++m) {
-            const SetPoints& sp = r.set_points[r.types[t].ewh_class][m];
-            if (sp.min_c != sp.base_c) continue;
-            ++clamped;
-            EXPECT_EQ(r.tallies[t][m][MIN].on, r.tallies[t][m][BASE].on);
-            EXPECT_EQ(r.tallies[t][m][MIN].episodes, r.tallies[t][m][BASE].episodes);
-            EXPECT_EQ(r.tallies[t][m][MIN].cold_episodes, r.tallies[t][m][BASE].cold_episodes);
+    const DrawModel draws(s, in.hot_water_share_percent);
+    int clamped = 0, checked = 0;
+    for (std::size_t t = 0; t < r.types.size(); ++t) {
+        const SubaggregateType& type = r.types[t];
+        const EwhClass& c = in.classes[type.ewh_class];
+        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+            const int month = s.months[mi];
+            const SetPoints& sp = r.set_points[type.ewh_class][mi];
+            clamped += sp.min_c == sp.base_c;
+            const std::array<double, OPERATING_CONDITIONS> setpoint{sp.base_c, sp.max_c, sp.min_c};
+            for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                SCOPED_TRACE(testing::Message() << in.zones[type.zone] << "/" << c.name
+                                                << ", month " << month << ", " << OC_NAMES[oc]);
+                const SimulationSetup alone{
+                    type.type_id,
+                    {make_step_params(s, c, in.cold_water_c[std::size_t(month - 1)],
+                                      in.ambient_c.at(in.zones[type.zone])[std::size_t(month - 1)],
+                                      setpoint[std::size_t(oc)])}};
+                const SimulationResult own = simulate(s, draws, alone, reference_kernel());
+                EXPECT_EQ(own.total[0].on, r.tallies[t][mi][oc].on);
+                EXPECT_EQ(own.total[0].episodes, r.tallies[t][mi][oc].episodes);
+                EXPECT_EQ(own.total[0].cold_episodes, r.tallies[t][mi][oc].cold_episodes);
+                ++checked;
+            }
         }
-    if (clamped == 0) GTEST_SKIP() << "no clamped min-OC set-point in this scenario";
+    }
+    EXPECT_EQ(checked, int(r.types.size() * s.months.size()) * OPERATING_CONDITIONS);
+    // The scenario has both kinds of min-OC: clamped and not.
+    EXPECT_GT(clamped, 0);
+    EXPECT_LT(clamped, int(r.types.size() * s.months.size()));
 }
 
 }  // namespace

@@ -105,10 +105,11 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
     return a;
 }
 
-// Limits about ten times what the engine measures (docs/model.md section 15), and two to
-// three orders of magnitude below the Monte Carlo noise of a duty at N = 10^5,
-// sqrt(d (1 - d) / N) ~ 1e-3 (SPEC.md section 6): a wrong coefficient, a missing term or a
-// float state with a coarser resolution fails them.
+// The free-running comparison measures the drift that docs/model.md section 15 reports. Its
+// limits do not depend on which household happens to land on a threshold: one crossing moved
+// by a minute desynchronises that heater for up to a heating cycle (~60 heater-minutes, 4e-5
+// of the sample), and the limits allow about 25 of those while a wrong coefficient or a
+// missing term moves every heater and fails them. The exact, luck-free check is the next test.
 TEST(Rounding, FloatStepFollowsDoublePrecisionModel) {
     for (const double setpoint : {65.0, 72.5, 56.0}) {
         SCOPED_TRACE(testing::Message() << "set-point " << setpoint);
@@ -122,10 +123,106 @@ TEST(Rounding, FloatStepFollowsDoublePrecisionModel) {
             "|T - T_double| %.1e K, duty %.6f float / %.6f double\n",
             setpoint, a.q_differs, a.heater_minutes, q_share, mean_t_error, duty_float,
             duty_double);
-        EXPECT_LT(q_share, 1e-4);
-        EXPECT_LT(mean_t_error, 5e-4);
-        EXPECT_LT(std::abs(duty_float - duty_double), 1e-5);
+        EXPECT_LT(q_share, 1e-3);
+        EXPECT_LT(mean_t_error, 5e-3);
+        EXPECT_LT(std::abs(duty_float - duty_double), 1e-3);
     }
+}
+
+// Every heater-minute of real households and draws, the float step against one double Euler
+// step from the same float state (re-synchronised every minute, so nothing accumulates): the
+// temperature within the rounding bound of the operations involved, the thermostat state
+// exactly unless the double temperature lies within that bound of a threshold, the episode's
+// hot fraction at its start, and the minute's power count exactly the states held during it.
+TEST(Rounding, EachMinuteIsOneDoubleStepFromTheFloatState) {
+    const Scenario& s = test::paper_scenario();
+    const Inputs& in = test::paper_inputs();
+    const EwhClass& c = test::class_named(in, "80l");
+    const int month = 2;
+    const double cold_c = in.cold_water_c[std::size_t(month - 1)];
+    const HourlyProfile& ambient = in.ambient_c.at("C")[std::size_t(month - 1)];
+    const DrawModel model(s, in.hot_water_share_percent);
+    const kernels::PhiloxBatchFn philox = kernels::select_kernel("reference").philox_batch;
+    const double heat_capacity = s.water_specific_heat * c.capacity_l * s.water_density;
+    const double delta = s.half_band_c();
+    long checked = 0, near_threshold = 0, starts = 0, switches = 0;
+    for (const double setpoint : {65.0, 56.0}) {
+        const kernels::StepParams p = make_step_params(s, c, cold_c, ambient, setpoint);
+        for (int b = 0; b < 4; ++b) {
+            const BlockId id{s.seed, subaggregate_type_id("C", c.name), long(b) * BLOCK_HEATERS,
+                             BLOCK_HEATERS};
+            kernels::HouseholdBlock hh;
+            kernels::ThermalBlock st;
+            sample_households(s, id, philox, hh, st);
+            FlowRows flows(model.max_duration_min());
+            for (int day = 0; day < 2; ++day) {
+                flows.add_day(model, id, std::uint32_t(day), philox);
+                for (int m = 0; m < MINUTES_PER_DAY; ++m) {
+                    const kernels::ThermalBlock before = st;
+                    std::array<std::int32_t, MINUTES_PER_DAY> on{};
+                    test::step_one(kernels::step_block_reference, p, hh, st, flows.data(), m, m + 1,
+                                   on.data());
+                    int on_before = 0;
+                    const double ambient_c = ambient[std::size_t(m / 60)];
+                    for (int i = 0; i < BLOCK_HEATERS; ++i) {
+                        const auto where = [&] {
+                            return testing::Message()
+                                   << "set-point " << setpoint << ", block " << b << ", day " << day
+                                   << ", minute " << m << ", heater " << i;
+                        };
+                        const double theta = before.theta_c[i];
+                        const double t = setpoint + theta;
+                        const int q = int(before.on[i]);
+                        on_before += q;
+                        const double flow = flows.data()[m * BLOCK_HEATERS + i];
+                        const bool start = flow > 0.0 && before.was_drawing[i] == 0.0f;
+                        const double f = start ? (t > s.desired_temp_c
+                                                      ? (s.desired_temp_c - cold_c) / (t - cold_c)
+                                                      : 1.0)
+                                               : double(before.hot_fraction[i]);
+                        const double room_c = ambient_c < hh.room_min_c[i] ? hh.room_min_c[i]
+                                              : ambient_c > hh.room_max_c[i] && hh.cooled[i] > 0.5f
+                                                  ? hh.room_max_c[i]
+                                                  : ambient_c;
+                        const double k = s.step_s / (c.shell_resistance_c_per_w * heat_capacity);
+                        const double drain = s.step_s * f * flow / (60.0 * c.capacity_l);
+                        const double heat = s.step_s * q * c.power_w / heat_capacity;
+                        const double next = t - (t - room_c) * k - drain * (t - cold_c) + heat;
+                        // 16 roundings of 2^-24 of the largest magnitudes on the step's paths
+                        // (theta, the room term formed from T_sp - T_e, the drain, the heat).
+                        const double bound =
+                            16.0 * 0x1p-24 *
+                            (std::abs(theta) + (std::abs(setpoint - room_c) + std::abs(theta)) * k +
+                             drain * std::abs(t - cold_c) + heat);
+                        const double want_theta = next - setpoint;
+                        ++checked;
+                        ASSERT_NEAR(st.theta_c[i], want_theta, bound) << where();
+                        if (start) {
+                            ++starts;
+                            if (std::abs(t - s.desired_temp_c) > bound) {
+                                ASSERT_NEAR(st.hot_fraction[i], f, 8.0 * 0x1p-24) << where();
+                            }
+                        }
+                        if (std::abs(std::abs(want_theta) - delta) <= bound) {
+                            ++near_threshold;
+                            continue;
+                        }
+                        const int q_want = want_theta < -delta ? 1 : want_theta > delta ? 0 : q;
+                        ASSERT_EQ(int(st.on[i]), q_want) << where();
+                        switches += q_want != q;
+                    }
+                    ASSERT_EQ(on[std::size_t(m)], on_before) << "minute " << m;
+                }
+                flows.next_day();
+            }
+        }
+    }
+    std::printf(
+        "%ld heater-minutes, %ld episode starts, %ld switches, %ld within rounding of a "
+        "threshold\n",
+        checked, starts, switches, near_threshold);
+    EXPECT_GT(starts, 1000);
+    EXPECT_GT(switches, 1000);
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ matplotlib is not available.
 
 import argparse
 import csv
+import json
 import math
 import os
 import re
@@ -601,42 +602,28 @@ COMBO_LINESTYLES = ("-", "--", "-.", ":")
 MANY_MONTH_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
                       "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#000000", "#aec7e8")
 
-# Descriptive x labels for the scenario keys a sweep usually varies (README "Scenarios").
-AXIS_LABELS = {
-    "run.seed": "random seed [–]",
-    "run.heaters": "N, simulated heaters [–]",
-    "run.t0min_profiles": "L, $T_0^{min}$ profiles [–]",
-    "run.warmup_days": "warm-up days [d]",
-    "run.measured_days": "measured days [d]",
-    "thermal.desired_temp_c": "T*, desired temperature [°C]",
-    "thermal.base_setpoint_c": "base set-point [°C]",
-    "thermal.max_temp_c": "maximum water temperature [°C]",
-    "thermal.deadband_c": "2Δ, dead band [°C]",
-    "demand.daily_volume_l": "$\\bar{w}_d$, daily hot-water volume [l]",
-    "demand.draw_duration_min": "draw duration [min]",
-    "demand.draw_flow_lpm": "draw flow [l/min]",
-    "room.cooled_share": "$p_c$, share of air-cooled households [–]",
-    "room.min_temp_c": "minimum room temperature [°C]",
-    "room.max_temp_c": "maximum room temperature [°C]",
-    "flexibility.start_step_min": "start step [min]",
-    "data.classes": "EWH classes table (file)",
-    "data.areas": "areas table (file)",
-    "data.ambient": "ambient temperature table (file)",
-    "data.cold_water": "cold-water temperature table (file)",
-    "data.hot_water_share": "hourly hot-water profile (file)",
-}
-UNIT_SUFFIXES = (("_c", "°C"), ("_min", "min"), ("_mw", "MW"), ("_l", "l"), ("_lpm", "l/min"),
-                 ("_days", "d"), ("_share", "–"))
+RUN_JSON = "run.json"
 
 
-def axis_label(name):
+def load_parameter_labels(case_dir):
+    """x labels of the scenario keys, from the "parameters" of a case's run.json (written from
+    the engine's one descriptor per parameter). Empty if that run.json is absent or older."""
+    try:
+        with open(os.path.join(case_dir, RUN_JSON), encoding="utf-8") as f:
+            parameters = json.load(f).get("parameters", {})
+    except (OSError, ValueError):
+        return {}
+    labels = {}
+    for name, d in parameters.items():
+        if isinstance(d, dict) and isinstance(d.get("label"), str):
+            unit = d.get("unit") or ""
+            labels[name] = d["label"] + (f" [{unit}]" if unit else "")
+    return labels
+
+
+def axis_label(name, labels):
     """x label of a swept parameter: description with unit, then the scenario key."""
-    if name in AXIS_LABELS:
-        return f"{AXIS_LABELS[name]}\n({name})"
-    for suffix, unit in UNIT_SUFFIXES:
-        if name.endswith(suffix):
-            return f"{name} [{unit}]"
-    return name
+    return f"{labels[name]}\n({name})" if name in labels else name
 
 
 def _looks_like_path(value):
@@ -719,6 +706,8 @@ class SweepCases:
             raise InputError(f"{path}: no data rows")
         self.axis = {a: SweepAxis(a, [self.values[c][i] for c in self.ids])
                      for i, a in enumerate(self.axes)}
+        self.labels = load_parameter_labels(
+            os.path.join(os.path.dirname(path), "cases", self.folder(self.ids[0])))
 
     @staticmethod
     def folder(case):
@@ -1000,7 +989,7 @@ def plot_sensitivity(plt, saver, sens, slug, has_band):
                 if c == 0:
                     ax.set_ylabel(_sens_ylabel(d))
                 if r == len(directions) - 1:
-                    ax.set_xlabel(axis_label(a))
+                    ax.set_xlabel(axis_label(a, cases.labels))
             if len(combos) > 1:
                 column_legends.append((c, f"marker: {', '.join(others)}", [
                     Line2D([], [], color="#444444", marker=COMBO_MARKERS[k % len(COMBO_MARKERS)],
@@ -1032,7 +1021,7 @@ def plot_sensitivity(plt, saver, sens, slug, has_band):
                 ax.set_title(head + _combo_label(others, combo, cases), fontsize=10)
                 ax.set_ylabel(_sens_ylabel(d).replace("Peak ", "Peak\n"))  # columns differ
                 if r == nrows - 1:
-                    ax.set_xlabel(axis_label(a))
+                    ax.set_xlabel(axis_label(a, cases.labels))
         for c in range(len(directions)):
             _zero_floor(axs[0][c])
         _layout_with_title(fig, f"Sensitivity of peak flexibility to {a} — {area}")

@@ -1,0 +1,178 @@
+#include "scenario_params.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "input_error.hpp"
+#include "inputs.hpp"
+
+namespace ewhflex {
+namespace {
+
+// Bounds of an integer parameter as the integers they are.
+std::string bound(const ScenarioParam& p, double v) {
+    const bool integer = std::holds_alternative<Field<std::uint32_t>>(p.member) ||
+                         std::holds_alternative<Field<long>>(p.member) ||
+                         std::holds_alternative<Field<int>>(p.member) ||
+                         std::holds_alternative<IntPair>(p.member) ||
+                         std::holds_alternative<Field<std::vector<int>>>(p.member);
+    if (integer) return std::to_string(static_cast<long long>(v));
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+// The numbers a parameter holds (the element of a scalar, both ends of a pair, every list
+// element); empty for strings and paths.
+std::vector<double> numbers(const ScenarioParam& p, const Scenario& s) {
+    return std::visit(Overloaded{
+                          [&](Field<Range> m) {
+                              return std::vector<double>{(s.*m).lo, (s.*m).hi};
+                          },
+                          [&](IntPair m) {
+                              return std::vector<double>{double(s.*m.lo), double(s.*m.hi)};
+                          },
+                          [&](RealPair m) {
+                              return std::vector<double>{s.*m.lo, s.*m.hi};
+                          },
+                          [&](Field<std::vector<int>> m) {
+                              return std::vector<double>((s.*m).begin(), (s.*m).end());
+                          },
+                          [&](Field<std::vector<std::string>>) { return std::vector<double>{}; },
+                          [&](Field<std::filesystem::path>) { return std::vector<double>{}; },
+                          [&](auto m) { return std::vector<double>{double(s.*m)}; },
+                      },
+                      p.member);
+}
+
+}  // namespace
+
+const char* ScenarioParam::type() const {
+    return std::visit(Overloaded{
+                          [](Field<std::uint32_t>) { return "integer"; },
+                          [](Field<long>) { return "integer"; },
+                          [](Field<int>) { return "integer"; },
+                          [](Field<double>) { return "number"; },
+                          [](Field<Range>) { return "pair of numbers"; },
+                          [](RealPair) { return "pair of numbers"; },
+                          [](IntPair) { return "pair of integers"; },
+                          [](Field<std::vector<int>>) { return "list of integers"; },
+                          [](Field<std::vector<std::string>>) { return "list of strings"; },
+                          [](Field<std::filesystem::path>) { return "file"; },
+                      },
+                      member);
+}
+
+bool ScenarioParam::has_range() const {
+    return !std::holds_alternative<Field<std::vector<std::string>>>(member) &&
+           !std::holds_alternative<Field<std::filesystem::path>>(member);
+}
+
+int ScenarioParam::member_count() const {
+    return std::holds_alternative<IntPair>(member) || std::holds_alternative<RealPair>(member) ? 2
+                                                                                               : 1;
+}
+
+const std::vector<ScenarioParam>& scenario_params() {
+    using S = Scenario;
+    static const std::vector<ScenarioParam> params{
+        // table, key, member, lo, hi, unit, label, changes the simulation
+        {"run", "seed", &S::seed, 0, 4294967295.0, "–", "random seed", true},
+        {"run", "heaters", &S::heaters, 1, 1e8, "–", "N, simulated heaters", true},
+        {"run", "t0min_profiles", &S::t0min_profiles, 100, 1e7, "–", "L, $T_0^{min}$ profiles",
+         true},
+        {"run", "warmup_days", &S::warmup_days, 0, 60, "d", "warm-up days", true},
+        {"run", "measured_days", &S::measured_days, 1, 60, "d", "measured days", true},
+        {"run", "replicas", &S::replicas, 1, 1000, "–", "replicas (confidence intervals)", true},
+        {"run", "months", &S::months, 1, 12, "", "months", true},
+        {"run", "areas", &S::areas, 0, 0, "", "areas", false},
+
+        {"thermal", "desired_temp_c", &S::desired_temp_c, 1, 99, "°C", "T*, desired temperature",
+         true},
+        {"thermal", "base_setpoint_c", &S::base_setpoint_c, 1, 99, "°C", "base set-point", true},
+        {"thermal", "max_temp_c", &S::max_temp_c, 1, 99, "°C",
+         "$T_{max}$, maximum water temperature", true},
+        {"thermal", "deadband_c", &S::deadband_c, 0.1, 20, "°C", "2Δ, dead band", true},
+
+        {"demand", "daily_volume_l", &S::daily_volume_l, 0, 2000, "l",
+         "$\\bar{w}_d$, daily hot-water volume", true},
+        {"demand", "draw_duration_min",
+         IntPair{&S::draw_min_duration_min, &S::draw_max_duration_min}, 1, 120, "min",
+         "draw duration", true},
+        {"demand", "draw_flow_lpm", RealPair{&S::draw_min_flow_lpm, &S::draw_max_flow_lpm}, 0.01,
+         100, "l/min", "draw flow", true},
+
+        {"room", "cooled_share", &S::cooled_share, 0, 1, "–",
+         "$p_c$, share of air-cooled households", true},
+        {"room", "min_temp_c", &S::room_min_c, -30, 60, "°C", "minimum room temperature", true},
+        {"room", "max_temp_c", &S::room_max_c, -30, 60, "°C", "maximum room temperature", true},
+
+        {"flexibility", "windows_min", &S::windows_min, 1, 180, "min", "Δt, flexibility windows",
+         false},
+        {"flexibility", "start_step_min", &S::start_step_min, 1, 1440, "min", "start step", false},
+
+        // Files change the simulation through their content (keyed by SHA-256); the areas
+        // table only weights the sub-aggregate types.
+        {"data", "classes", &S::classes_csv, 0, 0, "", "EWH classes table (file)", true},
+        {"data", "areas", &S::areas_csv, 0, 0, "", "areas table (file)", false},
+        {"data", "ambient", &S::ambient_csv, 0, 0, "", "ambient temperature table (file)", true},
+        {"data", "cold_water", &S::cold_water_csv, 0, 0, "", "cold-water temperature table (file)",
+         true},
+        {"data", "hot_water_share", &S::hot_water_share_csv, 0, 0, "",
+         "hourly hot-water profile (file)", true},
+    };
+    return params;
+}
+
+const ScenarioParam* find_scenario_param(const std::string& dotted) {
+    for (const ScenarioParam& p : scenario_params())
+        if (p.name() == dotted) return &p;
+    return nullptr;
+}
+
+std::string param_value_json(const ScenarioParam& p, const Scenario& s) {
+    const nlohmann::json value = std::visit(
+        Overloaded{
+            [&](Field<Range> m) {
+                return nlohmann::json{(s.*m).lo, (s.*m).hi};
+            },
+            [&](IntPair m) {
+                return nlohmann::json{s.*m.lo, s.*m.hi};
+            },
+            [&](RealPair m) {
+                return nlohmann::json{s.*m.lo, s.*m.hi};
+            },
+            [&](Field<std::filesystem::path> m) { return nlohmann::json((s.*m).string()); },
+            [&](auto m) { return nlohmann::json(s.*m); },
+        },
+        p.member);
+    return value.dump();
+}
+
+void check_param_range(const ScenarioParam& p, const Scenario& s) {
+    for (double v : numbers(p, s))
+        if (!(v >= p.lo && v <= p.hi)) {
+            const Scenario::Source where = s.source_of(p.name());
+            throw InputError(where.where, where.line, 0,
+                             p.name() + " = " + bound(p, v) + " is out of range, expected " +
+                                 bound(p, p.lo) + " to " + bound(p, p.hi));
+        }
+}
+
+std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only) {
+    std::string key;
+    for (const ScenarioParam& p : scenario_params()) {
+        if (simulation_only && !p.simulation) continue;
+        std::string value = param_value_json(p, s);
+        if (std::holds_alternative<Field<std::filesystem::path>>(p.member))
+            for (const auto& c : in.checksums)
+                if (c.role == p.key) value = c.sha256;
+        key += p.name() + "=" + value + " ";
+    }
+    return key +
+           fmt::format("step_s={} Sw={} rho={}", s.step_s, s.water_specific_heat, s.water_density);
+}
+
+}  // namespace ewhflex

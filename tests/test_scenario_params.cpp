@@ -1,0 +1,297 @@
+// The parameter descriptors (engine/scenario_params.hpp) against every place that uses them:
+// Scenario's members, the reader, the range checks, run.json, the simulation cache key, the
+// sweep axes and docs/parameters.md. Every test loops over scenario_params(), so a new key
+// is covered by adding its descriptor; a member without a descriptor fails MembersHaveDescriptors.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "model_run.hpp"
+#include "param_values.hpp"
+#include "result_tables.hpp"
+#include "scenario_params.hpp"
+#include "scenario_toml.hpp"
+#include "sweep.hpp"
+#include "test_support.hpp"
+
+namespace ewhflex {
+namespace {
+
+using test::TempDir;
+
+// The number of members of an aggregate, found by brace-initialising it with ever more
+// arguments that convert to anything.
+struct AnyMember {
+    template <class T>
+    operator T() const;
+};
+template <class T, class... A>
+constexpr std::size_t member_count() {
+    if constexpr (requires { T{A{}..., AnyMember{}}; })
+        return member_count<T, A..., AnyMember>();
+    else
+        return sizeof...(A);
+}
+
+// Members of Scenario that are not parameters: the file, the constants of eq. (1) (not
+// settable, but in the key) and the sources of values for messages.
+constexpr std::size_t NON_PARAMETER_MEMBERS = 5;
+
+TEST(ScenarioParams, MembersHaveDescriptors) {
+    std::size_t described = 0;
+    for (const ScenarioParam& p : scenario_params()) described += std::size_t(p.member_count());
+    EXPECT_EQ(member_count<Scenario>(), described + NON_PARAMETER_MEMBERS)
+        << "a Scenario member lacks its descriptor in scenario_params() (or a descriptor was "
+           "added without its member)";
+}
+
+TEST(ScenarioParams, NamesAreUniqueAndDescribed) {
+    std::set<std::string> names;
+    for (const ScenarioParam& p : scenario_params()) {
+        EXPECT_TRUE(names.insert(p.name()).second) << p.name() << " twice";
+        EXPECT_FALSE(std::string(p.label).empty()) << p.name();
+        EXPECT_EQ(find_scenario_param(p.name()), &p);
+        if (p.has_range()) {
+            EXPECT_LT(p.lo, p.hi) << p.name();
+        }
+    }
+    EXPECT_EQ(find_scenario_param("room.no_such_key"), nullptr);
+}
+
+TEST(ScenarioParams, SchemaIsTheDescriptors) {
+    std::size_t keys = 0;
+    for (const auto& [table, list] : scenario_schema()) keys += list.size();
+    EXPECT_EQ(keys, scenario_params().size());
+    for (const ScenarioParam& p : scenario_params()) {
+        const auto& list = scenario_schema().at(p.table);
+        EXPECT_NE(std::find(list.begin(), list.end(), p.key), list.end()) << p.name();
+    }
+}
+
+// Every key read from TOML lands in its member: the nudged value, written as TOML, reads back.
+TEST(ScenarioParams, EveryKeyIsRead) {
+    TempDir dir;
+    const Scenario& paper = test::paper_scenario();
+    for (const ScenarioParam& p : scenario_params()) {
+        const Scenario want = test::nudged(p, paper, paper, dir.path());
+        const std::string value = param_value_json(p, want);
+        ASSERT_NE(value, param_value_json(p, paper)) << p.name() << ": nudge did not change it";
+        const auto file =
+            dir.write("s.toml", fmt::format("[{}]\n{} = {}\n", p.table, p.key, value));
+        const Scenario got = read_scenario_table(parse_toml_file(file), file);
+        EXPECT_EQ(param_value_json(p, got), value) << p.name();
+        EXPECT_EQ(got.source_of(p.name()).line, 2) << p.name();
+        // The other parameters keep their defaults.
+        for (const ScenarioParam& q : scenario_params())
+            if (&q != &p && q.table != std::string("data")) {
+                EXPECT_EQ(param_value_json(q, got), param_value_json(q, paper))
+                    << p.name() << " changed " << q.name();
+            }
+    }
+}
+
+// Every parameter's range, at and just beyond each bound, through the reader (TOML) and
+// through the check applied after command-line overrides.
+TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
+    TempDir dir;
+    const auto read = [&](const ScenarioParam& p, const std::string& value) {
+        const auto file =
+            dir.write("s.toml", fmt::format("[{}]\n{} = {}\n", p.table, p.key, value));
+        return read_scenario_table(parse_toml_file(file), file);
+    };
+    int checked = 0;
+    for (const ScenarioParam& p : scenario_params()) {
+        if (!p.has_range()) continue;
+        ++checked;
+        const bool scalar =
+            !test::is_pair_param(p) && !std::holds_alternative<Field<std::vector<int>>>(p.member);
+        const double below = p.lo - test::beyond_step(p, p.lo);
+        const double above = p.hi + test::beyond_step(p, p.hi);
+        // At the bounds: accepted and stored exactly.
+        for (const auto& [a, b] :
+             scalar ? std::vector<std::pair<double, double>>{{p.lo, p.lo}, {p.hi, p.hi}}
+                    : std::vector<std::pair<double, double>>{{p.lo, p.hi}}) {
+            const std::string text = test::toml_value(p, a, b);
+            SCOPED_TRACE(p.name() + " = " + text);
+            Scenario got;
+            EXPECT_NO_THROW(got = read(p, text));
+            const auto value = nlohmann::json::parse(param_value_json(p, got));
+            const auto first = value.is_array() ? value[0] : value;
+            EXPECT_EQ(first.get<double>(), a);
+            EXPECT_NO_THROW(check_param_range(p, got));
+        }
+        // Just beyond: refused, naming the key and its range.
+        std::vector<std::pair<double, double>> outside;
+        if (scalar)
+            outside = {{below, below}, {above, above}};
+        else
+            outside = {{below, p.hi}, {p.lo, above}};
+        for (const auto& [a, b] : outside) {
+            const std::string text = test::toml_value(p, a, b);
+            SCOPED_TRACE(p.name() + " = " + text);
+            test::expect_input_error([&] { read(p, text); }, {p.name(), "expected"});
+        }
+        // The same values set directly (as an override would), where the member can hold them.
+        Scenario s = test::paper_scenario();
+        for (double v : {below, above}) {
+            bool representable = true;
+            std::visit(Overloaded{
+                           [&](Field<double> m) { s.*m = v; },
+                           [&](Field<Range> m) {
+                               s.*m = {v, v};
+                           },
+                           [&](RealPair m) { s.*m.lo = s.*m.hi = v; },
+                           [&](IntPair m) { s.*m.lo = s.*m.hi = int(v); },
+                           [&](Field<std::vector<int>> m) { s.*m = {int(v)}; },
+                           [&](Field<std::uint32_t> m) {
+                               representable = v >= 0 && v <= 4294967295.0;
+                               if (representable) s.*m = std::uint32_t(v);
+                           },
+                           [&](Field<std::vector<std::string>>) {},
+                           [&](Field<std::filesystem::path>) {},
+                           [&](auto m) {
+                               using T = std::remove_reference_t<decltype(s.*m)>;
+                               s.*m = T(v);
+                           },
+                       },
+                       p.member);
+            if (!representable) continue;
+            SCOPED_TRACE(p.name() + " set to " + test::toml_number(p, v));
+            test::expect_input_error([&] { check_param_range(p, s); }, {p.name(), "out of range"});
+            test::expect_input_error([&] { validate_scenario(s); }, {p.name()});
+        }
+    }
+    EXPECT_GT(checked, 15);
+}
+
+// docs/parameters.md documents every parameter with its range and whether it changes the
+// simulation; a changed range or flag in the code must be a changed line there too.
+std::string doc_row(const ScenarioParam& p) {
+    const auto num = [&](double v) {
+        return test::is_integer_param(p) ? std::to_string(static_cast<long long>(v))
+                                         : fmt::format("{}", v);
+    };
+    return fmt::format("| `{}` | {} | {} | {} | {} | {} |", p.name(), p.type(),
+                       p.has_range() ? num(p.lo) + " to " + num(p.hi) : "–",
+                       std::string(p.unit).empty() ? "–" : p.unit, p.simulation ? "yes" : "no",
+                       p.label);
+}
+
+TEST(ScenarioParams, DocumentedInDocsParametersMd) {
+    std::ifstream in(std::filesystem::path(EWHFLEX_DATA_DIR) / ".." / "docs" / "parameters.md");
+    ASSERT_TRUE(in) << "docs/parameters.md not found";
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("| `", 0) == 0) rows.push_back(line);
+    std::vector<std::string> want;
+    for (const ScenarioParam& p : scenario_params()) want.push_back(doc_row(p));
+    EXPECT_EQ(rows, want) << "expected these rows in docs/parameters.md:\n"
+                          << [&] {
+                                 std::string all;
+                                 for (const auto& r : want) all += r + "\n";
+                                 return all;
+                             }();
+}
+
+TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
+    const Scenario& s = test::paper_scenario();
+    const auto j =
+        nlohmann::json::parse(run_json(s, test::paper_inputs(), ModelRun{}, {1, "x", 0}));
+    for (const ScenarioParam& p : scenario_params()) {
+        ASSERT_TRUE(j["scenario"][p.table].contains(p.key)) << p.name();
+        EXPECT_EQ(j["scenario"][p.table][p.key].dump(), param_value_json(p, s)) << p.name();
+        const auto& d = j["parameters"][p.name()];
+        EXPECT_EQ(d["label"], p.label) << p.name();
+        EXPECT_EQ(d["unit"], p.unit) << p.name();
+        EXPECT_EQ(d["simulation"], p.simulation) << p.name();
+    }
+}
+
+// Every data file is keyed by the checksum of its content, and each checksum role names
+// the data key it belongs to.
+TEST(ScenarioParams, EveryDataFileHasAChecksumRole) {
+    const Inputs& in = test::paper_inputs();
+    for (const ScenarioParam& p : scenario_params()) {
+        if (!std::holds_alternative<Field<std::filesystem::path>>(p.member)) continue;
+        const auto it = std::find_if(in.checksums.begin(), in.checksums.end(),
+                                     [&](const auto& c) { return c.role == p.key; });
+        ASSERT_NE(it, in.checksums.end()) << p.name();
+        Inputs changed = in;
+        for (auto& c : changed.checksums)
+            if (c.role == p.key) c.sha256 = "0000";
+        const Scenario& s = test::paper_scenario();
+        EXPECT_EQ(simulation_key(s, changed) != simulation_key(s, in), p.simulation) << p.name();
+        EXPECT_NE(parameters_key(s, changed, false), parameters_key(s, in, false)) << p.name();
+    }
+}
+
+// The flag `simulation` is what the simulation does: nudging a parameter that it marks as
+// not changing the simulation leaves every type's tallies as they were (so a cache hit is
+// right), and nudging one that it marks changes the key and the tallies.
+TEST(ScenarioParams, SimulationFlagMatchesTheTallies) {
+    TempDir dir;
+    Scenario base = test::small_paper_scenario(256, 100, {2});
+    base.areas = {"Sicily"};
+    base.warmup_days = 0;
+    base.replicas = 2;
+    const Inputs in = load_inputs(base);
+    const auto& kernel = kernels::kernel_table().front();
+    const ModelRun ref = run_model(base, in, kernel);
+    const auto tallies_of = [](const ModelRun& r) {
+        std::map<std::uint32_t, MonthTallies> by_type;
+        for (std::size_t t = 0; t < r.types.size(); ++t) by_type[r.types[t].type_id] = r.tallies[t];
+        return by_type;
+    };
+    const auto ref_tallies = tallies_of(ref);
+    for (const ScenarioParam& p : scenario_params()) {
+        if (std::holds_alternative<Field<std::filesystem::path>>(p.member)) continue;
+        SCOPED_TRACE(p.name());
+        const Scenario s = test::nudged(p, base, test::paper_scenario(), dir.path());
+        ASSERT_NO_THROW(validate_scenario(s));
+        EXPECT_EQ(simulation_key(s, in) != simulation_key(base, in), p.simulation);
+        EXPECT_NE(parameters_key(s, in, false), parameters_key(base, in, false));
+        const ModelRun r = run_model(s, in, kernel);
+        bool all_same = true;
+        for (const auto& [type, tallies] : tallies_of(r)) {
+            const auto it = ref_tallies.find(type);
+            if (it == ref_tallies.end()) continue;  // a type only the nudged areas hold
+            for (std::size_t mi = 0; mi < std::min(tallies.size(), it->second.size()); ++mi)
+                for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+                    all_same = all_same && tallies[mi][oc].on == it->second[mi][oc].on &&
+                               tallies[mi][oc].episodes == it->second[mi][oc].episodes;
+        }
+        if (!p.simulation) {
+            EXPECT_TRUE(all_same) << "marked as not changing the simulation, but it does";
+        }
+    }
+}
+
+// A sweep axis may be any parameter, and the sweep's definition changes with each.
+TEST(ScenarioParams, EveryParameterIsASweepAxis) {
+    TempDir dir;
+    const std::string base = default_scenario_path().string();
+    for (const ScenarioParam& p : scenario_params()) {
+        if (std::holds_alternative<Field<std::filesystem::path>>(p.member)) continue;
+        const Scenario& paper = test::paper_scenario();
+        const Scenario alt = test::nudged(p, paper, paper, dir.path());
+        const auto file =
+            dir.write("sweep.toml",
+                      fmt::format("scenario = \"{}\"\n[axes]\n\"{}\" = [{}, {}]\n", base, p.name(),
+                                  param_value_json(p, paper), param_value_json(p, alt)));
+        SCOPED_TRACE(p.name());
+        Sweep sweep;
+        ASSERT_NO_THROW(sweep = load_sweep(file, [](Scenario&) {}));
+        ASSERT_EQ(sweep.cases.size(), 2u);
+        EXPECT_EQ(param_value_json(p, sweep.cases[0].scenario), param_value_json(p, paper));
+        EXPECT_EQ(param_value_json(p, sweep.cases[1].scenario), param_value_json(p, alt));
+        EXPECT_NE(parameters_key(sweep.cases[0].scenario, sweep.cases[0].inputs, false),
+                  parameters_key(sweep.cases[1].scenario, sweep.cases[1].inputs, false));
+    }
+}
+
+}  // namespace
+}  // namespace ewhflex

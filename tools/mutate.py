@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""Mutation testing: plant each bug of tools/mutants.txt, one at a time, in a scratch clone
+of the repository's committed HEAD, build the test suite there and run it. A mutant is
+killed when the suite fails (or times out), survives when it passes, and is invalid when it
+does not build. Not part of CI: run it before resolving an issue that touches the model
+(docs/testing.md keeps the last score and the survivors).
+
+    nice -n 10 tools/mutate.py                 # every mutant
+    tools/mutate.py --only 3,7 --keep          # two of them, keep the clone for the next run
+
+One clone and one build folder serve every mutant: each mutant is applied, built
+incrementally (ccache turns the rebuild after each revert into cache hits) and reverted.
+Standard library only.
+"""
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TEST_TARGET = "ewhflex_tests"
+
+
+class Mutant:
+    def __init__(self, number, fields, line):
+        missing = [k for k in ("file", "find", "repl", "why") if k not in fields]
+        if missing:
+            raise SystemExit(f"mutants list, block at line {line}: missing {', '.join(missing)}")
+        self.number = number
+        self.file = fields["file"]
+        self.find = fields["find"].replace("\\n", "\n")
+        self.repl = fields["repl"].replace("\\n", "\n")
+        self.why = fields["why"]
+        self.equivalent = self.why.startswith("equivalent")
+
+
+def read_mutants(path):
+    mutants, fields, start = [], {}, 0
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().split("\n") + [""]
+    for number, line in enumerate(lines, start=1):
+        if line.startswith("#"):
+            continue
+        if not line.strip():
+            if fields:
+                mutants.append(Mutant(len(mutants) + 1, fields, start))
+                fields = {}
+            continue
+        key, sep, value = line.partition(": ")
+        if not sep or key not in ("file", "find", "repl", "why"):
+            raise SystemExit(f"{path}:{number}: expected 'file|find|repl|why: ...'")
+        if not fields:
+            start = number
+        fields[key] = value
+    return mutants
+
+
+def run(cmd, cwd, log, timeout=None, env=None):
+    """Runs cmd, appending its output to log; returns (exit code, seconds, output)."""
+    t0 = time.monotonic()
+    try:
+        p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           timeout=timeout, env=env, text=True, errors="replace")
+        code, out = p.returncode, p.stdout
+    except subprocess.TimeoutExpired as e:
+        partial = e.stdout or ""
+        code = "timeout"
+        out = partial.decode(errors="replace") if isinstance(partial, bytes) else partial
+    with open(log, "a", encoding="utf-8") as f:
+        f.write(f"$ {' '.join(cmd)}\n{out}\n")
+    return code, time.monotonic() - t0, out
+
+
+def prepare_clone(work, log):
+    src = os.path.join(work, "src")
+    head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], check=True,
+                          stdout=subprocess.PIPE, text=True).stdout.strip()
+    if not os.path.isdir(os.path.join(src, ".git")):
+        os.makedirs(work, exist_ok=True)
+        subprocess.run(["git", "clone", "--quiet", "--no-checkout", ROOT, src], check=True)
+    subprocess.run(["git", "-C", src, "fetch", "--quiet", ROOT, head], check=True)
+    subprocess.run(["git", "-C", src, "checkout", "--quiet", "--force", "--detach", head],
+                   check=True)
+    subprocess.run(["git", "-C", src, "clean", "--quiet", "-fdx", "-e", "build/"], check=True)
+    build = os.path.join(src, "build", "mutate")
+    env = dict(os.environ, CCACHE_BASEDIR=src)
+    code, _, _ = run(["cmake", "-S", src, "-B", build, "-G", "Ninja",
+                      "-DCMAKE_BUILD_TYPE=Release", "-DEWHFLEX_BUILD_BENCH=OFF",
+                      "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"], src, log, env=env)
+    if code != 0:
+        raise SystemExit(f"configure failed; see {log}")
+    return src, build, head, env
+
+
+def build_and_test(src, build, env, jobs, timeout, gtest_filter, log):
+    """Returns ("invalid" | "killed" | "survived", detail, seconds)."""
+    code, build_s, out = run(["cmake", "--build", build, "-j", str(jobs), "--target", TEST_TARGET],
+                             src, log, env=env)
+    if code != 0:
+        return "invalid", "does not build", build_s
+    cmd = [os.path.join(build, "bin", TEST_TARGET), "--gtest_fail_fast", "--gtest_brief=1"]
+    if gtest_filter:
+        cmd.append(f"--gtest_filter={gtest_filter}")
+    code, test_s, out = run(cmd, src, log, timeout=timeout, env=env)
+    if code == 0:
+        return "survived", "", build_s + test_s
+    if code == "timeout":
+        return "killed", "timeout", build_s + test_s
+    failed = re.findall(r"^\[  FAILED  \] (\S+)", out, re.MULTILINE)
+    detail = failed[0] if failed else f"exit {code}"
+    return "killed", detail, build_s + test_s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--list", default=os.path.join(ROOT, "tools", "mutants.txt"))
+    ap.add_argument("--work", default="/tmp/ewhflex-mutate",
+                    help="scratch folder for the clone, its build and the log")
+    ap.add_argument("--only", help="comma-separated mutant numbers (1-based)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--timeout", type=int, default=900, help="seconds per test run")
+    ap.add_argument("--gtest-filter", default="", help="a focused subset of the suite")
+    ap.add_argument("--keep", action="store_true", help="keep the clone (faster next run)")
+    args = ap.parse_args()
+
+    mutants = read_mutants(args.list)
+    if args.only:
+        wanted = {int(x) for x in args.only.split(",")}
+        mutants = [m for m in mutants if m.number in wanted]
+    os.makedirs(args.work, exist_ok=True)
+    log = os.path.join(args.work, "mutate.log")
+    open(log, "w").close()
+    src, build, head, env = prepare_clone(args.work, log)
+    print(f"clone of {head[:12]} in {src}; log {log}", flush=True)
+
+    # Every mutant's text must be there, once, before anything is built.
+    for m in mutants:
+        with open(os.path.join(src, m.file), encoding="utf-8") as f:
+            count = f.read().count(m.find)
+        if count != 1:
+            raise SystemExit(f"mutant {m.number} ({m.file}): the text occurs {count} times, "
+                             "expected once")
+
+    status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
+                                             args.gtest_filter, log)
+    if status != "survived":
+        raise SystemExit(f"the unmutated suite does not pass ({detail}); see {log}")
+    print(f"baseline passes ({seconds:.0f} s)", flush=True)
+
+    results = []
+    for m in mutants:
+        path = os.path.join(src, m.file)
+        with open(path, encoding="utf-8") as f:
+            original = f.read()
+        try:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(original.replace(m.find, m.repl, 1))
+            status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
+                                                     args.gtest_filter, log)
+        finally:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(original)
+        results.append((m, status, detail))
+        print(f"{m.number:3d} {status:8s} {seconds:5.0f} s  {m.file}: {m.why}"
+              + (f"  [{detail}]" if detail else ""), flush=True)
+
+    killed = sum(1 for _, s, _ in results if s == "killed")
+    survived = [(m, d) for m, s, d in results if s == "survived"]
+    invalid = sum(1 for _, s, _ in results if s == "invalid")
+    scored = killed + len(survived)
+    print(f"\nkilled {killed} / {scored} ({100.0 * killed / max(scored, 1):.0f} %), survived "
+          f"{len(survived)}, invalid {invalid}, of {len(results)} mutants at {head[:12]}")
+    for m, _ in survived:
+        print(f"  survived {m.number}: {m.file}: {m.why}")
+    if not args.keep:
+        shutil.rmtree(src, ignore_errors=True)  # the log stays
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
