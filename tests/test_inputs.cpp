@@ -132,6 +132,22 @@ TEST(InputsErrors, NonNumericCellNamesLineAndColumn) {
                                                  "cold_water_c", "not a number"});
 }
 
+// A value just beyond either end of a column's range is refused, one at the end accepted
+// (cold water: 0 to 60 degC).
+TEST(InputsErrors, ValuesAtAndBeyondAColumnsRange) {
+    TempDir dir;
+    Scenario s = test::paper_scenario();
+    for (const char* bad : {"4,60.001", "4,-0.001"}) {
+        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
+        expect_input_error([&] { load_inputs(s); },
+                           {s.cold_water_csv.string() + ":6:2:", "out of range", "0 to 60"});
+    }
+    for (const char* good : {"4,60", "4,0"}) {
+        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, good));
+        EXPECT_NO_THROW(load_inputs(s)) << good;
+    }
+}
+
 TEST(InputsErrors, NaNIsRejected) {
     TempDir dir;
     Scenario s = test::paper_scenario();

@@ -135,6 +135,12 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
             SCOPED_TRACE(p.name() + " = " + text);
             test::expect_input_error([&] { read(p, text); }, {p.name(), "expected"});
         }
+        // A pair must be ordered.
+        if (test::is_pair_param(p)) {
+            const std::string text = test::toml_value(p, p.hi, p.lo);
+            SCOPED_TRACE(p.name() + " = " + text);
+            test::expect_input_error([&] { read(p, text); }, {p.name(), "low is above high"});
+        }
         // The same values set directly (as an override would), where the member can hold them.
         Scenario s = test::paper_scenario();
         for (double v : {below, above}) {

@@ -161,5 +161,18 @@ TEST(SimulationWiring, FlowRowsOfEachDayAreThatDaysDraws) {
     EXPECT_GT(carried_minutes, 0) << "no draw ran past midnight: the carry is untested";
 }
 
+// The duty of a tally: on-minutes over heaters x measured days x 1440 minutes.
+TEST(SimulationWiring, MeanDutyDividesByHeatersMeasuredDaysAndMinutes) {
+    Scenario s = test::paper_scenario();
+    s.heaters = 10;
+    s.measured_days = 3;
+    ConditionTally t;
+    t.on.fill(15);  // 15 of the 30 heater-days on in every minute
+    EXPECT_DOUBLE_EQ(mean_duty(t, s), 0.5);
+    t.on.fill(0);
+    t.on[100] = 30 * 1440;
+    EXPECT_DOUBLE_EQ(mean_duty(t, s), 1.0);
+}
+
 }  // namespace
 }  // namespace ewhflex

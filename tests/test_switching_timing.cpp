@@ -12,6 +12,7 @@
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "kernel_table.hpp"
+#include "kernels.hpp"
 #include "model_run.hpp"
 #include "test_support.hpp"
 
@@ -159,6 +160,22 @@ TEST_P(SwitchingTiming, OneCallCountsTheSameMinutesForEveryCondition) {
         EXPECT_EQ(std::bit_cast<std::uint32_t>(heaters[c].st.theta_c[0]),
                   std::bit_cast<std::uint32_t>(alone.theta[MINUTES_PER_DAY - 1]));
     }
+}
+
+// Every entry of the table runs a kernel of its own: the tests over every kernel would not
+// notice an entry that ran another kernel (say the reference) under its name.
+TEST(KernelTable, EachEntryRunsItsOwnKernel) {
+    const auto table = kernels::kernel_table();
+    for (std::size_t i = 0; i < table.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            EXPECT_NE(table[i].step_block, table[j].step_block)
+                << table[i].name << " and " << table[j].name;
+            EXPECT_NE(table[i].philox_batch, table[j].philox_batch)
+                << table[i].name << " and " << table[j].name;
+            EXPECT_NE(table[i].name, table[j].name);
+        }
+    EXPECT_EQ(kernels::select_kernel("reference").step_block, kernels::step_block_reference);
+    EXPECT_EQ(kernels::select_kernel("reference").philox_batch, kernels::philox_batch_reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SwitchingTiming, test::every_kernel(), test::kernel_name);
