@@ -15,6 +15,18 @@ if [[ "${EWHFLEX_SETUP_EXTRAS:-1}" == 1 ]]; then
   packages+=(qemu-user clang libclang-rt-14-dev)
 fi
 
+# The aarch64 cross build of test-all.sh (tools/cross-aarch64.sh): Debian's cross compiler and
+# the arm64 builds of the libraries with compiled parts (the header-only ones serve both).
+if [[ "${EWHFLEX_SETUP_AARCH64:-0}" == 1 ]]; then
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    [[ $(id -u) -ne 0 ]] && SUDO="sudo" || SUDO=""
+    $SUDO dpkg --add-architecture arm64
+    $SUDO apt-get update -qq
+  fi
+  packages+=(g++-aarch64-linux-gnu qemu-user libxsimd-dev:arm64 libtbb-dev:arm64
+             libtomlplusplus-dev:arm64 libfmt-dev:arm64 libgtest-dev:arm64 libboost-math-dev:arm64)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

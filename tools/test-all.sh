@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Quick start, part 2 (and CI): install what is missing, build and run every test: the
 # release suite, the AVX2 path on an emulated Haswell CPU (no AVX-512), the whole suite under
-# AddressSanitizer + UBSan, the parallel tests under ThreadSanitizer, static analysis and a
-# short fuzz run of every input loader. EWHFLEX_QUICK=1 runs only the release suite.
+# AddressSanitizer + UBSan, the parallel tests under ThreadSanitizer, static analysis, a
+# short fuzz run of every input loader, and the NEON kernel of an aarch64 cross build under
+# qemu. EWHFLEX_QUICK=1 runs only the release suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/setup.sh
+EWHFLEX_SETUP_AARCH64=1 bash tools/setup.sh
 jobs=$(nproc)
 stage() { printf '\n==== %s ====\n' "$*"; }
 
@@ -33,3 +34,6 @@ bash tools/static-analysis.sh
 
 stage "fuzz smoke (${EWHFLEX_FUZZ_SECONDS:-60} s per harness)"
 bash tests/fuzz/build_and_run.sh "${EWHFLEX_FUZZ_SECONDS:-60}"
+
+stage "aarch64 cross build: the NEON kernel against the reference under qemu-aarch64"
+bash tools/cross-aarch64.sh

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The aarch64 stage of test-all.sh: cross-build the engine and its tests for 64-bit ARM with
+# Debian's cross compiler and :arm64 packages (cmake/aarch64-linux-gnu.cmake), then run, under
+# qemu-aarch64, the kernel bit-identity tests (the NEON kernel against the scalar reference)
+# and a run whose CSVs must equal the reference kernel's byte for byte.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/aarch64}
+# oneTBB spins forever under qemu-user when the process may use two CPUs: pin it to one.
+qemu=(taskset -c 0 qemu-aarch64 -L /usr/aarch64-linux-gnu)
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -DEWHFLEX_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j"$(nproc)" --target ewhflex ewhflex_tests
+
+info=$("${qemu[@]}" "$build/bin/ewhflex" info)
+echo "$info"
+grep -q "selected: neon64" <<<"$info" || { echo "FAIL: neon64 not selected on aarch64"; exit 1; }
+"${qemu[@]}" "$build/bin/ewhflex_tests" --gtest_brief=1 \
+    --gtest_filter='*Kernel*:*Bitwise*:*Philox*:*SwitchingTiming*:*FlowRows*'
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+args=(run --heaters 256 --months 2 -q --no-plots --threads 1)
+"${qemu[@]}" "$build/bin/ewhflex" "${args[@]}" --arch neon64 --out "$tmp/neon64"
+"${qemu[@]}" "$build/bin/ewhflex" "${args[@]}" --arch reference --out "$tmp/reference"
+for f in profiles flexibility subaggregates energy; do
+    cmp "$tmp/reference/$f.csv" "$tmp/neon64/$f.csv"
+done
+echo "aarch64: neon64 selected, bit-identical to the scalar reference under qemu"
