@@ -47,7 +47,7 @@ inline unsigned lane_bits(bool m) {
 // ---- batches --------------------------------------------------------------------------------
 template <class A>
 inline xsimd::batch<float, A> load_lanes(const float* p, xsimd::batch<float, A>) {
-    return xsimd::batch<float, A>::load_aligned(p);  // member form: the free one ignores A (G3)
+    return xsimd::batch<float, A>::load_aligned(p);  // member form: xsimd 8.1's free one ignores A
 }
 template <class A>
 inline void store_lanes(float* p, xsimd::batch<float, A> v) {
