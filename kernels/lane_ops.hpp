@@ -25,6 +25,9 @@ inline float load_lanes(const float* p, float) {
 inline void store_lanes(float* p, float v) {
     *p = v;
 }
+inline float divide(float a, float b) {
+    return a / b;
+}
 inline float select(bool m, float a, float b) {
     return m ? a : b;
 }
@@ -52,6 +55,24 @@ inline xsimd::batch<float, A> load_lanes(const float* p, xsimd::batch<float, A>)
 template <class A>
 inline void store_lanes(float* p, xsimd::batch<float, A> v) {
     v.store_aligned(p);
+}
+// The correctly rounded quotient. xsimd 8.1 divides NEON floats with a reciprocal estimate
+// and two Newton steps (a few ulps off), so NEON64 uses the AArch64 division instruction.
+template <class A>
+inline xsimd::batch<float, A> divide_tag(xsimd::batch<float, A> a, xsimd::batch<float, A> b,
+                                         xsimd::generic) {
+    return a / b;
+}
+#if XSIMD_WITH_NEON64
+template <class A>
+inline xsimd::batch<float, A> divide_tag(xsimd::batch<float, A> a, xsimd::batch<float, A> b,
+                                         xsimd::neon64) {
+    return vdivq_f32(a, b);
+}
+#endif
+template <class A>
+inline xsimd::batch<float, A> divide(xsimd::batch<float, A> a, xsimd::batch<float, A> b) {
+    return divide_tag(a, b, A{});
 }
 template <class A>
 inline xsimd::batch<float, A> select(xsimd::batch_bool<float, A> m, xsimd::batch<float, A> a,

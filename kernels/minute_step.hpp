@@ -66,7 +66,7 @@ inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> s
     // eq. (6): the mix is set by the tank temperature at the episode's first minute; a tank at
     // or below T* delivers undiluted water and the episode counts as cold.
     const Mask<F> hot_enough = g.theta_c > p.desired_offset_c;
-    const F mix = p.desired_minus_cold_c / (g.theta_c + p.cold_offset_c);
+    const F mix = divide(p.desired_minus_cold_c, g.theta_c + p.cold_offset_c);
     float* hot_fraction = st.hot_fraction + first_heater;
     const F f = select(start, select(hot_enough, mix, F(1.0f)), load_lanes(hot_fraction, F{}));
     store_lanes(hot_fraction, f);
