@@ -188,7 +188,7 @@ std::string doc_row(const ScenarioParam& p) {
 }
 
 TEST(ScenarioParams, DocumentedInDocsParametersMd) {
-    std::ifstream in(std::filesystem::path(EWHFLEX_DATA_DIR) / ".." / "docs" / "parameters.md");
+    std::ifstream in(std::filesystem::path(EWHFLEX_SOURCE_DIR) / "docs" / "parameters.md");
     ASSERT_TRUE(in) << "docs/parameters.md not found";
     std::vector<std::string> rows;
     for (std::string line; std::getline(in, line);)

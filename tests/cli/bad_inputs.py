@@ -516,7 +516,7 @@ C = [  # noqa: E501 - a table reads better with long lines
          [SC, "directory|folder"], note="the scenario argument names a folder"),
     # ---------------------------------------------------------------- command line
     Case("cli: unknown option", "command line", [], ["--frobnicate"], args=["--frobnicate"]),
-    Case("cli: --months 13", "command line", [], ["--months", "'13'", "1..12"], args=["--months", "13"]),
+    Case("cli: --months 13", "command line", [], ["--months", "run.months = 13", "1 to 12"], args=["--months", "13"]),
     Case("cli: --months abc", "command line", [], ["--months", "'abc'", "1..12"], args=["--months", "abc"]),
     Case("cli: --months 2,2", "command line", [], ["--months", "twice"], args=["--months", "2,2"]),
     Case("cli: --months ,", "command line", [], ["--months", "no month"], args=["--months", ","]),
