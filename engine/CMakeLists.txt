@@ -2,18 +2,23 @@
 add_library(ewhflex_engine STATIC
   block_inputs.cpp
   csv_table.cpp
+  file_access.cpp
   draw_model.cpp
   flexibility.cpp
   input_error.cpp
   inputs.cpp
   interval.cpp
   model_run.cpp
+  memory_estimate.cpp
+  output_guard.cpp
+  output_tables.cpp
   output_dir.cpp
   result_tables.cpp
   scenario.cpp
   sha256.cpp
   simulation.cpp
   suggest.cpp
+  toml_nesting.cpp
   sweep.cpp
   t0min.cpp)
 target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

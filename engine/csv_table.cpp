@@ -1,11 +1,15 @@
 #include "csv_table.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "file_access.hpp"
 #include "input_error.hpp"
+#include "sha256.hpp"
 
 namespace ewhflex {
 namespace {
@@ -46,17 +50,22 @@ std::string join(std::span<const std::string> names) {
 CsvTable CsvTable::read(const std::filesystem::path& path) {
     CsvTable t;
     t.path_ = path.string();
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) t.fail_file("file not found");
-    if (std::filesystem::is_directory(path, ec)) t.fail_file("is a directory, expected a CSV file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) t.fail_file("cannot be opened for reading");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string text = buffer.str();
+    if (auto problem = regular_file_problem(path))
+        t.fail_file(*problem + (problem->starts_with("is a folder") ? " (a CSV file)" : ""));
+    std::string text = read_input_file(path);
+    t.sha256_ = sha256_hex(text);  // of the bytes parsed, not of a second read
     if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
     if (text.find('\0') != std::string::npos)
-        t.fail_file("contains NUL bytes: not a text CSV file");
+        t.fail_file("contains NUL bytes: not a text CSV file (saved as UTF-16? expected UTF-8)");
+    if (const std::size_t valid = utf8_valid_prefix(text); valid < text.size()) {
+        const std::size_t line_start = text.rfind('\n', valid);
+        const std::size_t column = valid - (line_start == std::string::npos ? 0 : line_start + 1);
+        throw InputError(
+            t.path_, int(std::count(text.begin(), text.begin() + std::ptrdiff_t(valid), '\n')) + 1,
+            int(column) + 1,
+            fmt::format("byte 0x{:02X} is not UTF-8 text; expected a UTF-8 CSV file",
+                        static_cast<unsigned char>(text[valid])));
+    }
 
     std::istringstream lines(text);
     std::string line;
@@ -82,8 +91,8 @@ CsvTable CsvTable::read(const std::filesystem::path& path) {
         if (row.cells.size() != t.header_.size())
             throw InputError(t.path_, number, 0,
                              "row has " + std::to_string(row.cells.size()) + " cells, expected " +
-                                 std::to_string(t.header_.size()) + " as in the header '" +
-                                 join(t.header_) + "'");
+                                 std::to_string(t.header_.size()) + " as in the header " +
+                                 quote_value(join(t.header_)));
         t.rows_.push_back(std::move(row));
     }
     if (t.header_.empty()) t.fail_file("is empty; expected a header line and data rows");
@@ -96,8 +105,9 @@ void CsvTable::expect_header(std::span<const std::string_view> expected) const {
     bool same = header_.size() == expected.size();
     for (std::size_t i = 0; same && i < expected.size(); ++i) same = header_[i] == expected[i];
     if (!same)
-        throw InputError(path_, header_line_, 0,
-                         "header '" + join(header_) + "', expected '" + join(expected) + "'");
+        throw InputError(
+            path_, header_line_, 0,
+            "header " + quote_value(join(header_)) + ", expected " + quote_value(join(expected)));
 }
 
 std::vector<std::string> CsvTable::header_after(std::span<const std::string_view> prefix) const {
@@ -105,8 +115,8 @@ std::vector<std::string> CsvTable::header_after(std::span<const std::string_view
     for (std::size_t i = 0; same && i < prefix.size(); ++i) same = header_[i] == prefix[i];
     if (!same)
         throw InputError(path_, header_line_, 0,
-                         "header '" + join(header_) + "', expected '" + join(prefix) +
-                             "' followed by one or more column names");
+                         "header " + quote_value(join(header_)) + ", expected " +
+                             quote_value(join(prefix)) + " followed by one or more column names");
     return {header_.begin() + std::ptrdiff_t(prefix.size()), header_.end()};
 }
 
@@ -120,19 +130,19 @@ double CsvTable::number(const CsvRow& row, std::size_t column) const {
     double value = 0.0;
     const char* end = cell.data() + cell.size();
     const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
-    if (ec != std::errc{} || ptr != end) fail(row, column, "value '" + cell + "' is not a number");
-    if (!std::isfinite(value)) fail(row, column, "value '" + cell + "' is not a finite number");
+    if (ec != std::errc{} || ptr != end)
+        fail(row, column, "value " + quote_value(cell) + " is not a number");
+    if (!std::isfinite(value))
+        fail(row, column, "value " + quote_value(cell) + " is not a finite number");
     return value;
 }
 
 double CsvTable::number_in(const CsvRow& row, std::size_t column, double lo, double hi) const {
     const double value = number(row, column);
-    if (value < lo || value > hi) {
-        std::ostringstream msg;
-        msg << "value '" << row.cells[column] << "' is out of range, expected " << lo << " to "
-            << hi;
-        fail(row, column, msg.str());
-    }
+    if (value < lo || value > hi)
+        fail(row, column,
+             fmt::format("value {} is out of range, expected {} to {}",
+                         quote_value(row.cells[column]), lo, hi));
     return value;
 }
 
@@ -142,16 +152,21 @@ int CsvTable::integer_in(const CsvRow& row, std::size_t column, int lo, int hi) 
     const char* end = cell.data() + cell.size();
     const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
     if (ec != std::errc{} || ptr != end)
-        fail(row, column, "value '" + cell + "' is not a whole number");
+        fail(row, column, "value " + quote_value(cell) + " is not a whole number");
     if (value < lo || value > hi)
         fail(row, column,
-             "value '" + cell + "' is out of range, expected " + std::to_string(lo) + " to " +
-                 std::to_string(hi));
+             "value " + quote_value(cell) + " is out of range, expected " + std::to_string(lo) +
+                 " to " + std::to_string(hi));
     return value;
 }
 
 void CsvTable::fail(const CsvRow& row, std::size_t column, const std::string& msg) const {
-    throw InputError(path_, row.line, int(column) + 1, "column '" + header_[column] + "': " + msg);
+    throw InputError(path_, row.line, int(column) + 1,
+                     "column " + quote_value(header_[column]) + ": " + msg);
+}
+
+void CsvTable::fail_header(const std::string& msg) const {
+    throw InputError(path_, header_line_, 0, msg);
 }
 
 void CsvTable::fail_file(const std::string& msg) const {

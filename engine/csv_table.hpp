@@ -30,6 +30,7 @@ class CsvTable {
     const std::vector<CsvRow>& rows() const { return rows_; }
     const std::string& path() const { return path_; }
     int header_line() const { return header_line_; }
+    const std::string& sha256() const { return sha256_; }  // of the file's bytes as read
 
     // Cell accessors: each names the column and what was expected when the cell is bad.
     double number(const CsvRow& row, std::size_t column) const;
@@ -39,9 +40,11 @@ class CsvTable {
 
     [[noreturn]] void fail(const CsvRow& row, std::size_t column, const std::string& msg) const;
     [[noreturn]] void fail_file(const std::string& msg) const;
+    [[noreturn]] void fail_header(const std::string& msg) const;
 
   private:
     std::string path_;
+    std::string sha256_;
     int header_line_ = 0;
     std::vector<std::string> header_;
     std::vector<CsvRow> rows_;

@@ -1,17 +1,16 @@
 #include "inputs.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 #include "csv_table.hpp"
 #include "draw_model.hpp"
 #include "input_error.hpp"
-#include "sha256.hpp"
 #include "suggest.hpp"
 
 namespace ewhflex {
@@ -37,7 +36,8 @@ std::vector<EwhClass> load_classes(const CsvTable& t) {
     for (const CsvRow& row : t.rows()) {
         EwhClass c;
         c.name = t.text(row, 0);
-        if (!seen.insert(c.name).second) t.fail(row, 0, "class '" + c.name + "' appears twice");
+        if (!seen.insert(c.name).second)
+            t.fail(row, 0, "class " + quote_value(c.name) + " appears twice");
         c.model = row.cells[1];
         c.line = row.line;
         c.capacity_l = t.number_in(row, 2, 1.0, 10000.0);
@@ -55,12 +55,9 @@ std::vector<EwhClass> load_classes(const CsvTable& t) {
         diffusion_sum += c.diffusion_percent;
         classes.push_back(c);
     }
-    if (std::abs(diffusion_sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT) {
-        std::ostringstream m;
-        m << "diffusion_percent sums to " << diffusion_sum << ", expected 100 (within "
-          << SHARE_SUM_TOLERANCE_PERCENT << ")";
-        t.fail_file(m.str());
-    }
+    if (std::abs(diffusion_sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT)
+        t.fail_file(fmt::format("diffusion_percent sums to {}, expected 100 (within {})",
+                                diffusion_sum, SHARE_SUM_TOLERANCE_PERCENT));
     return classes;
 }
 
@@ -70,25 +67,25 @@ void load_areas(const CsvTable& t, Inputs& in) {
     std::set<std::string> zone_set;
     for (const auto& z : in.zones)
         if (z.empty() || !zone_set.insert(z).second)
-            throw InputError(t.path(), t.header_line(), 0,
-                             "zone column '" + z + "' is empty or appears twice in the header");
+            t.fail_header("zone column " + quote_value(z) +
+                          " is empty or appears twice in the header");
     std::set<std::string> seen;
     for (const CsvRow& row : t.rows()) {
         Area a;
         a.name = t.text(row, 0);
-        if (!seen.insert(a.name).second) t.fail(row, 0, "area '" + a.name + "' appears twice");
+        if (!seen.insert(a.name).second)
+            t.fail(row, 0, "area " + quote_value(a.name) + " appears twice");
         a.installed_mw = t.number_in(row, 1, 0.0, 1e7);
         double sum = 0.0;
         for (std::size_t z = 0; z < in.zones.size(); ++z) {
             a.zone_percent.push_back(t.number_in(row, 2 + z, 0.0, 100.0));
             sum += a.zone_percent.back();
         }
-        if (sum > 100.0 + SHARE_SUM_TOLERANCE_PERCENT || sum <= 0.0) {
-            std::ostringstream m;
-            m << "zone shares of '" << a.name << "' sum to " << sum
-              << ", expected more than 0 and at most 100 (percent of the installed power)";
-            t.fail(row, 2, m.str());
-        }
+        if (sum > 100.0 + SHARE_SUM_TOLERANCE_PERCENT || sum <= 0.0)
+            t.fail(row, 2,
+                   fmt::format("zone shares of {} sum to {}, expected more than 0 and at most 100 "
+                               "(percent of the installed power)",
+                               quote_value(a.name), sum));
         in.areas.push_back(a);
     }
 }
@@ -105,7 +102,7 @@ void load_ambient(const CsvTable& t, Inputs& in) {
         int& first = seen_line[zone][month - 1][hour];
         if (first != 0)
             t.fail(row, 0,
-                   "zone " + zone + ", month " + std::to_string(month) + ", hour " +
+                   "zone " + quote_value(zone) + ", month " + std::to_string(month) + ", hour " +
                        std::to_string(hour) + " appears twice (first on line " +
                        std::to_string(first) + ")");
         first = row.line;
@@ -115,8 +112,8 @@ void load_ambient(const CsvTable& t, Inputs& in) {
         for (int m = 0; m < 12; ++m)
             for (int h = 0; h < 24; ++h)
                 if (months[m][h] == 0)
-                    t.fail_file("zone " + zone + " has no row for month " + std::to_string(m + 1) +
-                                ", hour " + std::to_string(h) +
+                    t.fail_file("zone " + quote_value(zone) + " has no row for month " +
+                                std::to_string(m + 1) + ", hour " + std::to_string(h) +
                                 "; expected 24 hours for each of the 12 months");
 }
 
@@ -157,12 +154,9 @@ void load_hot_water(const CsvTable& t, Inputs& in) {
     for (int h = 0; h < 24; ++h)
         if (seen[h] == 0)
             t.fail_file("no row for hour " + std::to_string(h) + "; expected hours 0..23");
-    if (std::abs(sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT) {
-        std::ostringstream m;
-        m << "shares sum to " << sum << " %, expected 100 (within " << SHARE_SUM_TOLERANCE_PERCENT
-          << ")";
-        t.fail_file(m.str());
-    }
+    if (std::abs(sum - 100.0) > SHARE_SUM_TOLERANCE_PERCENT)
+        t.fail_file(fmt::format("shares sum to {} %, expected 100 (within {})", sum,
+                                SHARE_SUM_TOLERANCE_PERCENT));
     for (double& s : in.hot_water_share_percent) s *= 100.0 / sum;
 }
 
@@ -178,7 +172,7 @@ Inputs load_inputs(const Scenario& s) {
     Inputs in;
     auto read = [&](const char* role, const std::filesystem::path& p) {
         CsvTable t = CsvTable::read(p);
-        in.checksums.push_back({role, p.string(), sha256_file_hex(p)});
+        in.checksums.push_back({role, p.string(), t.sha256()});
         return t;
     };
     in.classes = load_classes(read("classes", s.classes_csv));
@@ -192,44 +186,37 @@ Inputs load_inputs(const Scenario& s) {
     for (const std::string& name : s.areas) {
         const auto it = std::find(area_names.begin(), area_names.end(), name);
         if (it == area_names.end())
-            throw InputError(
-                s.source_of("run.areas").where, s.source_of("run.areas").line, 0,
-                "unknown area '" + name + "'" + did_you_mean(name, area_names) +
-                    "; the areas table " + s.areas_csv.string() + " has: " + [&] {
-                        std::string l;
-                        for (auto& n : area_names) l += (l.empty() ? "" : ", ") + n;
-                        return l;
-                    }());
+            throw InputError(s.source_of("run.areas").where, s.source_of("run.areas").line, 0,
+                             "unknown area " + quote_value(name) + did_you_mean(name, area_names) +
+                                 "; the areas table " + printable(s.areas_csv.string()) + " has: " +
+                                 printable(fmt::format("{}", fmt::join(area_names, ", "))),
+                             "run.areas");
         const Area& a = in.area(name);
         for (std::size_t z = 0; z < in.zones.size(); ++z)
             if (a.zone_percent[z] > 0.0 && !in.ambient_c.contains(in.zones[z]))
                 throw InputError(s.ambient_csv.string(), 0, 0,
-                                 "no ambient temperatures for zone '" + in.zones[z] +
-                                     "', which area '" + name + "' uses");
+                                 "no ambient temperatures for zone " + quote_value(in.zones[z]) +
+                                     ", which area " + quote_value(name) + " uses");
     }
     // Physical guards (SPEC.md section 2): the mixing rule (6) needs T_o < T* < T_max.
     for (int month : s.months) {
         const double cold = in.cold_water_c[month - 1];
-        if (cold >= s.desired_temp_c) {
-            std::ostringstream m;
-            m << "cold water of month " << month << " is " << cold
-              << " degC, at or above T* = " << s.desired_temp_c
-              << " degC: users would need no hot water; expected T_o < T*";
-            throw InputError(s.cold_water_csv.string(), in.cold_water_line[month - 1], 0, m.str());
-        }
+        if (cold >= s.desired_temp_c)
+            throw InputError(s.cold_water_csv.string(), in.cold_water_line[month - 1], 0,
+                             fmt::format("cold water of month {} is {} degC, at or above T* = {} "
+                                         "degC: users would need no hot water; expected T_o < T*",
+                                         month, cold, s.desired_temp_c));
     }
     // Explicit Euler with t_s = 60 s drains at most w_max/V of the tank per minute per draw;
     // at or above 1 the step overshoots T_o and the model stops making sense.
     for (const EwhClass& c : in.classes) {
-        if (s.draw_max_flow_lpm * s.step_s / 60.0 >= c.capacity_l) {
-            std::ostringstream m;
-            m << "class " << c.name << " (" << c.capacity_l << " l): a draw of "
-              << s.draw_max_flow_lpm
-              << " l/min replaces the whole tank within one minute, so the one-minute Euler "
-                 "step overshoots the cold-water temperature; expected capacity_l > "
-                 "demand.draw_flow_lpm[1]";
-            throw InputError(s.classes_csv.string(), c.line, 0, m.str());
-        }
+        if (s.draw_max_flow_lpm * s.step_s / 60.0 >= c.capacity_l)
+            throw InputError(
+                s.classes_csv.string(), c.line, 0,
+                fmt::format("class {} ({} l): a draw of {} l/min replaces the whole tank within "
+                            "one minute, so the one-minute Euler step overshoots the cold-water "
+                            "temperature; expected capacity_l > demand.draw_flow_lpm[1]",
+                            quote_value(c.name), c.capacity_l, s.draw_max_flow_lpm));
     }
     // eq. (5) must stay within the draw slots of the random streams; checked here, with the
     // other input checks, rather than when the simulation starts.

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "csv_write.hpp"
+#include "sha256.hpp"
+
 namespace ewhflex {
 namespace {
 
@@ -14,35 +17,31 @@ std::string clock(int minute) {
 
 }  // namespace
 
-std::string profiles_csv(const Scenario& s, const ModelRun& r) {
-    std::string out = "area,month,minute,base_mw,max_mw,min_mw,base_se_mw,max_se_mw,min_se_mw\n";
+std::string profiles_rows(const Scenario& s, const ModelRun& r) {
+    std::string out;
     for (const AreaMonth& am : r.area_months)
         for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m)
             out += fmt::format(
-                "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", s.areas[am.area], am.month,
-                m, am.profile_mw[BASE][m], am.profile_mw[MAX][m], am.profile_mw[MIN][m],
+                "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", csv_cell(s.areas[am.area]),
+                am.month, m, am.profile_mw[BASE][m], am.profile_mw[MAX][m], am.profile_mw[MIN][m],
                 am.profile_se_mw[BASE][m], am.profile_se_mw[MAX][m], am.profile_se_mw[MIN][m]);
     return out;
 }
 
-std::string flexibility_csv(const Scenario& s, const ModelRun& r) {
-    std::string out =
-        "area,month,direction,window_min,start_min,flex_mw,raw_min_mw,flex_lo_mw,flex_hi_mw,"
-        "energy_mwh\n";
+std::string flexibility_rows(const Scenario& s, const ModelRun& r) {
+    std::string out;
     for (const AreaMonth& am : r.area_months)
         for (const auto& [direction, points] : {std::pair{"up", &am.up}, {"down", &am.down}})
             for (const FlexPoint& p : *points)
                 out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                                   s.areas[am.area], am.month, direction, p.window_min, p.start_min,
-                                   p.flex_mw, p.raw_min_mw, p.flex_lo_mw(), p.flex_hi_mw(),
-                                   p.energy_mwh);
+                                   csv_cell(s.areas[am.area]), am.month, direction, p.window_min,
+                                   p.start_min, p.flex_mw, p.raw_min_mw, p.flex_lo_mw(),
+                                   p.flex_hi_mw(), p.energy_mwh);
     return out;
 }
 
-std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
-    std::string out =
-        "area,zone,class,month,nominal_mw,t0min_c,tsp_min_unclamped_c,tsp_min_c,duty_base,"
-        "duty_max,duty_min,cold_share_base,cold_share_max,cold_share_min\n";
+std::string subaggregates_rows(const Scenario& s, const Inputs& in, const ModelRun& r) {
+    std::string out;
     for (std::size_t a = 0; a < s.areas.size(); ++a)
         for (std::size_t t = 0; t < r.types.size(); ++t) {
             const double nominal = r.nominal_mw(Eigen::Index(a), Eigen::Index(t));
@@ -54,8 +53,9 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
                 out += fmt::format(
                     "{},{},{},{},{:.6f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
                     "{:.6f}\n",
-                    s.areas[a], in.zones[type.zone], in.classes[type.ewh_class].name, s.months[mi],
-                    nominal, sp.t0min_c, sp.min_unclamped_c, sp.min_c, mean_duty(tally[BASE], s),
+                    csv_cell(s.areas[a]), csv_cell(in.zones[type.zone]),
+                    csv_cell(in.classes[type.ewh_class].name), s.months[mi], nominal, sp.t0min_c,
+                    sp.min_unclamped_c, sp.min_c, mean_duty(tally[BASE], s),
                     mean_duty(tally[MAX], s), mean_duty(tally[MIN], s), cold_share(tally[BASE]),
                     cold_share(tally[MAX]), cold_share(tally[MIN]));
             }
@@ -63,8 +63,8 @@ std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRu
     return out;
 }
 
-std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
-    std::string out = "area,month,operating_condition,daily_energy_mwh,cold_episode_share\n";
+std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r) {
+    std::string out;
     for (const AreaMonth& am : r.area_months) {
         const std::size_t mi =
             std::size_t(std::find(s.months.begin(), s.months.end(), am.month) - s.months.begin());
@@ -79,22 +79,14 @@ std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r) {
                 episodes += heaters * double(r.tallies[t][mi][oc].episodes);
                 cold += heaters * double(r.tallies[t][mi][oc].cold_episodes);
             }
-            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", s.areas[am.area], am.month, OC_NAMES[oc],
-                               energy_mwh, episodes > 0.0 ? cold / episodes : 0.0);
+            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", csv_cell(s.areas[am.area]), am.month,
+                               OC_NAMES[oc], energy_mwh, episodes > 0.0 ? cold / episodes : 0.0);
         }
     }
     return out;
 }
 
-std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info) {
-    nlohmann::ordered_json j;
-    j["version"] = EWHFLEX_VERSION;
-    j["seed"] = s.seed;
-    j["heaters"] = s.heaters;
-    j["replicas"] = replicas_used(s);
-    j["threads"] = info.threads;
-    j["kernel"] = info.kernel;
-    j["wall_seconds"] = info.wall_seconds;
+std::string resolved_parameters_json(const Scenario& s) {
     nlohmann::ordered_json sc;
     sc["file"] = s.file.string();
     sc["run"] = {{"seed", s.seed},
@@ -119,7 +111,33 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
     sc["constants"] = {{"step_s", s.step_s},
                        {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
                        {"water_density_kg_per_l", s.water_density}};
-    j["scenario"] = sc;
+    sc["data"] = {{"classes", s.classes_csv.string()},
+                  {"areas", s.areas_csv.string()},
+                  {"ambient", s.ambient_csv.string()},
+                  {"cold_water", s.cold_water_csv.string()},
+                  {"hot_water_share", s.hot_water_share_csv.string()}};
+    // Paths that are not UTF-8 are refused when read; `replace` keeps dump() from throwing.
+    return sc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string run_fingerprint(const Scenario& s, const Inputs& in) {
+    std::string text =
+        std::string("ewhflex ") + EWHFLEX_VERSION + "\n" + resolved_parameters_json(s) + "\n";
+    for (const auto& c : in.checksums) text += c.role + " " + c.sha256 + "\n";
+    return sha256_hex(text);
+}
+
+std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info) {
+    nlohmann::ordered_json j;
+    j["version"] = EWHFLEX_VERSION;
+    j["seed"] = s.seed;
+    j["heaters"] = s.heaters;
+    j["replicas"] = replicas_used(s);
+    j["threads"] = info.threads;
+    j["threads_requested"] = info.threads_requested;
+    j["kernel"] = info.kernel;
+    j["wall_seconds"] = info.wall_seconds;
+    j["scenario"] = nlohmann::ordered_json::parse(resolved_parameters_json(s));
     nlohmann::ordered_json classes = nlohmann::ordered_json::array();
     for (const EwhClass& c : in.classes)
         classes.push_back({{"class", c.name},
@@ -133,7 +151,7 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
     for (const auto& c : in.checksums)
         inputs.push_back({{"role", c.role}, {"path", c.path}, {"sha256", c.sha256}});
     j["inputs"] = inputs;
-    return j.dump(2) + "\n";
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string run_summary(const Scenario& s, const ModelRun& r) {

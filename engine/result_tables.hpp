@@ -10,19 +10,22 @@
 namespace ewhflex {
 
 struct RunInfo {
-    int threads;
+    int threads;            // the worker threads that could run: min(requested, the machine's)
+    int threads_requested;  // --threads, or the machine's when not given
     std::string kernel;
     double wall_seconds;
 };
 
-// area,month,minute,base_mw,max_mw,min_mw, and their standard errors
-std::string profiles_csv(const Scenario& s, const ModelRun& r);
-// area,month,direction,window_min,start_min,flex_mw,raw_min_mw,flex_lo_mw,flex_hi_mw,energy_mwh
-std::string flexibility_csv(const Scenario& s, const ModelRun& r);
-// area,zone,class,month,nominal_mw,t0min_c,tsp_min_unclamped_c,tsp_min_c,duty_*,cold_share_*
-std::string subaggregates_csv(const Scenario& s, const Inputs& in, const ModelRun& r);
-// area,month,operating_condition,daily_energy_mwh,cold_episode_share
-std::string energy_csv(const Scenario& s, const Inputs& in, const ModelRun& r);
+// The data rows of the tables; their names and columns are in output_tables.cpp.
+std::string profiles_rows(const Scenario& s, const ModelRun& r);
+std::string flexibility_rows(const Scenario& s, const ModelRun& r);
+std::string subaggregates_rows(const Scenario& s, const Inputs& in, const ModelRun& r);
+std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r);
+// Every resolved parameter of the scenario (data paths included), as compact JSON.
+std::string resolved_parameters_json(const Scenario& s);
+// SHA-256 of everything a run's results depend on: the engine version, every resolved
+// parameter and the bytes of every input file (recorded in the output folder's manifest).
+std::string run_fingerprint(const Scenario& s, const Inputs& in);
 // version, every resolved parameter, kernel, threads, wall time, input checksums
 std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info);
 // A few lines per area and month for the terminal.

@@ -1,16 +1,18 @@
 #include "scenario.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 
+#include "file_access.hpp"
 #include "input_error.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"
+#include "toml_nesting.hpp"
 
 namespace ewhflex {
 namespace {
@@ -43,13 +45,14 @@ class Reader {
             std::vector<std::string> tables;
             for (const auto& [name, keys] : schema()) tables.push_back(name);
             if (it == schema().end())
-                fail(node, "unknown table '" + table + "'" + did_you_mean(table, tables) +
+                fail(node, "unknown table " + quote_value(table) + did_you_mean(table, tables) +
                                "; expected one of: " + join(tables));
-            if (!node.is_table()) fail(node, "'" + table + "' must be a table ([" + table + "])");
+            if (!node.is_table())
+                fail(node, quote_value(table) + " must be a table ([" + table + "])", table);
             for (const auto& [key, value] : *node.as_table()) {
                 const std::string k(key.str());
                 if (std::find(it->second.begin(), it->second.end(), k) == it->second.end())
-                    fail(value, "unknown key '" + table + "." + k + "'" +
+                    fail(value, "unknown key " + quote_value(table + "." + k) +
                                     did_you_mean(k, it->second) +
                                     "; expected one of: " + join(it->second));
             }
@@ -62,27 +65,31 @@ class Reader {
         if (!n) return;
         // Ask for the integer only of an integer node: toml++ would convert a float without a
         // range check (1e308 -> int64 is undefined behaviour; found by fuzz_scenario).
-        if (!n->is_integer()) fail(*n, name(table, key) + " must be a whole number");
+        if (!n->is_integer())
+            fail(*n, name(table, key) + " must be a whole number", name(table, key));
         const std::int64_t* v = &n->as_integer()->get();
         if (*v < lo || *v > hi)
-            fail(*n, name(table, key) + " = " + std::to_string(*v) + " is out of range, expected " +
-                         std::to_string(lo) + " to " + std::to_string(hi));
+            fail(*n,
+                 fmt::format("{} = {} is out of range, expected {} to {}", name(table, key), *v, lo,
+                             hi),
+                 name(table, key));
         out = Int(*v);
     }
 
     void real(const char* table, const char* key, double& out, double lo, double hi) const {
         const toml::node* n = find(table, key);
-        if (n) out = real_value(*n, name(table, key), lo, hi);
+        if (n) out = real_value(*n, name(table, key), lo, hi, name(table, key));
     }
 
     void range(const char* table, const char* key, Range& out, double lo, double hi) const {
         const toml::node* n = find(table, key);
         if (!n) return;
         const toml::array* a = n->as_array();
-        if (!a || a->size() != 2) fail(*n, name(table, key) + " must be a pair [low, high]");
-        out = {real_value(*a->get(0), name(table, key) + "[0]", lo, hi),
-               real_value(*a->get(1), name(table, key) + "[1]", lo, hi)};
-        if (out.lo > out.hi) fail(*n, name(table, key) + ": low is above high");
+        if (!a || a->size() != 2)
+            fail(*n, name(table, key) + " must be a pair [low, high]", name(table, key));
+        out = {real_value(*a->get(0), name(table, key) + "[0]", lo, hi, name(table, key)),
+               real_value(*a->get(1), name(table, key) + "[1]", lo, hi, name(table, key))};
+        if (out.lo > out.hi) fail(*n, name(table, key) + ": low is above high", name(table, key));
     }
 
     void int_range(const char* table, const char* key, int& lo_out, int& hi_out, int lo,
@@ -90,8 +97,9 @@ class Reader {
         const toml::node* n = find(table, key);
         if (!n) return;
         const std::vector<int> v = ints(*n, name(table, key), lo, hi);
-        if (v.size() != 2) fail(*n, name(table, key) + " must be a pair [low, high]");
-        if (v[0] > v[1]) fail(*n, name(table, key) + ": low is above high");
+        if (v.size() != 2)
+            fail(*n, name(table, key) + " must be a pair [low, high]", name(table, key));
+        if (v[0] > v[1]) fail(*n, name(table, key) + ": low is above high", name(table, key));
         lo_out = v[0];
         hi_out = v[1];
     }
@@ -100,41 +108,48 @@ class Reader {
         const toml::node* n = find(table, key);
         if (!n) return;
         out = ints(*n, name(table, key), lo, hi);
-        if (out.empty()) fail(*n, name(table, key) + " must not be empty");
+        if (out.empty()) fail(*n, name(table, key) + " must not be empty", name(table, key));
         if (std::set<int>(out.begin(), out.end()).size() != out.size())
-            fail(*n, name(table, key) + " lists a value twice");
+            fail(*n, name(table, key) + " lists a value twice", name(table, key));
     }
 
     void string_list(const char* table, const char* key, std::vector<std::string>& out) const {
         const toml::node* n = find(table, key);
         if (!n) return;
         const toml::array* a = n->as_array();
-        if (!a) fail(*n, name(table, key) + " must be an array of strings");
+        if (!a) fail(*n, name(table, key) + " must be an array of strings", name(table, key));
         out.clear();
         for (const toml::node& e : *a) {
-            if (!e.is_string()) fail(e, name(table, key) + " must contain only strings");
+            if (!e.is_string())
+                fail(e, name(table, key) + " must contain only strings", name(table, key));
             out.push_back(*e.value<std::string>());
         }
-        if (out.empty()) fail(*n, name(table, key) + " must not be empty");
+        if (out.empty()) fail(*n, name(table, key) + " must not be empty", name(table, key));
         if (std::set<std::string>(out.begin(), out.end()).size() != out.size())
-            fail(*n, name(table, key) + " lists a value twice");
+            fail(*n, name(table, key) + " lists a value twice", name(table, key));
     }
 
     void path(const char* table, const char* key, std::filesystem::path& out,
               const std::filesystem::path& dir) const {
         const toml::node* n = find(table, key);
         if (!n) return;
-        if (!n->is_string()) fail(*n, name(table, key) + " must be a string (a file path)");
-        const std::filesystem::path p = dir / *n->value<std::string>();
-        std::error_code ec;
-        if (std::filesystem::is_directory(p, ec))
-            fail(*n, name(table, key) + " = '" + *n->value<std::string>() +
-                         "' is a folder, expected a CSV file (resolved to " +
-                         p.lexically_normal().string() + ")");
-        if (!std::filesystem::is_regular_file(p, ec))
-            fail(*n, name(table, key) + " = '" + *n->value<std::string>() +
-                         "': file not found (resolved to " + p.lexically_normal().string() + ")");
-        out = p.lexically_normal();
+        if (!n->is_string())
+            fail(*n, name(table, key) + " must be a string (a file path)", name(table, key));
+        const std::string& written = n->as_string()->get();
+        const std::filesystem::path p = (dir / written).lexically_normal();
+        if (auto problem = regular_file_problem(p))
+            fail(*n,
+                 name(table, key) + " = " + quote_value(written) + ": " +
+                     (*problem == "not found" ? "file not found" : *problem) + " (resolved to " +
+                     printable(p.string()) + ")",
+                 name(table, key));
+        if (utf8_valid_prefix(p.native()) != p.native().size())
+            fail(*n,
+                 name(table, key) + " = " + quote_value(written) +
+                     " is not UTF-8; expected a "
+                     "UTF-8 file name",
+                 name(table, key));
+        out = p;
     }
 
   private:
@@ -154,36 +169,39 @@ class Reader {
         return n;
     }
 
-    double real_value(const toml::node& n, const std::string& what, double lo, double hi) const {
+    double real_value(const toml::node& n, const std::string& what, double lo, double hi,
+                      const std::string& key) const {
         const auto v = n.value<double>();  // accepts integers too
-        if (!(n.is_floating_point() || n.is_integer()) || !v) fail(n, what + " must be a number");
-        if (!std::isfinite(*v)) fail(n, what + " must be a finite number");
-        if (*v < lo || *v > hi) {
-            std::ostringstream msg;
-            msg << what << " = " << *v << " is out of range, expected " << lo << " to " << hi;
-            fail(n, msg.str());
-        }
+        if (!(n.is_floating_point() || n.is_integer()) || !v)
+            fail(n, what + " must be a number", key);
+        if (!std::isfinite(*v)) fail(n, what + " must be a finite number", key);
+        if (*v < lo || *v > hi)
+            fail(n, fmt::format("{} = {} is out of range, expected {} to {}", what, *v, lo, hi),
+                 key);
         return *v;
     }
 
     std::vector<int> ints(const toml::node& n, const std::string& what, int lo, int hi) const {
         const toml::array* a = n.as_array();
-        if (!a) fail(n, what + " must be an array of whole numbers");
+        if (!a) fail(n, what + " must be an array of whole numbers", what);
         std::vector<int> out;
         for (const toml::node& e : *a) {
-            if (!e.is_integer()) fail(e, what + " must contain only whole numbers");
+            if (!e.is_integer()) fail(e, what + " must contain only whole numbers", what);
             const std::int64_t* v = &e.as_integer()->get();
             if (*v < lo || *v > hi)
-                fail(e, what + " contains " + std::to_string(*v) + ", expected " +
-                            std::to_string(lo) + " to " + std::to_string(hi));
+                fail(e,
+                     what + " contains " + std::to_string(*v) + ", expected " + std::to_string(lo) +
+                         " to " + std::to_string(hi),
+                     what);
             out.push_back(int(*v));
         }
         return out;
     }
 
-    [[noreturn]] void fail(const toml::node& n, const std::string& msg) const {
+    [[noreturn]] void fail(const toml::node& n, const std::string& msg,
+                           const std::string& key = {}) const {
         const auto& src = n.source();
-        throw InputError(file_, int(src.begin.line), int(src.begin.column), msg);
+        throw InputError(file_, int(src.begin.line), int(src.begin.column), msg, key);
     }
 
     std::string file_;
@@ -198,21 +216,21 @@ std::filesystem::path default_scenario_path() {
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-    const std::string name = file.string();
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec))
-        throw InputError(name, 0, 0, "is a folder, expected a scenario file (TOML)");
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(name, 0, 0, "scenario file not found");
+    if (auto problem = regular_file_problem(file))
+        throw InputError(file.string(), 0, 0,
+                         (*problem == "not found" ? "scenario file not found" : *problem) +
+                             (problem->starts_with("is a folder") ? " (a scenario, TOML)" : ""));
     return scenario_from_table(parse_toml_file(file), file);
 }
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
+    const std::string text = read_input_file(file);
+    check_toml_nesting(text, file.string());
     try {
-        return toml::parse_file(file.string());
+        return toml::parse(text, file.string());
     } catch (const toml::parse_error& e) {
         throw InputError(file.string(), int(e.source().begin.line), int(e.source().begin.column),
-                         "not valid TOML: " + std::string(e.description()));
+                         "not valid TOML: " + printable(e.description()));
     }
 }
 
@@ -277,23 +295,20 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
 void validate_scenario(const Scenario& s) {
     auto fail_at = [&](const std::string& key, const std::string& msg) {
         const Scenario::Source where = s.source_of(key);
-        throw InputError(where.where, where.line, 0, msg);
+        throw InputError(where.where, where.line, 0, msg, key);
     };
     const double delta = s.half_band_c();
-    if (s.base_setpoint_c > s.max_temp_c - delta) {
-        std::ostringstream m;
-        m << "thermal.base_setpoint_c = " << s.base_setpoint_c
-          << " is above the max-OC set-point T_max - deadband/2 = " << s.max_temp_c - delta
-          << "; expected base_setpoint_c <= max_temp_c - deadband_c/2";
-        fail_at("thermal.base_setpoint_c", m.str());
-    }
-    if (s.desired_temp_c >= s.base_setpoint_c - delta) {
-        std::ostringstream m;
-        m << "thermal.desired_temp_c = " << s.desired_temp_c
-          << " is not below the base-OC lower threshold " << s.base_setpoint_c - delta
-          << "; expected T* < base_setpoint_c - deadband_c/2";
-        fail_at("thermal.desired_temp_c", m.str());
-    }
+    if (s.base_setpoint_c > s.max_temp_c - delta)
+        fail_at("thermal.base_setpoint_c",
+                fmt::format("thermal.base_setpoint_c = {} is above the max-OC set-point T_max - "
+                            "deadband/2 = {}; expected base_setpoint_c <= max_temp_c - "
+                            "deadband_c/2",
+                            s.base_setpoint_c, s.max_temp_c - delta));
+    if (s.desired_temp_c >= s.base_setpoint_c - delta)
+        fail_at("thermal.desired_temp_c",
+                fmt::format("thermal.desired_temp_c = {} is not below the base-OC lower "
+                            "threshold {}; expected T* < base_setpoint_c - deadband_c/2",
+                            s.desired_temp_c, s.base_setpoint_c - delta));
     if (s.room_min_c.hi > s.room_max_c.lo)
         fail_at("room.min_temp_c",
                 "room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
@@ -315,7 +330,7 @@ void validate_scenario(const Scenario& s) {
     for (std::size_t i = 0; i < s.areas.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (s.areas[i] == s.areas[j])
-                fail_at("run.areas", "area '" + s.areas[i] + "' is listed twice");
+                fail_at("run.areas", "area " + quote_value(s.areas[i]) + " is listed twice");
 }
 
 }  // namespace ewhflex

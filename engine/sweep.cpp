@@ -3,14 +3,18 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <fstream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "csv_write.hpp"
+#include "file_access.hpp"
 #include "input_error.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
+#include "output_guard.hpp"
+#include "output_tables.hpp"
 #include "result_tables.hpp"
 #include "scenario_toml.hpp"
 #include "sha256.hpp"
@@ -19,12 +23,28 @@
 namespace ewhflex {
 namespace {
 
-// The per-case tables that the sweep combines, in this order.
-const std::vector<std::string> TABLES{"profiles.csv", "flexibility.csv", "subaggregates.csv",
-                                      "energy.csv"};
-const char* DONE_MARKER = "case.json";  // staged last: its presence means the case is complete
-
 using NodePtr = std::unique_ptr<toml::node>;
+
+// Where in the sweep file a parameter was set ([set] or an axis), for messages.
+struct SweepSource {
+    int line = 0, column = 0;
+};
+
+// A value as a label: shortest round-trip numbers (fmt's {}), arrays joined with ';'.
+std::string label(const nlohmann::json& value) {
+    if (value.is_array()) {
+        std::string s;
+        for (const auto& e : value) {
+            if (!s.empty()) s += ';';
+            s += label(e);
+        }
+        return s;
+    }
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_number_float()) return fmt::format("{}", value.get<double>());
+    if (value.is_number_integer()) return fmt::format("{}", value.get<std::int64_t>());
+    return value.dump();
+}
 
 std::string display(const toml::node& value) {
     if (const toml::array* a = value.as_array()) {
@@ -36,14 +56,21 @@ std::string display(const toml::node& value) {
         return s;
     }
     if (value.is_string()) return *value.value<std::string>();
-    std::ostringstream out;
-    if (value.is_floating_point())
-        out << *value.value<double>();
-    else if (value.is_integer())
-        out << *value.value<std::int64_t>();
-    else if (value.is_boolean())
-        out << (*value.value<bool>() ? "true" : "false");
-    return out.str();
+    if (value.is_floating_point()) return fmt::format("{}", *value.value<double>());
+    if (value.is_integer()) return fmt::format("{}", *value.value<std::int64_t>());
+    if (value.is_boolean()) return *value.value<bool>() ? "true" : "false";
+    return "?";
+}
+
+// The label of `dotted` in the resolved scenario (the value that runs).
+std::string resolved_label(const Scenario& s, const std::string& dotted,
+                           const std::string& as_written) {
+    const auto dot = dotted.find('.');
+    const std::string table = dotted.substr(0, dot), key = dotted.substr(dot + 1);
+    if (table == "data") return as_written;  // the file as the sweep names it
+    const auto resolved = nlohmann::json::parse(resolved_parameters_json(s));
+    if (!resolved.contains(table) || !resolved[table].contains(key)) return as_written;
+    return label(resolved[table][key]);
 }
 
 // A dotted key "table.key" of the scenario schema; errors point into the sweep file.
@@ -58,7 +85,7 @@ std::pair<std::string, std::string> split_key(const std::string& dotted, const t
         for (const auto& k : keys) all.push_back(table + "." + k);
     if (dot == std::string::npos || !scenario_schema().contains(dotted.substr(0, dot)) ||
         std::find(all.begin(), all.end(), dotted) == all.end())
-        fail("'" + dotted + "' is not a scenario parameter" + did_you_mean(dotted, all) +
+        fail(quote_value(dotted) + " is not a scenario parameter" + did_you_mean(dotted, all) +
              "; expected \"table.key\", e.g. \"room.cooled_share\"");
     return {dotted.substr(0, dot), dotted.substr(dot + 1)};
 }
@@ -83,13 +110,6 @@ void assign(toml::table& root, const std::string& table, const std::string& key,
     value.visit([&](const auto& v) { t->insert_or_assign(key, v); });
 }
 
-std::string read_file(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
 std::string case_folder(int index) {
     return fmt::format("{:04d}", index);
 }
@@ -102,20 +122,35 @@ void append_rows(std::string& out, const std::string& table_text, const std::str
     while (std::getline(lines, line)) out += prefix + line + "\n";
 }
 
+// Product of the axis lengths, or an InputError when it exceeds MAX_SWEEP_CASES (checked at
+// every step, so it cannot wrap around).
+std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::string& file) {
+    std::uint64_t total = 1;
+    for (const std::size_t n : lengths) {
+        if (__builtin_mul_overflow(total, std::uint64_t(n), &total) || total > MAX_SWEEP_CASES) {
+            const std::string product = fmt::format("{}", fmt::join(lengths, " x "));
+            throw InputError(file, 0, 0,
+                             fmt::format("the axes make {} cases, more than the limit of {}; "
+                                         "expected fewer or shorter axes (or several sweeps)",
+                                         product, MAX_SWEEP_CASES));
+        }
+    }
+    return std::size_t(total);
+}
+
 }  // namespace
 
 Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust) {
     const std::string name = file.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(name, 0, 0, "sweep file not found");
+    if (auto problem = regular_file_problem(file))
+        throw InputError(name, 0, 0, *problem == "not found" ? "sweep file not found" : *problem);
     const toml::table root = parse_toml_file(file);
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
     for (const auto& [key, node] : root) {
         const std::string k(key.str());
         if (k != "scenario" && k != "set" && k != "axes")
             throw InputError(name, int(node.source().begin.line), int(node.source().begin.column),
-                             "unknown key '" + k + "'" +
+                             "unknown key " + quote_value(k) +
                                  did_you_mean(k, {"scenario", "set", "axes"}) +
                                  "; expected scenario = \"BASE.toml\", [set] and [axes]");
     }
@@ -123,109 +158,146 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
     if (!base_name)
         throw InputError(name, 0, 0, "expected scenario = \"BASE.toml\" (the base scenario file)");
     const std::filesystem::path base_path = (dir / *base_name).lexically_normal();
-    std::error_code ec2;
-    if (!std::filesystem::is_regular_file(base_path, ec2))
-        throw InputError(name, int(root["scenario"].node()->source().begin.line), 0,
-                         "scenario = '" + *base_name + "': file not found (resolved to " +
-                             base_path.string() + ")");
+    if (auto problem = regular_file_problem(base_path))
+        throw InputError(name, int(root["scenario"].node()->source().begin.line),
+                         int(root["scenario"].node()->source().begin.column),
+                         "scenario = " + quote_value(*base_name) + ": " +
+                             (*problem == "not found" ? "file not found" : *problem) +
+                             " (resolved to " + printable(base_path.string()) + ")");
     toml::table base = parse_toml_file(base_path);
 
+    std::map<std::string, SweepSource> set_at;
     if (const toml::table* set = root["set"].as_table())
         for (const auto& [key, value] : *set) {
             const auto [table, k] = split_key(std::string(key.str()), value, name);
             assign(base, table, k, *resolve(table, value, dir));
+            set_at[table + "." + k] = {int(value.source().begin.line),
+                                       int(value.source().begin.column)};
         }
 
     Sweep sweep;
     sweep.file = file;
+    sweep.inputs = {file, base_path};
     std::vector<std::vector<NodePtr>> axis_values;
     std::vector<std::vector<std::string>> axis_display;  // as written in the sweep file
+    std::vector<std::vector<SweepSource>> axis_at;
     std::vector<std::pair<std::string, std::string>> axis_keys;
+    std::vector<std::size_t> lengths;
     if (const toml::table* axes = root["axes"].as_table())
         for (const auto& [key, value] : *axes) {
             const std::string dotted(key.str());
             axis_keys.push_back(split_key(dotted, value, name));
             const toml::array* values = value.as_array();
             if (!values || values->empty())
-                throw InputError(name, int(value.source().begin.line),
-                                 int(value.source().begin.column),
-                                 "axis '" + dotted + "' must be a non-empty array of values");
+                throw InputError(
+                    name, int(value.source().begin.line), int(value.source().begin.column),
+                    "axis " + quote_value(dotted) + " must be a non-empty array of values");
             sweep.axes.push_back(dotted);
+            lengths.push_back(values->size());
+        }
+    const std::size_t total = count_cases(lengths, name);  // before anything is expanded
+    if (const toml::table* axes = root["axes"].as_table())
+        for (const auto& [key, value] : *axes) {
             axis_values.emplace_back();
             axis_display.emplace_back();
-            for (const toml::node& v : *values) {
-                axis_values.back().push_back(resolve(axis_keys.back().first, v, dir));
+            axis_at.emplace_back();
+            for (const toml::node& v : *value.as_array()) {
+                axis_values.back().push_back(
+                    resolve(axis_keys[axis_values.size() - 1].first, v, dir));
                 axis_display.back().push_back(display(v));
+                axis_at.back().push_back(
+                    {int(v.source().begin.line), int(v.source().begin.column)});
             }
         }
 
-    std::size_t total = 1;
-    for (const auto& v : axis_values) total *= v.size();
-    std::string definition;
+    std::string definition = fmt::format("axes={}\n", fmt::join(sweep.axes, ";"));
     for (std::size_t index = 0; index < total; ++index) {
         toml::table table = base;
-        SweepCase c{int(index), {}, {}, {}};
+        SweepCase c{int(index), {}, {}, {}, {}};
         std::size_t rest = index;
         std::vector<std::size_t> pick(axis_values.size());
         for (std::size_t a = axis_values.size(); a-- > 0;) {
             pick[a] = rest % axis_values[a].size();
             rest /= axis_values[a].size();
         }
+        std::map<std::string, SweepSource> where = set_at;
+        std::string which;
         for (std::size_t a = 0; a < axis_values.size(); ++a) {
             assign(table, axis_keys[a].first, axis_keys[a].second, *axis_values[a][pick[a]]);
-            c.values.push_back(axis_display[a][pick[a]]);
+            where[sweep.axes[a]] = axis_at[a][pick[a]];
+            if (!which.empty()) which += ", ";
+            which += sweep.axes[a] + " = " + printable(axis_display[a][pick[a]]);
         }
         try {
             c.scenario = scenario_from_table(table, base_path);
             adjust(c.scenario);
             c.inputs = load_inputs(c.scenario);
         } catch (const InputError& e) {
-            std::string which;
-            for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-                if (!which.empty()) which += ", ";
-                which += sweep.axes[a] + " = " + c.values[a];
-            }
-            throw InputError(name, 0, 0,
-                             "case " + std::to_string(index) + " (" + which + "): " + e.what());
+            const std::string context = fmt::format("case {} ({})", index, which);
+            // A value the sweep file set is reported at its line there; anything else where it
+            // is (the base scenario, a data file, an option), with the case named.
+            if (const auto it = where.find(e.key()); it != where.end())
+                throw InputError(name, it->second.line, it->second.column,
+                                 context + ": " + e.message(), e.key());
+            throw InputError(e.file(), e.line(), e.column(),
+                             e.message() + " (in " + context + " of " + name + ")", e.key());
         }
-        definition += simulation_key(c.scenario, c.inputs) +
-                      " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
-                      " windows=" + fmt::format("{}", fmt::join(c.scenario.windows_min, ";")) +
-                      " step=" + std::to_string(c.scenario.start_step_min) + "\n";
+        for (std::size_t a = 0; a < axis_values.size(); ++a)
+            c.values.push_back(resolved_label(c.scenario, sweep.axes[a], axis_display[a][pick[a]]));
+        for (const auto& checksum : c.inputs.checksums)
+            if (std::find(sweep.inputs.begin(), sweep.inputs.end(), checksum.path) ==
+                sweep.inputs.end())
+                sweep.inputs.emplace_back(checksum.path);
+        c.fingerprint = run_fingerprint(c.scenario, c.inputs);
+        definition += c.fingerprint + "\n";
+        sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, c.inputs);
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);
     return sweep;
 }
 
+std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
+                                                      const std::filesystem::path& out_dir) {
+    std::vector<std::filesystem::path> paths = run_output_paths(out_dir);
+    for (const char* name : {"cases.csv", "sweep.json"}) paths.push_back(out_dir / name);
+    for (const SweepCase& c : sweep.cases) {
+        const auto more = run_output_paths(out_dir / "cases" / case_folder(c.index));
+        paths.insert(paths.end(), more.begin(), more.end());
+    }
+    return paths;
+}
+
 void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
                const kernels::Kernel& kernel, int threads, const SweepProgress& progress) {
-    std::filesystem::create_directories(out_dir / "cases");
+    refuse_outputs_that_are_inputs(sweep_output_paths(sweep, out_dir), sweep.inputs);
+    OutputDir top(out_dir);  // locked until the sweep ends
     const std::filesystem::path definition_file = out_dir / "sweep.json";
     nlohmann::ordered_json definition;
     definition["sweep"] = sweep.file.string();
     definition["definition_sha256"] = sweep.definition_sha256;
     definition["axes"] = sweep.axes;
     definition["cases"] = sweep.cases.size();
-    if (std::filesystem::exists(definition_file)) {
-        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
+        const auto previous =
+            nlohmann::json::parse(read_input_file(definition_file), nullptr, false);
         if (previous.is_discarded() ||
             previous.value("definition_sha256", "") != sweep.definition_sha256)
             throw InputError(out_dir.string(), 0, 0,
                              "holds results of a different sweep definition (sweep.json "
                              "differs: parameters, data or overrides changed); refusing to mix "
                              "old and new results: use another --out folder or remove this one");
-    } else {
-        OutputDir top(out_dir);
-        top.stage("sweep.json", definition.dump(2) + "\n");
-        top.commit();
     }
+    top.stage("sweep.json",
+              definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    top.commit(sweep.definition_sha256);
 
     SimulationCache cache;
     int done = 0;
     for (const SweepCase& c : sweep.cases) {
         const std::filesystem::path folder = out_dir / "cases" / case_folder(c.index);
-        const bool finished = std::filesystem::exists(folder / DONE_MARKER);
+        const bool finished = !OutputDir::incomplete(folder, c.fingerprint);
         if (!finished) {
             const auto start = std::chrono::steady_clock::now();
             Progress simulations;
@@ -237,18 +309,11 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             OutputDir out(folder);
-            out.stage("profiles.csv", profiles_csv(c.scenario, r));
-            out.stage("flexibility.csv", flexibility_csv(c.scenario, r));
-            out.stage("subaggregates.csv", subaggregates_csv(c.scenario, c.inputs, r));
-            out.stage("energy.csv", energy_csv(c.scenario, c.inputs, r));
-            out.stage("run.json",
-                      run_json(c.scenario, c.inputs, r, {threads, std::string(kernel.name), wall}));
-            nlohmann::ordered_json marker;
-            marker["case"] = c.index;
-            marker["values"] = c.values;
-            marker["definition_sha256"] = sweep.definition_sha256;
-            out.stage(DONE_MARKER, marker.dump(2) + "\n");
-            out.commit();
+            const TableContext context{
+                c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}};
+            for (const OutputTable& t : output_tables())
+                out.stage(std::string(t.name), table_text(t, context));
+            out.commit(c.fingerprint);
         }
         ++done;
         if (progress.on_case_done)
@@ -258,25 +323,29 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     // The combined tables, assembled from the case folders in case order: the same bytes
     // whether the cases ran in this invocation or an earlier one.
     std::string columns = "case";
-    for (const std::string& axis : sweep.axes) columns += "," + axis;
+    for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
     std::string cases = columns + "\n";
-    std::vector<std::string> combined(TABLES.size());
+    std::vector<const OutputTable*> tables;
+    for (const OutputTable& t : output_tables())
+        if (t.combined) tables.push_back(&t);
+    std::vector<std::string> combined;
+    for (const OutputTable* t : tables)
+        combined.push_back(columns + "," + std::string(t->columns) + "\n");
     for (const SweepCase& c : sweep.cases) {
         std::string prefix = std::to_string(c.index);
-        for (const std::string& v : c.values) prefix += "," + v;
+        for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
         cases += prefix + "\n";
         const std::filesystem::path folder = out_dir / "cases" / case_folder(c.index);
-        for (std::size_t t = 0; t < TABLES.size(); ++t) {
-            const std::string text = read_file(folder / TABLES[t]);
-            if (combined[t].empty())
-                combined[t] = columns + "," + text.substr(0, text.find('\n')) + "\n";
-            append_rows(combined[t], text, prefix + ",");
-        }
+        if (auto problem = OutputDir::incomplete(folder, c.fingerprint))
+            throw std::runtime_error("case folder " + folder.string() +
+                                     " changed during the sweep: " + *problem);
+        for (std::size_t t = 0; t < tables.size(); ++t)
+            append_rows(combined[t], read_input_file(folder / tables[t]->name), prefix + ",");
     }
-    OutputDir top(out_dir);
     top.stage("cases.csv", cases);
-    for (std::size_t t = 0; t < TABLES.size(); ++t) top.stage(TABLES[t], combined[t]);
-    top.commit();
+    for (std::size_t t = 0; t < tables.size(); ++t)
+        top.stage(std::string(tables[t]->name), combined[t]);
+    top.commit(sweep.definition_sha256);
 }
 
 }  // namespace ewhflex

@@ -3,6 +3,7 @@
 // sweep rerun with the same command skips what is done and ends with the same bytes.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -14,18 +15,29 @@
 
 namespace ewhflex {
 
+// A sweep may have at most this many cases; a larger one is refused before it is expanded
+// (documented in docs/robustness.md).
+inline constexpr std::uint64_t MAX_SWEEP_CASES = 10000;
+
 struct SweepCase {
-    int index;                        // 0-based, in Cartesian order (last axis fastest)
-    std::vector<std::string> values;  // one display value per axis
+    int index;  // 0-based, in Cartesian order (last axis fastest)
+    // One label per axis: the value that runs (after the command-line overrides), shortest
+    // round-trip numbers; data files as written in the sweep file.
+    std::vector<std::string> values;
     Scenario scenario;
     Inputs inputs;
+    // SHA-256 of everything the case's results depend on: the engine version, every resolved
+    // parameter (so the command-line overrides too) and the bytes of every input file.
+    std::string fingerprint;
 };
 
 struct Sweep {
     std::filesystem::path file;
     std::vector<std::string> axes;  // dotted scenario keys, e.g. "room.cooled_share"
     std::vector<SweepCase> cases;
-    std::string definition_sha256;  // of every case's resolved parameters and input data
+    std::string definition_sha256;              // of the axes and every case's fingerprint
+    std::vector<std::filesystem::path> inputs;  // the sweep, its base scenario, every data file
+    std::uint64_t estimated_output_bytes = 0;   // the case folders and the combined tables
 };
 
 // `adjust` applies command-line overrides to every case before validation.

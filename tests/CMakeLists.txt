@@ -17,8 +17,11 @@ add_executable(ewhflex_tests
   test_interval.cpp
   test_energy.cpp
   test_sweep.cpp
-  test_rounding.cpp)
+  test_rounding.cpp
+  test_output_tables.cpp
+  test_hardening.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off and EWHFLEX_DATA_DIR (the source tree's data/).
 target_link_libraries(ewhflex_tests PRIVATE ewhflex_flags ewhflex_engine GTest::gtest_main TBB::tbb)
+target_compile_definitions(ewhflex_tests PRIVATE EWHFLEX_README="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(ewhflex_tests DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@
 
 #include "flexibility.hpp"
 #include "model_run.hpp"
+#include "output_tables.hpp"
 #include "result_tables.hpp"
 #include "test_support.hpp"
 
@@ -38,7 +39,7 @@ TEST(DailyEnergy, IntegratesTheProfilesAndOrdersTheOperatingConditions) {
     const Scenario s = test::small_paper_scenario(640, 2000, {8});
     const Inputs& in = test::paper_inputs();
     const ModelRun r = run_model(s, in, kernels::select_kernel(""));
-    std::istringstream csv(energy_csv(s, in, r));
+    std::istringstream csv(table_text(output_table("energy.csv"), {s, in, r, {1, 1, "", 0.0}}));
     std::string line;
     std::getline(csv, line);
     EXPECT_EQ(line, "area,month,operating_condition,daily_energy_mwh,cold_episode_share");

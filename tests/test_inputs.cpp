@@ -188,7 +188,7 @@ TEST(InputsErrors, SharesNotSummingTo100) {
     Scenario s = test::paper_scenario();
     s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(0.9));
     expect_input_error([&] { load_inputs(s); },
-                       {s.hot_water_share_csv.string(), "sum", "90", "100"});
+                       {s.hot_water_share_csv.string(), "sum to 89.99999999999999", "100"});
 }
 
 TEST(InputsErrors, MissingFile) {

@@ -86,7 +86,7 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     run_sweep(sw, resumed, k, 2, {});
     // An interruption during case 2: its folder has files but no completion marker, and the
     // combined tables were never written.
-    std::filesystem::remove(resumed / "cases" / "0002" / "case.json");
+    std::filesystem::remove(resumed / "cases" / "0002" / "manifest.json");
     std::ofstream(resumed / "cases" / "0002" / "profiles.csv") << "half-written";
     for (const char* t :
          {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})

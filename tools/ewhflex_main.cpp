@@ -1,4 +1,5 @@
 // The ewhflex command line: run the method on a scenario, or describe the build and machine.
+#include <fmt/format.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <unistd.h>
@@ -11,11 +12,16 @@
 #include <mutex>
 #include <optional>
 
+#include "cli_support.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
+#include "memory_estimate.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
+#include "output_guard.hpp"
+#include "output_tables.hpp"
+#include "plotter.hpp"
 #include "result_tables.hpp"
 #include "scenario.hpp"
 #include "sweep.hpp"
@@ -31,9 +37,7 @@ struct RunOptions {
     std::string scenario;
     std::string areas;
     std::string months;
-    std::optional<long> heaters;
-    std::optional<long long> seed;
-    int threads = 0;
+    std::string heaters, seed, threads;  // parsed by whole_option(), for its messages
     std::string arch;
     std::string out;
     bool quiet = false;
@@ -58,7 +62,8 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
         s.areas = split_list(o.areas);
         s.sources["run.areas"] = {"--areas", 0};
         if (s.areas.empty())
-            throw InputError("--areas", 0, 0, "'" + o.areas + "' names no area; expected A,B");
+            throw InputError("--areas", 0, 0,
+                             quote_value(o.areas) + " names no area; expected A,B");
     }
     if (!o.months.empty()) {
         s.months.clear();
@@ -67,8 +72,8 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
             const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
             if (ec != std::errc{} || ptr != item.data() + item.size() || month < 1 || month > 12)
                 throw InputError("--months", 0, 0,
-                                 "'" + item +
-                                     "' is not a month; expected numbers 1..12 "
+                                 quote_value(item) +
+                                     " is not a month; expected numbers 1..12 "
                                      "separated by commas, e.g. --months 2,8");
             if (std::find(s.months.begin(), s.months.end(), month) != s.months.end())
                 throw InputError("--months", 0, 0, "month " + item + " is listed twice");
@@ -77,12 +82,30 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
         if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
         s.sources["run.months"] = {"--months", 0};
     }
-    if (o.heaters) {
-        s.heaters = *o.heaters;
+    if (const auto heaters = whole_option("--heaters", o.heaters, 1, 100000000)) {
+        s.heaters = long(*heaters);
         s.sources["run.heaters"] = {"--heaters", 0};
     }
-    if (o.seed) s.seed = std::uint32_t(*o.seed);
+    if (const auto seed = whole_option("--seed", o.seed, 0, 4294967295LL))
+        s.seed = std::uint32_t(*seed);
     validate_scenario(s);
+}
+
+// The worker threads asked for and those that can run: TBB's arena never has more workers
+// than the machine's concurrency, whatever global_control allows.
+struct Threads {
+    int requested;
+    int running;
+};
+
+Threads thread_counts(const RunOptions& o) {
+    const int machine = tbb::info::default_concurrency();
+    const int requested = int(whole_option("--threads", o.threads, 1, 1024).value_or(machine));
+    return {requested, std::min(requested, machine)};
+}
+
+std::string megabytes(std::uint64_t bytes) {
+    return bytes < (1u << 20) ? "under 1 MB" : fmt::format("about {:.0f} MB", double(bytes) / 1e6);
 }
 
 // Progress on stderr: an updating line on a terminal, a line per tenth otherwise.
@@ -113,19 +136,6 @@ class ProgressPrinter {
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Figures are a convenience on top of the tables: a missing matplotlib is a warning, never a
-// failed run (the CSVs are already in place).
-void draw_figures(const std::filesystem::path& dir, bool quiet, const std::string& options = "") {
-    const std::string script = std::string(EWHFLEX_TOOLS_DIR) + "/plot.py";
-    const std::string command = "python3 '" + script + "' '" + dir.string() + "' " + options +
-                                (quiet ? " >/dev/null 2>&1" : " >/dev/null");
-    if (std::system(command.c_str()) != 0 && !quiet)
-        std::fprintf(stderr,
-                     "ewhflex: warning: figures not drawn (%s failed); the CSVs are "
-                     "complete. Install python3-matplotlib or pass --no-plots.\n",
-                     script.c_str());
-}
-
 int command_run(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     const std::filesystem::path scenario_path =
@@ -134,31 +144,40 @@ int command_run(const RunOptions& o) {
     apply_overrides(o, s);
     const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
     const Inputs in = load_inputs(s);
-    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const Threads threads = thread_counts(o);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              std::size_t(threads.requested));
 
+    // Every check of the output folder and of the machine comes before hours of simulation.
+    std::vector<std::filesystem::path> inputs{scenario_path};
+    for (const auto& c : in.checksums) inputs.emplace_back(c.path);
+    if (!o.out.empty()) refuse_outputs_that_are_inputs(run_output_paths(o.out), inputs);
+    check_memory(estimated_run_bytes(s, in, threads.running), s.file.string(), "this run");
+    OutputDir out(o.out);
     if (!o.quiet)
-        std::fprintf(
-            stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads\n",
-            s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(), threads);
+        std::fprintf(stderr,
+                     "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads, "
+                     "%s of output\n",
+                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(),
+                     threads.running, megabytes(estimated_output_bytes(s, in)).c_str());
     ProgressPrinter printer(o.quiet);
     Progress progress{[&printer](int done, int total) { printer(done, total); }};
-    OutputDir out(o.out);  // checked before hours of simulation, not after
     const ModelRun r = run_model(s, in, kernel, progress);
     const double wall = ProgressPrinter::seconds_since(start);
 
-    out.stage("profiles.csv", profiles_csv(s, r));
-    out.stage("flexibility.csv", flexibility_csv(s, r));
-    out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
-    out.stage("energy.csv", energy_csv(s, in, r));
-    out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
-    out.commit();
+    const TableContext context{
+        s, in, r, {threads.running, threads.requested, std::string(kernel.name), wall}};
+    std::vector<std::string> names;
+    for (const OutputTable& t : output_tables()) {
+        out.stage(std::string(t.name), table_text(t, context));
+        names.emplace_back(t.name);
+    }
+    out.commit(run_fingerprint(s, in));
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
-        std::cout << "wrote " << out.path().string()
-                  << "/{profiles,flexibility,subaggregates,energy}.csv"
-                  << " and run.json in " << wall << " s\n";
+        std::cout << "wrote " << fmt::format("{}", fmt::join(names, ", ")) << " into "
+                  << out.path().string() << " in " << wall << " s\n";
     }
     return 0;
 }
@@ -167,12 +186,24 @@ int command_sweep(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
     const Sweep sweep = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
-    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const Threads threads = thread_counts(o);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              std::size_t(threads.requested));
+    // The cache keeps every case's simulations; one case runs at a time.
+    std::uint64_t largest_run = 0, cached = 0;
+    for (const SweepCase& c : sweep.cases) {
+        largest_run =
+            std::max(largest_run, estimated_run_bytes(c.scenario, c.inputs, threads.running));
+        cached += estimated_cached_bytes(c.scenario, c.inputs);
+    }
+    check_memory(largest_run + cached, sweep.file.string(), "this sweep");
     if (!o.quiet)
-        std::fprintf(stderr, "ewhflex sweep: %zu cases over %zu axes, kernel %s, %d threads\n",
-                     sweep.cases.size(), sweep.axes.size(), std::string(kernel.name).c_str(),
-                     threads);
+        std::fprintf(stderr,
+                     "ewhflex sweep: %zu cases over %zu axes, %s of output, kernel %s, %d "
+                     "threads\n",
+                     sweep.cases.size(), sweep.axes.size(),
+                     megabytes(sweep.estimated_output_bytes).c_str(),
+                     std::string(kernel.name).c_str(), threads.running);
     const bool tty = ::isatty(STDERR_FILENO);
     // On a terminal one updating line (cases, and simulations within the running case);
     // otherwise a plain line per case.
@@ -198,9 +229,10 @@ int command_sweep(const RunOptions& o) {
                          c.index + 1, sweep.cases.size(), done, total,
                          ProgressPrinter::seconds_since(start));
         };
-    run_sweep(sweep, o.out, kernel, threads, progress);
+    if (o.out.empty()) throw InputError("--out", 0, 0, "empty path; expected an output folder");
+    run_sweep(sweep, o.out, kernel, threads.running, progress);
     // Sweep-level figures only; per-case figures on demand: tools/plot.py OUT --per-case.
-    if (!o.no_plots) draw_figures(o.out, o.quiet, "--no-per-case");
+    if (!o.no_plots) draw_figures(o.out, o.quiet, {"--no-per-case"});
     if (!o.quiet)
         std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
                   << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
@@ -230,12 +262,9 @@ int command_info() {
 
 // The options that `run` and `sweep` share: they override every scenario they run.
 void add_common_options(CLI::App& command, RunOptions& o) {
-    command.add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N)")
-        ->check(CLI::Range(1L, 100000000L));
-    command.add_option("--seed", o.seed, "Random seed (0..4294967295)")
-        ->check(CLI::Range(0LL, 4294967295LL));
-    command.add_option("--threads", o.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
+    command.add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N), 1..10^8");
+    command.add_option("--seed", o.seed, "Random seed (0..4294967295)");
+    command.add_option("--threads", o.threads, "Worker threads, 1..1024 (default: all cores)");
     command.add_option("--arch", o.arch,
                        "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
                        "the EWHFLEX_ARCH environment variable)");
@@ -255,17 +284,17 @@ int main(int argc, char** argv) {
         "power, for how long, at what time of day, per month and area (Monte Carlo method of\n"
         "Conte et al., 'Flexibility Evaluation of Domestic Electric Water Heater Aggregates').\n"};
     app.require_subcommand(1);
-    app.footer(
-        "Exit codes: 0 success, 2 bad input (the message names file, line and value), "
-        "1 internal failure.\nRun 'ewhflex <command> --help' for the options of a command.");
+    app.set_version_flag("--version", std::string("ewhflex ") + EWHFLEX_VERSION);
+    app.footer(output_tables_help() +
+               "\nExit codes: 0 success, 2 bad input (the message names file, line and value), "
+               "1 internal failure.\nRun 'ewhflex <command> --help' for the options of a command.");
 
     RunOptions o;
     CLI::App* run = app.add_subcommand(
         "run",
-        "Simulate a scenario and write profiles.csv, flexibility.csv, subaggregates.csv,\n"
-        "energy.csv, run.json and figures/ into --out. Without SCENARIO, the paper's case "
-        "(data/scenarios/paper.toml)\n"
-        "is run. Options given here override the scenario file.");
+        "Simulate a scenario and write the outputs listed in 'ewhflex --help' and figures/\n"
+        "into --out. Without SCENARIO, the paper's case (data/scenarios/paper.toml) is run.\n"
+        "Options given here override the scenario file.");
     run->add_option("scenario", o.scenario, "Scenario file (TOML); default: the paper's case");
     run->add_option("--areas", o.areas, "Areas to evaluate, comma separated, e.g. Sicily,Italy");
     run->add_option("--months", o.months, "Months 1..12, comma separated, e.g. 2,8");
@@ -290,9 +319,10 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "ewhflex: error: " << e.what() << "\nRun 'ewhflex --help' or 'ewhflex "
-                  << "<command> --help' for usage.\n";
+        std::cerr << "ewhflex: error: " << cli_error_message(e) << "\n";
         return EXIT_BAD_INPUT;
     }
     try {

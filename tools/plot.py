@@ -1181,6 +1181,29 @@ def parse_args(argv):
     return p, args
 
 
+EXIT_NO_MATPLOTLIB = 3  # tools/plotter.hpp PLOT_EXIT_NO_MATPLOTLIB: ewhflex reports it as such
+
+
+def check_manifest(run_dir):
+    """An ewhflex output folder is complete when manifest.json (written last) lists files
+    that are all there with their SHA-256; a folder without one is used as it is."""
+    path = os.path.join(run_dir, "manifest.json")
+    if not os.path.exists(path):
+        return
+    import hashlib
+    import json
+    try:
+        with open(path, encoding="utf-8") as f:
+            files = json.load(f)["files"]
+        for entry in files:
+            with open(os.path.join(run_dir, entry["name"]), "rb") as f:
+                if hashlib.sha256(f.read()).hexdigest() != entry["sha256"]:
+                    raise InputError(f"{run_dir}: {entry['name']} does not match manifest.json "
+                                     "(a run is writing the folder, or it was interrupted)")
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise InputError(f"{run_dir}: incomplete output folder ({e})") from e
+
+
 def import_matplotlib():
     """Import matplotlib with the Agg backend; fall back to Debian's python3 if needed."""
     try:
@@ -1194,7 +1217,7 @@ def import_matplotlib():
             os.execv(system_py, [system_py, os.path.abspath(__file__)] + sys.argv[1:])
         print("plot.py: error: matplotlib is not available for "
               f"{sys.executable}; install python3-matplotlib", file=sys.stderr)
-        sys.exit(1)
+        sys.exit(EXIT_NO_MATPLOTLIB)
     matplotlib.use("Agg")
     matplotlib.rcParams.update({
         "svg.hashsalt": "ewhflex",  # reproducible SVG ids
@@ -1329,6 +1352,11 @@ def main(argv=None):
     run_dir = args.run_dir
     if not os.path.isdir(run_dir):
         print(f"plot.py: error: RUN_DIR is not a directory: {run_dir}", file=sys.stderr)
+        return 2
+    try:
+        check_manifest(run_dir)
+    except InputError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
         return 2
     if os.path.isfile(os.path.join(run_dir, CASES_CSV)):
         return main_sweep(plt, args, run_dir)

@@ -377,10 +377,10 @@ C = [  # noqa: E501 - a table reads better with long lines
     Case("ambient: duplicate hour row", "ambient.csv", [set_cell("ambient", 13 + 24 + 9, 3, "8", "B,2,9,")],
          ["ambient_zone_month_hour.csv:46:", "month 2, hour 8", "twice", "line 45"]),
     Case("ambient: missing hour row", "ambient.csv", [delete_line("ambient", 13 + 24 * 4 + 17, "B,5,17,")],
-         ["ambient_zone_month_hour.csv", "zone B", "month 5, hour 17"]),
+         ["ambient_zone_month_hour.csv", "zone 'B'", "month 5, hour 17"]),
     Case("ambient: zone without month 12", "ambient.csv",
          [lambda w: _store(w, "ambient", [l for l in _lines(w, "ambient") if not l.startswith("C,12,")])],
-         ["ambient_zone_month_hour.csv", "zone C", "month 12"]),
+         ["ambient_zone_month_hour.csv", "zone 'C'", "month 12"]),
     # ---------------------------------------------------------------- cold_water_monthly.csv
     # header on line 10 (month,cold_water_c); month m on line 10+m
     Case("cold water: missing column", "cold_water.csv", [map_data_lines("cold_water", 10, lambda c: c[:1])],

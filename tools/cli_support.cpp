@@ -1,0 +1,46 @@
+#include "cli_support.hpp"
+
+#include <charconv>
+
+#include "input_error.hpp"
+
+namespace ewhflex {
+
+std::optional<long long> whole_option(const std::string& option, const std::string& text,
+                                      long long lo, long long hi) {
+    if (text.empty()) return std::nullopt;
+    long long value = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    const std::string range = "expected " + std::to_string(lo) + " to " + std::to_string(hi);
+    if (ec == std::errc::result_out_of_range)
+        throw InputError(option, 0, 0, "value " + quote_value(text) + " is out of range; " + range);
+    if (ec != std::errc{} || ptr != text.data() + text.size())
+        throw InputError(option, 0, 0,
+                         "value " + quote_value(text) + " is not a whole number; " + range);
+    if (value < lo || value > hi)
+        throw InputError(option, 0, 0, "value " + quote_value(text) + " is out of range; " + range);
+    return value;
+}
+
+std::string cli_error_message(const CLI::ParseError& e) {
+    const std::string what = printable(e.what());
+    if (dynamic_cast<const CLI::ExtrasError*>(&e))
+        return "command line: " + what +
+               ": expected only the options of the command (ewhflex COMMAND --help)";
+    if (dynamic_cast<const CLI::RequiredError*>(&e)) {
+        if (what.find("subcommand") != std::string::npos)
+            return "command line: no command given: expected run, sweep or info (ewhflex --help)";
+        const auto space = what.find(' ');
+        return what.substr(0, space) + ": required option missing: expected " +
+               what.substr(0, space) + " VALUE (ewhflex COMMAND --help)";
+    }
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+        const auto colon = what.find(':');
+        if (colon != std::string::npos)
+            return what.substr(0, colon) + ": value missing: expected a value after the option";
+    }
+    // CLI11 already names the option in front ("--out: ...") when there is one.
+    return "command line: " + what + ": expected the form of ewhflex COMMAND --help";
+}
+
+}  // namespace ewhflex

@@ -1,0 +1,20 @@
+// The command line's values and errors in the engine's message form
+// (`OPTION: what: expected ...`, docs/robustness.md): numbers are parsed here rather than by
+// CLI11's validators, and CLI11's own parse errors are reworded.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace ewhflex {
+
+// `text` of `option` as a whole number in [lo, hi]; nothing if the option was not given.
+// Throws InputError("--option", ...) naming the value and the range.
+std::optional<long long> whole_option(const std::string& option, const std::string& text,
+                                      long long lo, long long hi);
+
+// One line: where (the option, or "command line") and what was expected.
+std::string cli_error_message(const CLI::ParseError& e);
+
+}  // namespace ewhflex
