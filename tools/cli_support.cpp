@@ -36,7 +36,7 @@ std::string cli_error_message(const CLI::ParseError& e) {
     }
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
         const auto colon = what.find(':');
-        if (colon != std::string::npos)
+        if (colon != std::string::npos && what.find("missing") != std::string::npos)
             return what.substr(0, colon) + ": value missing: expected a value after the option";
     }
     // CLI11 already names the option in front ("--out: ...") when there is one.

@@ -27,6 +27,8 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures
+import hashlib
+import json
 import os
 import re
 import shutil
@@ -762,6 +764,306 @@ def make_baseline(binary: str, data: Path) -> dict[str, bytes]:
     return result
 
 
+# --------------------------------------------------------------------------------------------
+# Cases that need more than one mutation and one run: the shell, the output folder's lock,
+# staging and leftovers, outputs that are inputs, sweeps, nesting, special files, sizes.
+# Each is a function (binary, workspace) -> list of problems.
+
+
+def _run(binary, w, args, env=None, timeout=TIMEOUT_S):
+    environment = {k: v for k, v in os.environ.items() if k != "EWHFLEX_ARCH"}
+    environment.update(env or {})
+    try:
+        p = subprocess.run([binary, *args], cwd=w.root, env=environment, capture_output=True,
+                           timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, f"timed out after {timeout} s"
+    return p.returncode, (p.stdout + p.stderr).decode(errors="replace")
+
+
+def _expect(rc, text, want_rc, words, problems, label=""):
+    if rc is None:
+        problems.append(f"{label}{text}")
+        return
+    if rc != want_rc:
+        problems.append(f"{label}exit code {rc}, expected {want_rc}: {text.strip()[:300]}")
+    if rc is not None and rc < 0:
+        problems.append(f"{label}crashed (signal {-rc})")
+    if "internal error" in text and want_rc == 2:
+        problems.append(f"{label}reported as an internal error")
+    low = text.lower()
+    missing = [k for k in words if not any(a.lower() in low for a in k.split("|"))]
+    if missing:
+        problems.append(f"{label}message lacks {missing}: {text.strip()[:300]}")
+
+
+def _run_args(w, out, *more):
+    return ["run", str(w.scenario), "--out", str(out), "-q", "--threads", "2", *EXTRA_ARGS, *more]
+
+
+def _dead_pid():
+    p = subprocess.Popen(["true"])
+    p.wait()
+    return p.pid
+
+
+def _sweep(w, body, name="sweep.toml"):
+    f = w.root / name
+    f.write_text(f'scenario = "scenario.toml"\n{body}')
+    return f
+
+
+def special_shell(binary, w):
+    problems = []
+    # Figures are drawn here (the point of the case), so only two runs draw them.
+    for n, folder in enumerate(("O'Brien", "x'; touch PWNED; echo '", "$(touch PWNED)",
+                                "`touch PWNED`")):
+        rc, text = _run(binary, w, ["run", str(w.scenario), "--out", folder, "--threads", "2",
+                                    *([] if n < 2 else EXTRA_ARGS)])
+        _expect(rc, text, 0, [], problems, f"[{folder}] ")
+        if "matplotlib" in text and "cannot import" not in text:
+            problems.append(f"[{folder}] misleading plotter warning: {text.strip()[-200:]}")
+        if not (w.root / folder / "profiles.csv").is_file():
+            problems.append(f"[{folder}] profiles.csv not written into the folder")
+    sw = _sweep(w, '[axes]\n"run.seed" = [1, 2]\n')
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", "s'; touch PWNED; echo '", "-q"])
+    _expect(rc, text, 0, [], problems, "[sweep] ")
+    if list(w.root.rglob("PWNED")):
+        problems.append("a shell ran: PWNED exists")
+    return problems
+
+
+def special_output_is_input(binary, w):
+    problems = []
+    # The hot-water profile named profiles.csv, --out its folder.
+    shutil.copy(w.path("hot_water"), w.data / "profiles.csv")
+    w.scenario_text = w.scenario_text.replace("data/hot_water/en12831_3_zero_01_05.csv",
+                                              "data/profiles.csv")
+    w.write_scenario()
+    before = (w.data / "profiles.csv").read_bytes()
+    rc, text = _run(binary, w, _run_args(w, w.data))
+    _expect(rc, text, 2, ["profiles.csv", "input"], problems, "[same name] ")
+    # A hard link and a symbolic link to the classes table in --out.
+    for kind in ("hard", "sym"):
+        out = w.root / f"out-{kind}"
+        out.mkdir()
+        (os.link if kind == "hard" else os.symlink)(w.path("classes"), out / "energy.csv")
+        rc, text = _run(binary, w, _run_args(w, out))
+        _expect(rc, text, 2, ["ewh_classes.csv", "input"], problems, f"[{kind} link] ")
+    # A sweep whose output folder holds its base scenario under an output's name.
+    sw = _sweep(w, '[axes]\n"run.seed" = [1, 2]\n')
+    out = w.root / "sweep-out"
+    out.mkdir()
+    os.link(w.scenario, out / "cases.csv")
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", str(out), "-q"])
+    _expect(rc, text, 2, ["scenario.toml", "input"], problems, "[sweep] ")
+    if (w.data / "profiles.csv").read_bytes() != before or \
+            w.path("classes").stat().st_nlink != 2:
+        problems.append("an input was changed")
+    return problems
+
+
+def special_lock_and_leftovers(binary, w):
+    import fcntl
+    problems = []
+    out = w.root / "out"
+    out.mkdir()
+    dead = _dead_pid()
+    (out / f".ewhflex-staging-{dead}").mkdir()
+    (out / f".ewhflex-staging-{dead}" / "profiles.csv").write_text("half")
+    (out / f".profiles.csv.tmp-{dead}").write_text("half")
+    with open(out / ".ewhflex.lock", "w") as lock:  # another process holds the folder
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        rc, text = _run(binary, w, _run_args(w, out))
+        _expect(rc, text, 2, ["in use by another ewhflex process"], problems, "[locked] ")
+        if (out / "profiles.csv").exists():
+            problems.append("[locked] wrote into a locked folder")
+    rc, text = _run(binary, w, _run_args(w, out))
+    _expect(rc, text, 0, [], problems, "[after] ")
+    left = sorted(n for n in os.listdir(out) if n.startswith("."))
+    if left:
+        problems.append(f"leftovers not cleaned: {left}")
+    if not (out / "manifest.json").is_file():
+        problems.append("no manifest.json")
+    # Two runs at once on one folder: one wins, the other is refused; no mix.
+    procs = [subprocess.Popen([binary, *_run_args(w, w.root / "both", "--seed", str(seed))],
+                              cwd=w.root, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+             for seed in (1, 2)]
+    codes = sorted(p.wait() for p in procs)
+    if codes not in ([0, 0], [0, 2]):
+        problems.append(f"two runs on one folder exited {codes}")
+    manifest = json.loads((w.root / "both" / "manifest.json").read_text())
+    for entry in manifest["files"]:
+        data = (w.root / "both" / entry["name"]).read_bytes()
+        if hashlib.sha256(data).hexdigest() != entry["sha256"]:
+            problems.append(f"two runs left a mix: {entry['name']} does not match the manifest")
+    return problems
+
+
+def special_sweep_stale_and_labels(binary, w):
+    problems = []
+    sw = _sweep(w, '[axes]\n"run.seed" = [1, 2]\n')
+    out = w.root / "sweep"
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", str(out), "-q", "--seed", "5", *EXTRA_ARGS])
+    _expect(rc, text, 0, [], problems, "[--seed 5] ")
+    cases = (out / "cases.csv").read_text() if rc == 0 else ""
+    if cases != "case,run.seed\n0,5\n1,5\n":
+        problems.append(f"labels are not the values that ran: {cases!r}")
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", str(out), "-q", "--seed", "5", *EXTRA_ARGS])
+    _expect(rc, text, 0, [], problems, "[rerun] ")
+    # Edit installed_mw of Sicily (areas.csv line 8): the rerun must not say "already done".
+    lines = w.path("areas").read_text().splitlines(keepends=True)
+    lines[7] = lines[7].replace("934.76", "934.77")
+    w.path("areas").write_text("".join(lines))
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", str(out), "--seed", "5", *EXTRA_ARGS])
+    _expect(rc, text, 2, ["different sweep definition"], problems, "[areas.csv edited] ")
+    # A case folder whose file was damaged is run again, not read.
+    out2 = w.root / "sweep2"
+    _run(binary, w, ["sweep", str(sw), "--out", str(out2), "-q", *EXTRA_ARGS])
+    good = (out2 / "profiles.csv").read_bytes()
+    (out2 / "cases" / "0001" / "profiles.csv").write_text("half-written")
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", str(out2), *EXTRA_ARGS])
+    _expect(rc, text, 0, ["case 2/2 done"], problems, "[damaged case] ")
+    if (out2 / "profiles.csv").read_bytes() != good:
+        problems.append("the resumed sweep differs from the whole one")
+    return problems
+
+
+def special_sweep_sizes_and_lines(binary, w):
+    problems = []
+    axes = "".join(f'"{k}" = [{", ".join(str(i + 1) for i in range(256))}]\n'
+                   for k in ("run.seed", "run.warmup_days", "run.measured_days",
+                             "room.cooled_share", "thermal.deadband_c", "demand.daily_volume_l",
+                             "run.replicas", "run.heaters"))
+    rc, text = _run(binary, w, ["sweep", str(_sweep(w, "[axes]\n" + axes)), "--out", "o"],
+                    timeout=30)
+    _expect(rc, text, 2, ["sweep.toml", "more than the limit of 10000"], problems, "[2^64] ")
+    sw = _sweep(w, '[axes]\n"thermal.deadband_c" = [5.0,\n  1.0000001e3]\n')
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", "o2"])
+    _expect(rc, text, 2, ["sweep.toml:4:3", "case 1", "1000.0001", "0.1 to 20"], problems,
+            "[bad axis value] ")
+    rc, text = _run(binary, w, ["sweep", str(_sweep(w, '[axes]\n"run.seed" = [1]\n')),
+                                "--out", str(w.scenario)])
+    _expect(rc, text, 2, ["scenario.toml", "not a directory"], problems, "[--out a file] ")
+    rc, text = _run(binary, w, ["sweep", str(_sweep(w, '[axes]\n"run.seed" = [1]\n')),
+                                "--out", "/proc/ewhflex-out"])
+    _expect(rc, text, 2, ["/proc/ewhflex-out"], problems, "[--out under /proc] ")
+    return problems
+
+
+def special_bad_paths(binary, w):
+    problems = []
+    rc, text = _run(binary, w, ["run", str(w.scenario), "--out", "/proc/ewhflex", "-q"])
+    _expect(rc, text, 2, ["/proc/ewhflex", "expected a writable folder"], problems, "[/proc] ")
+    out = os.fsencode(str(w.root)) + b"/out-\xff"
+    p = subprocess.run([os.fsencode(binary), b"run", os.fsencode(str(w.scenario)), b"--out", out,
+                        b"-q"], capture_output=True, timeout=TIMEOUT_S)
+    _expect(p.returncode, (p.stdout + p.stderr).decode(errors="replace"), 2,
+            ["--out", "UTF-8"], problems, "[not UTF-8] ")
+    os.mkfifo(w.data / "fifo.csv")
+    w.scenario_text = w.scenario_text.replace("data/areas.csv", "data/fifo.csv")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "o"), timeout=30)
+    _expect(rc, text, 2, ["fifo.csv", "FIFO"], problems, "[FIFO] ")
+    os.symlink("loop2.csv", w.data / "loop1.csv")
+    os.symlink("loop1.csv", w.data / "loop2.csv")
+    w.scenario_text = w.scenario_text.replace("data/fifo.csv", "data/loop1.csv")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "o"))
+    _expect(rc, text, 2, ["loop1.csv", "loop"], problems, "[symlink loop] ")
+    return problems
+
+
+def special_nesting_and_sizes(binary, w):
+    problems = []
+    for label, text_ in (("dotted key", "[run]\n" + "a." * 200000 + "a = 1\n"),
+                         ("arrays", "x = " + "[" * 100000 + "]" * 100000 + "\n"),
+                         ("inline tables", "x = " + "{a = " * 100000 + "1" + "}" * 100000 + "\n")):
+        w.scenario.write_text(text_)
+        rc, out = _run(binary, w, _run_args(w, w.root / "o"))
+        _expect(rc, out, 2, ["scenario.toml:", "deeper than"], problems, f"[{label}] ")
+    w.write_scenario()
+    big = "x" * (10 << 20)  # a 10 MB cell: the message quotes an excerpt
+    lines = w.path("areas").read_text().splitlines(keepends=True)
+    lines[7] = "Sicily," + big + ",84,6,5,3,0\n"
+    w.path("areas").write_text("".join(lines))
+    rc, out = _run(binary, w, _run_args(w, w.root / "o"))
+    _expect(rc, out, 2, ["areas.csv:8:2", "bytes in all", "not a number"], problems, "[10 MB cell] ")
+    if len(out) > 2000:
+        problems.append(f"message of {len(out)} bytes")
+    return problems
+
+
+def special_messages(binary, w):
+    problems = []
+    rc, text = _run(binary, w, ["--version"])
+    _expect(rc, text, 0, [], problems, "[--version] ")
+    if not text.startswith("ewhflex "):
+        problems.append(f"--version printed {text!r}")
+    w.scenario_text = w.scenario_text.replace("cooled_share = 0.30", "cooled_share = 1.0000001")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "o"))
+    _expect(rc, text, 2, ["scenario.toml:", "1.0000001 is out of range", "0 to 1"], problems,
+            "[exact number] ")
+    w.scenario_text = w.scenario_text.replace("cooled_share = 1.0000001", "cooled_share = 0.3")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "o", "--heaters", "abc\x01"))
+    _expect(rc, text, 2, ["--heaters:", "'abc\\x01'", "not a whole number", "expected 1 to"],
+            problems, "[--heaters abc] ")
+    rc, text = _run(binary, w, ["run", str(w.scenario), "--out", str(w.root / "o2"), "-q",
+                                "--no-plots", "--threads", "1024"])
+    _expect(rc, text, 0, [], problems, "[--threads 1024] ")
+    if rc == 0:
+        run = json.loads((w.root / "o2" / "run.json").read_text())
+        if run["threads"] > (os.cpu_count() or 1) or run["threads_requested"] != 1024:
+            problems.append(f"run.json threads {run['threads']} of {run['threads_requested']}")
+    return problems
+
+
+def special_memory(binary, w):
+    problems = []
+    rows = "".join(f"c{i},model,80,1.2,1.35,65,20,{100 / 300!r}\n" for i in range(300))
+    lines = w.path("classes").read_text().splitlines(keepends=True)
+    w.path("classes").write_text("".join(lines[:11]) + rows)
+    w.scenario_text = (w.scenario_text.replace("heaters = 64", "heaters = 64000\nreplicas = 1000")
+                       .replace("months = [2, 8]", "months = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]"))
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "o"), timeout=60)
+    _expect(rc, text, 2, ["scenario.toml", "GiB of memory", "MemAvailable"], problems)
+    if (w.root / "o").exists():
+        problems.append("--out created although the run was refused")
+    return problems
+
+
+SPECIAL = [
+    ("shell: quotes and injection in --out (run and sweep), figures drawn", special_shell),
+    ("output is an input: same name, hard link, symlink, sweep", special_output_is_input),
+    ("output folder: lock, leftovers of a dead run, two runs at once", special_lock_and_leftovers),
+    ("sweep: labels after --seed, stale data refused, damaged case rerun",
+     special_sweep_stale_and_labels),
+    ("sweep: 2^64 cases, line of a bad axis value, --out a file or under /proc",
+     special_sweep_sizes_and_lines),
+    ("paths: /proc, not UTF-8, FIFO, symlink loop", special_bad_paths),
+    ("TOML nesting 10^5 deep, a 10 MB cell", special_nesting_and_sizes),
+    ("messages: --version, exact numbers, escaped option values, threads in run.json",
+     special_messages),
+    ("memory: 300 classes x 12 months x 1000 replicas refused up front", special_memory),
+]
+
+
+def run_special(binary: str, data: Path, name: str, fn) -> Result:
+    start = time.monotonic()
+    case = Case(name, "special", [])
+    with tempfile.TemporaryDirectory(prefix="ewhflex-cli-special-") as tmp:
+        w = Workspace(Path(tmp), data)
+        w.write_scenario()
+        try:
+            problems = fn(binary, w)
+        except Exception as e:
+            problems = [f"test setup failed: {type(e).__name__}: {e}"]
+    return Result(case, not problems, problems, "", time.monotonic() - start)
+
+
 def print_markdown():
     group = None
     for c in CASES:
@@ -771,6 +1073,9 @@ def print_markdown():
         words = ", ".join("`" + k.replace("|", "` or `") + "`" for k in c.expect) or "-"
         note = f" ({c.note})" if c.note else ""
         print(f"| {c.name}{note} | {c.rc} | {words} |")
+    print("\n**special** (several runs each; see the functions special_*)\n")
+    for name, fn in SPECIAL:
+        print(f"* {name} (`{fn.__name__}`)")
 
 
 def main() -> int:
@@ -799,8 +1104,10 @@ def main() -> int:
         EXTRA_ARGS.append("--no-plots")  # figures are not part of the contract under test
     baseline = make_baseline(binary, data)
     start = time.monotonic()
+    specials = [(n, f) for n, f in SPECIAL if a.k.lower() in n.lower()]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.j)) as pool:
         results = list(pool.map(lambda c: run_case(binary, data, baseline, c), cases))
+        results += list(pool.map(lambda s: run_special(binary, data, *s), specials))
     failed = 0
     group = None
     for r in results:
@@ -819,7 +1126,8 @@ def main() -> int:
                 print(f"       stderr: {first[0][:400]}")
     must_pass = sum(1 for c in cases if c.rc == 0)
     print(f"\n{len(results) - failed}/{len(results)} cases pass "
-          f"({len(results) - must_pass} bad inputs, {must_pass} must-pass inputs), "
+          f"({len(cases) - must_pass} bad inputs, {must_pass} must-pass inputs, "
+          f"{len(specials)} multi-run cases), "
           f"{failed} fail, {time.monotonic() - start:.1f} s")
     return 1 if failed else 0
 

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -85,6 +86,15 @@ inline void check_message(const ewhflex::InputError& e, const std::vector<std::s
     if (what.empty() || !named) {
         std::fprintf(stderr, "fuzz harness: InputError that names none of the input files: %s\n",
                      e.what());
+        std::abort();
+    }
+    // Messages quote bounded, escaped excerpts (docs/robustness.md): one printable line.
+    const bool control = std::any_of(what.begin(), what.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || c == 0x7F;
+    });
+    if (control || what.size() > 4096) {
+        std::fprintf(stderr, "fuzz harness: message with control bytes or over 4 kB (%zu)\n",
+                     what.size());
         std::abort();
     }
 }
