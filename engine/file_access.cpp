@@ -62,7 +62,7 @@ std::optional<std::string> regular_file_problem(const std::filesystem::path& pat
     return std::nullopt;
 }
 
-std::string read_input_file(const std::filesystem::path& path) {
+std::string read_file(const std::filesystem::path& path) {
     const auto fail = [&](const std::string& problem) -> std::string {
         throw InputError(path.string(), 0, 0, problem);
     };

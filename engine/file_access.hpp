@@ -19,6 +19,6 @@ inline constexpr std::uintmax_t MAX_INPUT_BYTES = std::uintmax_t(1) << 30;
 std::optional<std::string> regular_file_problem(const std::filesystem::path& path);
 
 // The whole content of a regular file. Throws InputError naming the path and the problem.
-std::string read_input_file(const std::filesystem::path& path);
+std::string read_file(const std::filesystem::path& path);
 
 }  // namespace ewhflex

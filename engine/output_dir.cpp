@@ -214,7 +214,7 @@ std::optional<std::string> OutputDir::incomplete(const std::filesystem::path& di
         return std::string(MANIFEST_FILE) + " " + *problem;
     std::string text;
     try {
-        text = read_input_file(file);
+        text = read_file(file);
     } catch (const InputError& e) {
         return e.message();
     }
@@ -227,7 +227,7 @@ std::optional<std::string> OutputDir::incomplete(const std::filesystem::path& di
         const std::string name = f.value("name", "");
         if (auto problem = regular_file_problem(dir / name)) return name + " " + *problem;
         try {
-            if (sha256_hex(read_input_file(dir / name)) != f.value("sha256", ""))
+            if (sha256_hex(read_file(dir / name)) != f.value("sha256", ""))
                 return name + " does not match the manifest";
         } catch (const InputError& e) {
             return name + ": " + e.message();

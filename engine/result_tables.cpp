@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "csv_write.hpp"
+#include "scenario_params.hpp"
 #include "sha256.hpp"
 
 namespace ewhflex {
@@ -89,33 +90,11 @@ std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r) 
 std::string resolved_parameters_json(const Scenario& s) {
     nlohmann::ordered_json sc;
     sc["file"] = s.file.string();
-    sc["run"] = {{"seed", s.seed},
-                 {"heaters", s.heaters},
-                 {"t0min_profiles", s.t0min_profiles},
-                 {"warmup_days", s.warmup_days},
-                 {"measured_days", s.measured_days},
-                 {"replicas", s.replicas},
-                 {"months", s.months},
-                 {"areas", s.areas}};
-    sc["thermal"] = {{"desired_temp_c", s.desired_temp_c},
-                     {"base_setpoint_c", s.base_setpoint_c},
-                     {"max_temp_c", s.max_temp_c},
-                     {"deadband_c", s.deadband_c}};
-    sc["demand"] = {{"daily_volume_l", s.daily_volume_l},
-                    {"draw_duration_min", {s.draw_min_duration_min, s.draw_max_duration_min}},
-                    {"draw_flow_lpm", {s.draw_min_flow_lpm, s.draw_max_flow_lpm}}};
-    sc["room"] = {{"cooled_share", s.cooled_share},
-                  {"min_temp_c", {s.room_min_c.lo, s.room_min_c.hi}},
-                  {"max_temp_c", {s.room_max_c.lo, s.room_max_c.hi}}};
-    sc["flexibility"] = {{"windows_min", s.windows_min}, {"start_step_min", s.start_step_min}};
+    for (const ScenarioParam& p : scenario_params())
+        sc[p.table][p.key] = nlohmann::ordered_json::parse(param_value_json(p, s));
     sc["constants"] = {{"step_s", s.step_s},
                        {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
                        {"water_density_kg_per_l", s.water_density}};
-    sc["data"] = {{"classes", s.classes_csv.string()},
-                  {"areas", s.areas_csv.string()},
-                  {"ambient", s.ambient_csv.string()},
-                  {"cold_water", s.cold_water_csv.string()},
-                  {"hot_water_share", s.hot_water_share_csv.string()}};
     // Paths that are not UTF-8 are refused when read; `replace` keeps dump() from throwing.
     return sc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
@@ -138,6 +117,15 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
     j["kernel"] = info.kernel;
     j["wall_seconds"] = info.wall_seconds;
     j["scenario"] = nlohmann::ordered_json::parse(resolved_parameters_json(s));
+    nlohmann::ordered_json parameters;
+    for (const ScenarioParam& p : scenario_params()) {
+        nlohmann::ordered_json d{
+            {"label", p.label}, {"unit", p.unit}, {"type", p.type()}, {"simulation", p.simulation}};
+        if (p.has_range()) d["range"] = {p.lo, p.hi};
+        parameters[p.name()] = d;
+    }
+    // What each "table.key" is, for the plots' axis labels (tools/plot.py).
+    j["parameters"] = parameters;
     nlohmann::ordered_json classes = nlohmann::ordered_json::array();
     for (const EwhClass& c : in.classes)
         classes.push_back({{"class", c.name},

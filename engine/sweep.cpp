@@ -16,6 +16,7 @@
 #include "output_guard.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
@@ -139,6 +140,13 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
 }
 
 }  // namespace
+
+std::string case_values(const Sweep& sweep, const SweepCase& c) {
+    std::vector<std::string> pairs;
+    for (std::size_t a = 0; a < sweep.axes.size(); ++a)
+        pairs.push_back(sweep.axes[a] + " = " + c.values[a]);
+    return fmt::format("{}", fmt::join(pairs, ", "));
+}
 
 Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust) {
     const std::string name = file.string();
@@ -280,8 +288,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     definition["cases"] = sweep.cases.size();
     std::error_code ec;
     if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
-        const auto previous =
-            nlohmann::json::parse(read_input_file(definition_file), nullptr, false);
+        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
         if (previous.is_discarded() ||
             previous.value("definition_sha256", "") != sweep.definition_sha256)
             throw InputError(out_dir.string(), 0, 0,
@@ -340,7 +347,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             throw std::runtime_error("case folder " + folder.string() +
                                      " changed during the sweep: " + *problem);
         for (std::size_t t = 0; t < tables.size(); ++t)
-            append_rows(combined[t], read_input_file(folder / tables[t]->name), prefix + ",");
+            append_rows(combined[t], read_file(folder / tables[t]->name), prefix + ",");
     }
     top.stage("cases.csv", cases);
     for (std::size_t t = 0; t < tables.size(); ++t)

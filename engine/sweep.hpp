@@ -40,6 +40,9 @@ struct Sweep {
     std::uint64_t estimated_output_bytes = 0;   // the case folders and the combined tables
 };
 
+// The case's axis values for messages: "run.months = 2, room.cooled_share = 0.5".
+std::string case_values(const Sweep& sweep, const SweepCase& c);
+
 // `adjust` applies command-line overrides to every case before validation.
 Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust);
 

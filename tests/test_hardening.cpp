@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "data_location.hpp"
 #include "file_access.hpp"
 #include "memory_estimate.hpp"
 #include "output_dir.hpp"
@@ -81,8 +82,8 @@ TEST(FileAccess, SaysWhatIsWrongInsteadOfNotFound) {
     EXPECT_NE(regular_file_problem(p / std::string(5000, 'x'))->find("too long"),
               std::string::npos);
     EXPECT_NE(regular_file_problem(p / "a\xff.csv")->find("UTF-8"), std::string::npos);
-    test::expect_input_error([&] { read_input_file(p / "fifo.csv"); }, {"fifo.csv", "FIFO"});
-    EXPECT_EQ(read_input_file(dir.write("ok.csv", "a,b\n")), "a,b\n");
+    test::expect_input_error([&] { read_file(p / "fifo.csv"); }, {"fifo.csv", "FIFO"});
+    EXPECT_EQ(read_file(dir.write("ok.csv", "a,b\n")), "a,b\n");
 }
 
 TEST(OutputDir, LocksCommitsWithAManifestAndCleansLeftoversOfDeadRuns) {
@@ -141,7 +142,7 @@ TEST(OutputGuard, RefusesOutputsThatAreInputsByNameHardLinkOrSymlink) {
 }
 
 std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& body) {
-    const std::string data = std::string(EWHFLEX_DATA_DIR);
+    const std::string data = data_dir().path.string();
     return dir.write("sweep.toml", "scenario = \"" + data +
                                        "/scenarios/paper.toml\"\n[set]\n"
                                        "\"run.heaters\" = 64\n\"run.t0min_profiles\" = 200\n" +
@@ -150,7 +151,7 @@ std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& b
 
 TEST(SweepHardening, FingerprintCoversEveryInputByteAndLabelsShowWhatRan) {
     test::TempDir dir;
-    const std::string data = std::string(EWHFLEX_DATA_DIR);
+    const std::string data = data_dir().path.string();
     std::filesystem::copy(data + "/areas.csv", dir.path() / "areas.csv");
     const auto sweep_file =
         write_sweep(dir,

@@ -1,4 +1,4 @@
-// The templated minute step of SPEC.md section 2, through the scalar reference kernel, on
+// The templated minute step of docs/model.md §2, through the scalar reference kernel, on
 // hand-built blocks of the 80 l class: explicit Euler of eq. (1) against a double-precision
 // hand computation, the mixing rule (6), episodes, the thermostat (2) and the power count.
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ namespace {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-// SPEC.md section 1, written out here rather than taken from the engine.
+// docs/model.md §1, written out here rather than taken from the engine.
 constexpr double STEP_S = 60.0;
 constexpr double SW = 4186.0;  // J/(kg degC)
 constexpr double RHO = 1.0;    // kg/l
@@ -321,7 +321,12 @@ TEST(MinuteStep, ThermostatActsOnTheUpdatedTemperatureAndPowerIsTheStateBefore) 
     EXPECT_EQ(b.on_count[300], 1);  // lane 0's q before the update
     b.step(301, 302);
     EXPECT_EQ(b.on_count[301], 1);  // now lane 1
-    EXPECT_EQ(b.on_count[302], 0);
+    // A third minute, stepped: lane 1 keeps heating inside the band, lane 0 stays off.
+    ASSERT_EQ(b.st.on[0], 0.0f);
+    ASSERT_EQ(b.st.on[1], 1.0f);
+    b.step(302, 303);
+    EXPECT_EQ(b.on_count[302], 1);
+    EXPECT_EQ(b.on_count[303], 0) << "a minute not stepped is not counted";
 }
 
 TEST(MinuteStep, OnCountAddsToWhatIsThereAndWarmupCountsNothing) {

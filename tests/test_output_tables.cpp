@@ -15,8 +15,9 @@ namespace ewhflex {
 namespace {
 
 TEST(OutputTables, TheReadmeTableIsTheRegistrys) {
-    std::ifstream in(EWHFLEX_README);
-    ASSERT_TRUE(in) << EWHFLEX_README;
+    const std::string readme_path = std::string(EWHFLEX_SOURCE_DIR) + "/README.md";
+    std::ifstream in(readme_path);
+    ASSERT_TRUE(in) << readme_path;
     std::stringstream readme;
     readme << in.rdbuf();
     EXPECT_NE(readme.str().find(output_tables_markdown()), std::string::npos)

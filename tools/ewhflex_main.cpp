@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "cli_support.hpp"
+#include "data_location.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
@@ -40,6 +41,7 @@ struct RunOptions {
     std::string heaters, seed, threads;  // parsed by whole_option(), for its messages
     std::string arch;
     std::string out;
+    std::string data_dir;
     bool quiet = false;
     bool no_plots = false;
 };
@@ -70,13 +72,11 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
         for (const std::string& item : split_list(o.months)) {
             int month = 0;
             const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
-            if (ec != std::errc{} || ptr != item.data() + item.size() || month < 1 || month > 12)
+            if (ec != std::errc{} || ptr != item.data() + item.size())
                 throw InputError("--months", 0, 0,
                                  quote_value(item) +
                                      " is not a month; expected numbers 1..12 "
                                      "separated by commas, e.g. --months 2,8");
-            if (std::find(s.months.begin(), s.months.end(), month) != s.months.end())
-                throw InputError("--months", 0, 0, "month " + item + " is listed twice");
             s.months.push_back(month);
         }
         if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
@@ -136,8 +136,23 @@ class ProgressPrinter {
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// Figures are a convenience on top of the tables: a failure is a warning, never a failed run
+// (the CSVs are already in place).
+void figures(const std::filesystem::path& dir, bool quiet,
+             const std::vector<std::string>& options = {}) {
+    const Location plotter = plotter_script();
+    if (plotter.path.empty()) {
+        if (!quiet)
+            std::fprintf(stderr, "ewhflex: warning: figures not drawn: plotter %s\n",
+                         plotter.found_by.c_str());
+        return;
+    }
+    draw_figures(plotter.path, dir, quiet, options);
+}
+
 int command_run(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
+    set_data_dir_option(o.data_dir);
     const std::filesystem::path scenario_path =
         o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
     Scenario s = load_scenario(scenario_path);
@@ -173,7 +188,7 @@ int command_run(const RunOptions& o) {
         names.emplace_back(t.name);
     }
     out.commit(run_fingerprint(s, in));
-    if (!o.no_plots) draw_figures(out.path(), o.quiet);
+    if (!o.no_plots) figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
         std::cout << "wrote " << fmt::format("{}", fmt::join(names, ", ")) << " into "
@@ -184,6 +199,7 @@ int command_run(const RunOptions& o) {
 
 int command_sweep(const RunOptions& o) {
     const auto start = std::chrono::steady_clock::now();
+    set_data_dir_option(o.data_dir);
     const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
     const Sweep sweep = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
     const Threads threads = thread_counts(o);
@@ -213,9 +229,7 @@ int command_sweep(const RunOptions& o) {
         if (o.quiet) return;
         std::lock_guard lock(print_mutex);
         const double elapsed = ProgressPrinter::seconds_since(start);
-        std::string values;
-        for (std::size_t a = 0; a < sweep.axes.size(); ++a)
-            values += (a ? ", " : "") + sweep.axes[a] + "=" + c.values[a];
+        const std::string values = case_values(sweep, c);
         std::fprintf(stderr, "%scase %d/%d %s (%s), %.1f s elapsed, ~%.0f s left%s",
                      tty ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
                      values.c_str(), elapsed, elapsed / done * (total - done),
@@ -232,14 +246,15 @@ int command_sweep(const RunOptions& o) {
     if (o.out.empty()) throw InputError("--out", 0, 0, "empty path; expected an output folder");
     run_sweep(sweep, o.out, kernel, threads.running, progress);
     // Sweep-level figures only; per-case figures on demand: tools/plot.py OUT --per-case.
-    if (!o.no_plots) draw_figures(o.out, o.quiet, {"--no-per-case"});
+    if (!o.no_plots) figures(o.out, o.quiet, {"--no-per-case"});
     if (!o.quiet)
         std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
                   << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
     return 0;
 }
 
-int command_info() {
+int command_info(const RunOptions& o) {
+    set_data_dir_option(o.data_dir);
     std::cout << "ewhflex " << EWHFLEX_VERSION << "\n";
     std::cout << "kernels (best first):\n";
     const kernels::Kernel& best = kernels::select_kernel("best");
@@ -256,18 +271,35 @@ int command_info() {
         std::cout << "selected: none: EWHFLEX_ARCH: " << e.what() << "\n";
     }
     std::cout << "threads: " << tbb::info::default_concurrency() << " (default; --threads N)\n";
-    std::cout << "data: " << EWHFLEX_DATA_DIR << "\n";
+    try {
+        const Location& data = data_dir();
+        std::cout << "data: " << data.path.string() << " (" << data.found_by << ")\n";
+    } catch (const InputError& e) {
+        std::cout << "data: none: " << e.what() << "\n";
+    }
+    const Location plotter = plotter_script();
+    std::cout << "plotter: " << (plotter.path.empty() ? "none" : plotter.path.string()) << " ("
+              << plotter.found_by << ")\n";
     return 0;
+}
+
+// Every command takes the data folder (data_location.hpp says where it is looked for otherwise).
+void add_data_dir_option(CLI::App& command, RunOptions& o) {
+    command.add_option("--data-dir", o.data_dir,
+                       "Folder of the data tables and scenarios/paper.toml (default: "
+                       "EWHFLEX_DATA_DIR, else the one installed beside the program)");
 }
 
 // The options that `run` and `sweep` share: they override every scenario they run.
 void add_common_options(CLI::App& command, RunOptions& o) {
+    add_data_dir_option(command, o);
     command.add_option("--heaters", o.heaters, "Simulated heaters per sub-aggregate (N), 1..10^8");
     command.add_option("--seed", o.seed, "Random seed (0..4294967295)");
     command.add_option("--threads", o.threads, "Worker threads, 1..1024 (default: all cores)");
     command.add_option("--arch", o.arch,
-                       "Kernel: best, avx512bw, avx2 or reference (default: best available, or "
-                       "the EWHFLEX_ARCH environment variable)");
+                       "Kernel: best, or one that 'ewhflex info' lists (avx512bw, avx2, neon64, "
+                       "reference); default: best available, or the EWHFLEX_ARCH environment "
+                       "variable");
     command.add_option("--out", o.out, "Output folder (created; files replaced only on success)")
         ->required();
     command.add_flag("-q,--quiet", o.quiet, "No progress and no summary");
@@ -311,7 +343,8 @@ int main(int argc, char** argv) {
 
     CLI::App* info = app.add_subcommand("info",
                                         "Print compiled, available and selected kernels, "
-                                        "threads and version");
+                                        "threads, version, and the data folder in use");
+    add_data_dir_option(*info, o);
 
     try {
         app.parse(argc, argv);
@@ -328,7 +361,7 @@ int main(int argc, char** argv) {
     try {
         if (*run) return command_run(o);
         if (*sweep) return command_sweep(o);
-        if (*info) return command_info();
+        if (*info) return command_info(o);
     } catch (const InputError& e) {
         std::cerr << "ewhflex: error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;

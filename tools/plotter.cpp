@@ -32,10 +32,10 @@ std::string outcome(int status, const std::string& python, const std::string& sc
 
 }  // namespace
 
-bool draw_figures(const std::filesystem::path& dir, bool quiet,
-                  const std::vector<std::string>& options) {
+bool draw_figures(const std::filesystem::path& script_path, const std::filesystem::path& dir,
+                  bool quiet, const std::vector<std::string>& options) {
     const std::string python = EWHFLEX_PYTHON;
-    const std::string script = std::string(EWHFLEX_TOOLS_DIR) + "/plot.py";
+    const std::string script = script_path.string();
     std::vector<std::string> args{python, script, dir.string()};
     args.insert(args.end(), options.begin(), options.end());
     std::vector<char*> argv;
