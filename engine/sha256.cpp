@@ -5,7 +5,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "file_text.hpp"
+#include "file_access.hpp"
 
 namespace ewhflex {
 namespace {

@@ -206,7 +206,7 @@ TEST(ScenarioParams, DocumentedInDocsParametersMd) {
 TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
     const Scenario& s = test::paper_scenario();
     const auto j =
-        nlohmann::json::parse(run_json(s, test::paper_inputs(), ModelRun{}, {1, "x", 0}));
+        nlohmann::json::parse(run_json(s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
     for (const ScenarioParam& p : scenario_params()) {
         ASSERT_TRUE(j["scenario"][p.table].contains(p.key)) << p.name();
         EXPECT_EQ(j["scenario"][p.table][p.key].dump(), param_value_json(p, s)) << p.name();

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "data_location.hpp"
-#include "file_text.hpp"
+#include "file_access.hpp"
 #include "model_run.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
@@ -79,7 +79,7 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     run_sweep(sw, resumed, k, 2, {});
     // An interruption during case 2: its folder has files but no completion marker, and the
     // combined tables were never written.
-    std::filesystem::remove(resumed / "cases" / "0002" / "case.json");
+    std::filesystem::remove(resumed / "cases" / "0002" / "manifest.json");
     std::ofstream(resumed / "cases" / "0002" / "profiles.csv") << "half-written";
     for (const char* t :
          {"cases.csv", "profiles.csv", "flexibility.csv", "subaggregates.csv", "energy.csv"})
