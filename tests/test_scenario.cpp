@@ -2,6 +2,7 @@
 // scenario file and the line of the offending key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "scenario.hpp"
@@ -115,6 +116,47 @@ TEST(ScenarioErrors, BaseSetPointAboveMaxOcSetPoint) {
     // 73 > T_max - Delta = 72.5: the base-OC would sit above the max-OC.
     expect_scenario_error("[run]\nseed = 1\n[thermal]\nbase_setpoint_c = 73.0\n", 4,
                           {"base_setpoint_c", "72.5"});
+}
+
+// Each cross-parameter rule of validate_scenario at its boundary (accepted) and just beyond
+// it (refused, naming the key): T* < base - Delta, base <= T_max - Delta, the room intervals
+// ordered, a start step dividing the day, no area twice.
+TEST(ScenarioErrors, CrossRulesAtAndJustBeyondTheirBoundaries) {
+    const Scenario paper = test::paper_scenario();  // Delta = 2.5, base 65, T_max 75
+    const auto refused = [](const Scenario& s, const std::string& key) {
+        expect_input_error([&] { validate_scenario(s); }, {key});
+    };
+    Scenario s = paper;
+    s.base_setpoint_c = 72.5;
+    EXPECT_NO_THROW(validate_scenario(s));
+    s.base_setpoint_c = std::nextafter(72.5, 100.0);
+    refused(s, "thermal.base_setpoint_c");
+
+    s = paper;
+    s.desired_temp_c = std::nextafter(62.5, 0.0);
+    EXPECT_NO_THROW(validate_scenario(s));
+    s.desired_temp_c = 62.5;
+    refused(s, "thermal.desired_temp_c");
+
+    s = paper;
+    s.room_min_c = {18.0, 24.0};  // touches room.max_temp_c's low end
+    EXPECT_NO_THROW(validate_scenario(s));
+    s.room_min_c.hi = std::nextafter(24.0, 100.0);
+    refused(s, "room.min_temp_c");
+
+    s = paper;
+    for (int step : {1, 16, 45, 1440}) {
+        s.start_step_min = step;
+        EXPECT_NO_THROW(validate_scenario(s)) << step;
+    }
+    for (int step : {7, 17, 1439}) {
+        s.start_step_min = step;
+        refused(s, "flexibility.start_step_min");
+    }
+
+    s = paper;
+    s.areas = {"Sicily", "Italy", "Sicily"};
+    refused(s, "area 'Sicily' is listed twice");
 }
 
 TEST(ScenarioErrors, InvalidToml) {

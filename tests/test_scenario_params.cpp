@@ -174,6 +174,27 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
     EXPECT_GT(checked, 15);
 }
 
+// Every list parameter refuses an empty list and a value listed twice.
+TEST(ScenarioParams, EveryListRefusesEmptyAndRepeatedValues) {
+    TempDir dir;
+    int lists = 0;
+    for (const ScenarioParam& p : scenario_params()) {
+        const bool ints = std::holds_alternative<Field<std::vector<int>>>(p.member);
+        if (!ints && !std::holds_alternative<Field<std::vector<std::string>>>(p.member)) continue;
+        ++lists;
+        const std::string twice = ints ? fmt::format("[{0}, {0}]", static_cast<long long>(p.lo))
+                                       : std::string(R"(["a", "a"])");
+        for (const auto& [value, fragment] :
+             {std::pair<std::string, std::string>{"[]", "empty"}, {twice, "twice"}}) {
+            const auto file =
+                dir.write("s.toml", fmt::format("[{}]\n{} = {}\n", p.table, p.key, value));
+            test::expect_input_error([&] { read_scenario_table(parse_toml_file(file), file); },
+                                     {p.name(), fragment});
+        }
+    }
+    EXPECT_GE(lists, 3);
+}
+
 // docs/parameters.md documents every parameter with its range and whether it changes the
 // simulation; a changed range or flag in the code must be a changed line there too.
 std::string doc_row(const ScenarioParam& p) {

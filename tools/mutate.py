@@ -176,6 +176,13 @@ def main():
           f"{len(survived)}, invalid {invalid}, of {len(results)} mutants at {head[:12]}")
     for m, _ in survived:
         print(f"  survived {m.number}: {m.file}: {m.why}")
+    # The same as a Markdown table, for docs/testing.md.
+    with open(os.path.join(args.work, "results.md"), "w", encoding="utf-8") as f:
+        f.write(f"killed {killed} of {scored} scored mutants, {len(survived)} survived, "
+                f"{invalid} invalid, at {head[:12]}\n\n| # | file | result | first failing test | "
+                "mutant |\n|---|---|---|---|---|\n")
+        for m, status, detail in results:
+            f.write(f"| {m.number} | `{m.file}` | {status} | {detail or '–'} | {m.why} |\n")
     if not args.keep:
         shutil.rmtree(src, ignore_errors=True)  # the log stays
     return 0
