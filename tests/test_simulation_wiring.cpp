@@ -174,5 +174,31 @@ TEST(SimulationWiring, MeanDutyDividesByHeatersMeasuredDaysAndMinutes) {
     EXPECT_DOUBLE_EQ(mean_duty(t, s), 1.0);
 }
 
+// eq. (3)-(4) over several measured days: an area's profile is the sum over types of nominal
+// power times the type's duty in that minute, the duty being on-counts over heaters x
+// measured days.
+TEST(SimulationWiring, AreaProfilesAreNominalPowerTimesDutyOverMeasuredDays) {
+    Scenario s = test::small_paper_scenario(3 * BLOCK_HEATERS, 100, {2, 8});
+    s.warmup_days = 1;
+    s.measured_days = 2;
+    s.replicas = 3;
+    const ModelRun r = run_model(s, test::paper_inputs(), kernels::select_kernel("reference"));
+    const double samples = double(s.heaters) * s.measured_days;
+    ASSERT_EQ(r.area_months.size(), s.areas.size() * s.months.size());
+    for (const AreaMonth& am : r.area_months) {
+        const std::size_t mi = std::size_t(am.month == s.months[0] ? 0 : 1);
+        for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
+            for (int m = 0; m < MINUTES_PER_DAY; m += 7) {
+                double want = 0.0;
+                for (std::size_t t = 0; t < r.types.size(); ++t)
+                    want += r.nominal_mw(Eigen::Index(am.area), Eigen::Index(t)) *
+                            double(r.tallies[t][mi][std::size_t(oc)].on[std::size_t(m)]) / samples;
+                ASSERT_NEAR(am.profile_mw[std::size_t(oc)][std::size_t(m)], want, 1e-12 * want)
+                    << s.areas[am.area] << ", month " << am.month << ", " << OC_NAMES[oc]
+                    << ", minute " << m;
+            }
+    }
+}
+
 }  // namespace
 }  // namespace ewhflex
