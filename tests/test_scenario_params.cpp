@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "data_location.hpp"
 #include "model_run.hpp"
 #include "param_values.hpp"
 #include "result_tables.hpp"
@@ -209,7 +210,9 @@ std::string doc_row(const ScenarioParam& p) {
 }
 
 TEST(ScenarioParams, DocumentedInDocsParametersMd) {
-    std::ifstream in(std::filesystem::path(EWHFLEX_DATA_DIR) / ".." / "docs" / "parameters.md");
+    // The source tree's docs/, next to the data folder the build tree links to.
+    std::ifstream in(std::filesystem::canonical(data_dir().path).parent_path() / "docs" /
+                     "parameters.md");
     ASSERT_TRUE(in) << "docs/parameters.md not found";
     std::vector<std::string> rows;
     for (std::string line; std::getline(in, line);)
