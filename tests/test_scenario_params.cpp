@@ -10,7 +10,6 @@
 #include <set>
 #include <sstream>
 
-#include "data_location.hpp"
 #include "model_run.hpp"
 #include "param_values.hpp"
 #include "result_tables.hpp"
@@ -210,9 +209,7 @@ std::string doc_row(const ScenarioParam& p) {
 }
 
 TEST(ScenarioParams, DocumentedInDocsParametersMd) {
-    // The source tree's docs/, next to the data folder the build tree links to.
-    std::ifstream in(std::filesystem::canonical(data_dir().path).parent_path() / "docs" /
-                     "parameters.md");
+    std::ifstream in(std::filesystem::path(EWHFLEX_SOURCE_DIR) / "docs" / "parameters.md");
     ASSERT_TRUE(in) << "docs/parameters.md not found";
     std::vector<std::string> rows;
     for (std::string line; std::getline(in, line);)
