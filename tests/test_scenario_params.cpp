@@ -135,9 +135,9 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
             SCOPED_TRACE(p.name() + " = " + text);
             test::expect_input_error([&] { read(p, text); }, {p.name(), "expected"});
         }
-        // A pair must be ordered.
+        // A pair must be ordered: reversed by the smallest step is refused.
         if (test::is_pair_param(p)) {
-            const std::string text = test::toml_value(p, p.hi, p.lo);
+            const std::string text = test::toml_value(p, p.lo + test::beyond_step(p, p.lo), p.lo);
             SCOPED_TRACE(p.name() + " = " + text);
             test::expect_input_error([&] { read(p, text); }, {p.name(), "low is above high"});
         }
