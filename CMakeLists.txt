@@ -14,6 +14,7 @@ option(EWHFLEX_WERROR "Treat warnings as errors (CI)" OFF)
 option(EWHFLEX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EWHFLEX_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(EWHFLEX_BUILD_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+option(EWHFLEX_BUILD_PYTHON "Build the ewhflex Python module (pybind11)" ON)
 
 # Debian's xsimd config links a non-existent "xtl" target (TOOLCHAIN.md G1).
 find_package(xsimd 8.1 REQUIRED)
@@ -39,9 +40,21 @@ target_compile_definitions(ewhflex_flags INTERFACE
   EWHFLEX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   EWHFLEX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
+if(EWHFLEX_BUILD_PYTHON)
+  # Debian's own python3, never a pyenv or venv shim that happens to be first on PATH.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  # The engine's static libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(tools)
+if(EWHFLEX_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(EWHFLEX_BUILD_TESTS)
   enable_testing()

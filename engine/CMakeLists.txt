@@ -10,7 +10,10 @@ add_library(ewhflex_engine STATIC
   model_run.cpp
   output_dir.cpp
   result_tables.cpp
+  run_files.cpp
   scenario.cpp
+  scenario_override.cpp
+  scenario_table.cpp
   sha256.cpp
   simulation.cpp
   suggest.cpp

@@ -207,7 +207,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                     setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint[oc]));
                 }
             }
-            const SimulationResult result = simulate(s, draws, setup, kernel);
+            const SimulationResult result = simulate(s, draws, setup, kernel, progress.cancel);
             cached = SimulationCache::Entry{
                 MonthTallies(months),
                 std::vector<MonthTallies>(std::size_t(replicas), MonthTallies(months))};

@@ -83,6 +83,8 @@ struct ModelRun {
 
 struct Progress {
     std::function<void(int done, int total)> on_simulation_done;  // one per sub-aggregate type
+    // When set, polled between heater blocks: run_model then throws Cancelled (cancel.hpp).
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "block_inputs.hpp"
+#include "cancel.hpp"
 
 namespace ewhflex {
 
@@ -70,7 +71,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
 }  // namespace
 
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
-                          const kernels::Kernel& kernel) {
+                          const kernels::Kernel& kernel, const std::atomic<bool>* cancel) {
     const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
     const std::size_t conditions = setup.conditions.size();
     const int replicas = replicas_used(s);
@@ -80,6 +81,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
     tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
         Workspace& w = workspaces.local();
         for (long b = range.begin(); b < range.end(); ++b) {
+            throw_if_cancelled(cancel);
             const long first = b * BLOCK_HEATERS;
             const BlockId id{s.seed, setup.type_id, first,
                              int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};

@@ -11,7 +11,8 @@
 #include "input_error.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
-#include "result_tables.hpp"
+#include "run_files.hpp"
+#include "scenario_override.hpp"
 #include "scenario_toml.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
@@ -44,43 +45,6 @@ std::string display(const toml::node& value) {
     else if (value.is_boolean())
         out << (*value.value<bool>() ? "true" : "false");
     return out.str();
-}
-
-// A dotted key "table.key" of the scenario schema; errors point into the sweep file.
-std::pair<std::string, std::string> split_key(const std::string& dotted, const toml::node& at,
-                                              const std::string& file) {
-    const auto fail = [&](const std::string& msg) {
-        throw InputError(file, int(at.source().begin.line), int(at.source().begin.column), msg);
-    };
-    const auto dot = dotted.find('.');
-    std::vector<std::string> all;
-    for (const auto& [table, keys] : scenario_schema())
-        for (const auto& k : keys) all.push_back(table + "." + k);
-    if (dot == std::string::npos || !scenario_schema().contains(dotted.substr(0, dot)) ||
-        std::find(all.begin(), all.end(), dotted) == all.end())
-        fail("'" + dotted + "' is not a scenario parameter" + did_you_mean(dotted, all) +
-             "; expected \"table.key\", e.g. \"room.cooled_share\"");
-    return {dotted.substr(0, dot), dotted.substr(dot + 1)};
-}
-
-// Data paths in the sweep are relative to the sweep file; make them absolute so that the
-// base scenario's folder does not change their meaning.
-NodePtr resolve(const std::string& table, const toml::node& value,
-                const std::filesystem::path& sweep_dir) {
-    if (table == "data" && value.is_string())
-        return NodePtr(new toml::value<std::string>(
-            std::filesystem::absolute(sweep_dir / *value.value<std::string>())
-                .lexically_normal()
-                .string()));
-    return NodePtr(value.visit(
-        [](const auto& v) -> toml::node* { return new std::remove_cvref_t<decltype(v)>(v); }));
-}
-
-void assign(toml::table& root, const std::string& table, const std::string& key,
-            const toml::node& value) {
-    if (!root.contains(table)) root.insert(table, toml::table{});
-    toml::table* t = root[table].as_table();
-    value.visit([&](const auto& v) { t->insert_or_assign(key, v); });
 }
 
 std::string read_file(const std::filesystem::path& p) {
@@ -132,8 +96,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
 
     if (const toml::table* set = root["set"].as_table())
         for (const auto& [key, value] : *set) {
-            const auto [table, k] = split_key(std::string(key.str()), value, name);
-            assign(base, table, k, *resolve(table, value, dir));
+            const auto [table, k] = split_override_key(std::string(key.str()), value, name);
+            assign_override(base, table, k, *resolve_override(table, value, dir));
         }
 
     Sweep sweep;
@@ -144,7 +108,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
     if (const toml::table* axes = root["axes"].as_table())
         for (const auto& [key, value] : *axes) {
             const std::string dotted(key.str());
-            axis_keys.push_back(split_key(dotted, value, name));
+            axis_keys.push_back(split_override_key(dotted, value, name));
             const toml::array* values = value.as_array();
             if (!values || values->empty())
                 throw InputError(name, int(value.source().begin.line),
@@ -154,7 +118,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             axis_values.emplace_back();
             axis_display.emplace_back();
             for (const toml::node& v : *values) {
-                axis_values.back().push_back(resolve(axis_keys.back().first, v, dir));
+                axis_values.back().push_back(resolve_override(axis_keys.back().first, v, dir));
                 axis_display.back().push_back(display(v));
             }
         }
@@ -172,7 +136,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             rest /= axis_values[a].size();
         }
         for (std::size_t a = 0; a < axis_values.size(); ++a) {
-            assign(table, axis_keys[a].first, axis_keys[a].second, *axis_values[a][pick[a]]);
+            assign_override(table, axis_keys[a].first, axis_keys[a].second, *axis_values[a][pick[a]]);
             c.values.push_back(axis_display[a][pick[a]]);
         }
         try {
@@ -229,6 +193,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
         if (!finished) {
             const auto start = std::chrono::steady_clock::now();
             Progress simulations;
+            simulations.cancel = progress.cancel;
             if (progress.on_simulation_done)
                 simulations.on_simulation_done = [&](int done, int total) {
                     progress.on_simulation_done(c, done, total);
@@ -237,12 +202,9 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             OutputDir out(folder);
-            out.stage("profiles.csv", profiles_csv(c.scenario, r));
-            out.stage("flexibility.csv", flexibility_csv(c.scenario, r));
-            out.stage("subaggregates.csv", subaggregates_csv(c.scenario, c.inputs, r));
-            out.stage("energy.csv", energy_csv(c.scenario, c.inputs, r));
-            out.stage("run.json",
-                      run_json(c.scenario, c.inputs, r, {threads, std::string(kernel.name), wall}));
+            for (const RunFile& f :
+                 run_files(c.scenario, c.inputs, r, {threads, std::string(kernel.name), wall}))
+                out.stage(f.name, f.text);
             nlohmann::ordered_json marker;
             marker["case"] = c.index;
             marker["values"] = c.values;

@@ -3,6 +3,7 @@
 // sweep rerun with the same command skips what is done and ends with the same bytes.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -35,6 +36,9 @@ struct SweepProgress {
     std::function<void(const SweepCase&, bool skipped, int done, int total)> on_case_done;
     // Sub-aggregate simulations finished within the case being run.
     std::function<void(const SweepCase&, int done, int total)> on_simulation_done;
+    // When set, polled between heater blocks: the running case stops with Cancelled
+    // (cancel.hpp) and is not written; finished cases stay.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 // Runs the cases not yet finished in `out_dir` and assembles the combined tables. Throws

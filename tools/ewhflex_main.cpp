@@ -17,6 +17,7 @@
 #include "model_run.hpp"
 #include "output_dir.hpp"
 #include "result_tables.hpp"
+#include "run_files.hpp"
 #include "scenario.hpp"
 #include "sweep.hpp"
 
@@ -147,11 +148,8 @@ int command_run(const RunOptions& o) {
     const ModelRun r = run_model(s, in, kernel, progress);
     const double wall = ProgressPrinter::seconds_since(start);
 
-    out.stage("profiles.csv", profiles_csv(s, r));
-    out.stage("flexibility.csv", flexibility_csv(s, r));
-    out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
-    out.stage("energy.csv", energy_csv(s, in, r));
-    out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
+    for (const RunFile& f : run_files(s, in, r, {threads, std::string(kernel.name), wall}))
+        out.stage(f.name, f.text);
     out.commit();
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {

@@ -1,0 +1,26 @@
+"""ewhflex: the flexibility of electric water heater fleets (Monte Carlo method of Conte et
+al.), with the engine itself inside Python.
+
+    import ewhflex
+    r = ewhflex.run(months=[2], set={"room.cooled_share": 0.4})
+    r.flexibility            # a pandas DataFrame, the values of flexibility.csv
+    r.to_netcdf("run.nc")
+
+See docs/python.md.
+"""
+
+from ._ewhflex import InputError
+from ._paths import DATA_DIR as _BUILT_DATA_DIR
+from ._result import Result, SweepResult
+from ._run import info, run, sweep
+from ._scenario import Scenario
+
+__all__ = ["InputError", "Result", "Scenario", "SweepResult", "data_dir", "info", "run",
+           "sweep"]
+
+
+def data_dir():
+    """The folder of the shipped data and scenarios: EWHFLEX_DATA_DIR if set, otherwise the
+    one this package was built or installed with."""
+    import os
+    return os.environ.get("EWHFLEX_DATA_DIR") or _BUILT_DATA_DIR

@@ -1,0 +1,85 @@
+"""Scenarios: a TOML file plus overrides by "table.key", as in sweeps."""
+
+import os
+
+from . import _ewhflex
+
+
+class _TableView:
+    """Attribute access to one scenario table: scenario.room.cooled_share (read and write)."""
+
+    def __init__(self, scenario, table):
+        object.__setattr__(self, "_scenario", scenario)
+        object.__setattr__(self, "_table", table)
+
+    def _values(self):
+        return self._scenario._handle.values()[self._table]
+
+    def __getattr__(self, key):
+        values = self._values()
+        if key not in values:
+            raise AttributeError(f"scenario table [{self._table}] has no key {key!r}; "
+                                 f"keys: {', '.join(values)}")
+        return values[key]
+
+    def __setattr__(self, key, value):
+        self._scenario.set(f"{self._table}.{key}", value)
+
+    def __dir__(self):
+        return list(self._values())
+
+    def __repr__(self):
+        return f"[{self._table}] " + ", ".join(f"{k} = {v!r}" for k, v in self._values().items())
+
+
+class Scenario:
+    """Every parameter of the method (a scenario TOML file, validated like the CLI does).
+
+    Scenario.load(path) reads a file, Scenario.paper() the paper's case; .set("room.cooled_share",
+    0.4) overrides a key (data paths relative to the current folder); scenario.room.cooled_share
+    reads it; .to_toml() writes every resolved parameter back as TOML.
+    """
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    @classmethod
+    def load(cls, path):
+        return cls(_ewhflex._Scenario.load(os.fspath(path)))
+
+    @classmethod
+    def paper(cls):
+        """The paper's case (scenarios/paper.toml of the shipped data)."""
+        from . import data_dir
+        return cls.load(os.path.join(data_dir(), "scenarios", "paper.toml"))
+
+    @property
+    def file(self):
+        return self._handle.file
+
+    def set(self, key, value, *, _label=""):
+        """Overrides "table.key" (e.g. "room.cooled_share") and validates; returns self."""
+        self._handle.set(key, value, _label)
+        return self
+
+    def copy(self):
+        import copy
+        return Scenario(copy.copy(self._handle))
+
+    def to_dict(self):
+        """{table: {key: value}} of every parameter."""
+        return self._handle.values()
+
+    def to_toml(self):
+        return self._handle.to_toml()
+
+    def __getattr__(self, table):
+        if table.startswith("_") or table not in self._handle.values():
+            raise AttributeError(table)
+        return _TableView(self, table)
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self._handle.values())
+
+    def __repr__(self):
+        return f"ewhflex.Scenario({str(self.file)!r})"

@@ -1,0 +1,112 @@
+#include "py_scenario.hpp"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <sstream>
+
+#include "input_error.hpp"
+#include "scenario_override.hpp"
+#include "scenario_table.hpp"
+#include "scenario_toml.hpp"
+
+namespace ewhflex::python {
+namespace py = pybind11;
+
+namespace {
+
+std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& label) {
+    if (py::isinstance<py::bool_>(value))
+        return std::make_unique<toml::value<bool>>(value.cast<bool>());
+    if (py::isinstance<py::int_>(value))
+        return std::make_unique<toml::value<std::int64_t>>(value.cast<std::int64_t>());
+    if (py::isinstance<py::float_>(value))
+        return std::make_unique<toml::value<double>>(value.cast<double>());
+    if (py::isinstance<py::str>(value))
+        return std::make_unique<toml::value<std::string>>(value.cast<std::string>());
+    if (py::hasattr(value, "__fspath__"))
+        return std::make_unique<toml::value<std::string>>(
+            py::str(value.attr("__fspath__")()).cast<std::string>());
+    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+        auto array = std::make_unique<toml::array>();
+        for (const py::handle item : value)
+            to_node(item, label)->visit([&](const auto& v) { array->push_back(v); });
+        return array;
+    }
+    throw InputError(label, 0, 0,
+                     "cannot use a value of type " +
+                         std::string(py::str(value.get_type().attr("__name__"))) +
+                         "; expected a bool, number, string, path or a list of them");
+}
+
+py::object to_python(const toml::node& n) {
+    if (const toml::array* a = n.as_array()) {
+        py::list out;
+        for (const toml::node& e : *a) out.append(to_python(e));
+        return out;
+    }
+    if (const toml::table* t = n.as_table()) {
+        py::dict out;
+        for (const auto& [key, value] : *t) out[py::str(std::string(key.str()))] = to_python(value);
+        return out;
+    }
+    if (n.is_boolean()) return py::bool_(*n.value<bool>());
+    if (n.is_integer()) return py::int_(*n.value<std::int64_t>());
+    if (n.is_floating_point()) return py::float_(*n.value<double>());
+    return py::str(*n.value<std::string>());
+}
+
+}  // namespace
+
+PyScenario PyScenario::load(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw InputError(file.string(), 0, 0, "scenario file not found");
+    PyScenario s;
+    s.file_ = file;
+    s.root_ = parse_toml_file(file);
+    s.resolved_ = scenario_from_table(s.root_, file);
+    return s;
+}
+
+void PyScenario::set(const std::string& dotted, const py::handle& value,
+                     const std::string& label) {
+    const std::string where = label.empty() ? "set(\"" + dotted + "\")" : label;
+    const toml::value<bool> here;  // no source position: errors name `where` without a line
+    const auto [table, key] = split_override_key(dotted, here, where);
+    toml::table root = root_;
+    assign_override(root, table, key, *resolve_override(table, *to_node(value, where), "."));
+    try {
+        Scenario resolved = scenario_from_table(root, file_);
+        resolved.sources[dotted] = {where, 0};
+        validate_scenario(resolved);
+        resolved_ = std::move(resolved);
+    } catch (const InputError& e) {
+        // A value set here has no line in the file; point at the call instead.
+        if (e.line() > 0) throw;
+        throw InputError(where, 0, 0, e.message());
+    }
+    root_ = std::move(root);
+}
+
+std::string PyScenario::to_toml() const {
+    std::ostringstream out;
+    out << scenario_table(resolved_) << "\n";
+    return out.str();
+}
+
+py::object PyScenario::values() const {
+    return to_python(scenario_table(resolved_));
+}
+
+void bind_scenario(py::module_& m) {
+    py::class_<PyScenario>(m, "_Scenario")
+        .def_static("load", &PyScenario::load, py::arg("path"))
+        .def("set", &PyScenario::set, py::arg("key"), py::arg("value"), py::arg("label") = "")
+        .def("to_toml", &PyScenario::to_toml)
+        .def("values", &PyScenario::values)
+        .def_property_readonly("file", [](const PyScenario& s) { return s.resolved().file; })
+        .def("__copy__", [](const PyScenario& s) { return PyScenario(s); });
+}
+
+}  // namespace ewhflex::python
