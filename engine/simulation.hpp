@@ -47,8 +47,7 @@ struct SimulationResult {
 // `cancel`, when given, is polled between heater blocks; setting it makes simulate throw
 // Cancelled (cancel.hpp).
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
-                          const kernels::Kernel& kernel,
-                          const std::atomic<bool>* cancel = nullptr);
+                          const kernels::Kernel& kernel, const std::atomic<bool>* cancel = nullptr);
 
 // The replicas a run uses: as many as requested, but no more than there are heater blocks.
 int replicas_used(const Scenario& s);

@@ -136,7 +136,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             rest /= axis_values[a].size();
         }
         for (std::size_t a = 0; a < axis_values.size(); ++a) {
-            assign_override(table, axis_keys[a].first, axis_keys[a].second, *axis_values[a][pick[a]]);
+            assign_override(table, axis_keys[a].first, axis_keys[a].second,
+                            *axis_values[a][pick[a]]);
             c.values.push_back(axis_display[a][pick[a]]);
         }
         try {

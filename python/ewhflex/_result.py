@@ -10,9 +10,12 @@ from . import _ewhflex
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
 # Dimension names for the key columns of the tables.
 _DIM_NAMES = {"window_min": "window", "start_min": "start"}
+_UNITS = {"minute": "min", "month": None}
 
 
 def _units(name):
+    if name in _UNITS:
+        return _UNITS[name]
     if name.startswith("duty_") or "share" in name:
         return "1"
     return next((unit for suffix, unit in _UNIT_SUFFIXES if name.endswith(suffix)), None)
@@ -120,7 +123,7 @@ class Result:
         units in the attributes and run.json in attrs["run_info"]."""
         import xarray as xr
         parts = [_table_dataset(self.table(t), _key_columns(self.table(t))) for t in self.tables]
-        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="drop")
+        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
         ds.attrs.update(self._dataset_attrs())
         return ds
 
@@ -164,5 +167,5 @@ class SweepResult(Result):
                 continue
             df = self.table(t).drop(columns=self.axes)
             parts.append(_table_dataset(df, _key_columns(df)))
-        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="drop")
+        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
         return ds.assign_coords({axis: ("case", cases[axis].to_numpy()) for axis in self.axes})

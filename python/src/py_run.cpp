@@ -40,8 +40,7 @@ std::vector<std::pair<std::string, py::bytes>> run(const PyScenario& scenario, i
     std::vector<RunFile> files;
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
-            tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                      std::size_t(n));
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(n));
             Progress p{[&sink](int done, int total) { sink.report(done, total); }, &cancel};
             const ModelRun r = run_model(s, in, kernel, p);
             const double wall =
@@ -70,8 +69,7 @@ void sweep(const std::filesystem::path& file, const std::filesystem::path& out_d
     const int n = thread_count(threads);
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
-            tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                      std::size_t(n));
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(n));
             SweepProgress p;
             p.on_case_done = [&sink](const SweepCase&, bool, int done, int total) {
                 sink.report(done, total);

@@ -69,8 +69,7 @@ PyScenario PyScenario::load(const std::filesystem::path& file) {
     return s;
 }
 
-void PyScenario::set(const std::string& dotted, const py::handle& value,
-                     const std::string& label) {
+void PyScenario::set(const std::string& dotted, const py::handle& value, const std::string& label) {
     const std::string where = label.empty() ? "set(\"" + dotted + "\")" : label;
     const toml::value<bool> here;  // no source position: errors name `where` without a line
     const auto [table, key] = split_override_key(dotted, here, where);
