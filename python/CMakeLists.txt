@@ -48,3 +48,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
         DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
 install(TARGETS ewhflex_python LIBRARY DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${EWHFLEX_DATA_INSTALL_DIR})
+
+# The package's tests (pytest from Debian), with Debian's python3 and the build tree's package.
+if(EWHFLEX_BUILD_TESTS)
+  add_test(NAME python_module
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EWHFLEX_CLI=$<TARGET_FILE:ewhflex>;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 900)
+endif()

@@ -12,9 +12,10 @@ def _progress_callback(progress):
     """None, a callable progress(done, total), True (a tqdm bar) or a tqdm bar."""
     if progress is None or progress is False:
         return None
-    if progress is True:
+    own_bar = progress is True
+    if own_bar:
         from tqdm import tqdm
-        progress = tqdm(unit="sim", leave=False)
+        progress = tqdm(unit="simulation", leave=False)
     if hasattr(progress, "update") and hasattr(progress, "total"):
         bar = progress
 
@@ -23,7 +24,7 @@ def _progress_callback(progress):
                 bar.total = total
                 bar.refresh()
             bar.update(done - bar.n)
-            if done == total:
+            if own_bar and done == total:
                 bar.close()
         return update
     if not callable(progress):

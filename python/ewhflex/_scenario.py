@@ -1,8 +1,21 @@
 """Scenarios: a TOML file plus overrides by "table.key", as in sweeps."""
 
+import json
 import os
 
 from . import _ewhflex
+
+_TABLE_ORDER = ["run", "thermal", "demand", "room", "flexibility", "data"]
+
+
+def _toml_value(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)  # shortest text that reads back as the same double
+    if isinstance(value, str):
+        return json.dumps(value)  # a TOML basic string
+    return "[" + ", ".join(_toml_value(v) for v in value) + "]"
 
 
 class _TableView:
@@ -71,7 +84,13 @@ class Scenario:
         return self._handle.values()
 
     def to_toml(self):
-        return self._handle.to_toml()
+        """Every parameter as a scenario file (data paths absolute, so it means the same
+        scenario from any folder); floats in their shortest exact form."""
+        lines = []
+        for table in _TABLE_ORDER + [t for t in self.to_dict() if t not in _TABLE_ORDER]:
+            lines += [f"[{table}]"] + [f"{key} = {_toml_value(value)}"
+                                       for key, value in self.to_dict()[table].items()] + [""]
+        return "\n".join(lines)
 
     def __getattr__(self, table):
         if table.startswith("_") or table not in self._handle.values():

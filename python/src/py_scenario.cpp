@@ -3,8 +3,6 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <sstream>
-
 #include "input_error.hpp"
 #include "scenario_override.hpp"
 #include "scenario_table.hpp"
@@ -88,12 +86,6 @@ void PyScenario::set(const std::string& dotted, const py::handle& value, const s
     root_ = std::move(root);
 }
 
-std::string PyScenario::to_toml() const {
-    std::ostringstream out;
-    out << scenario_table(resolved_) << "\n";
-    return out.str();
-}
-
 py::object PyScenario::values() const {
     return to_python(scenario_table(resolved_));
 }
@@ -102,7 +94,6 @@ void bind_scenario(py::module_& m) {
     py::class_<PyScenario>(m, "_Scenario")
         .def_static("load", &PyScenario::load, py::arg("path"))
         .def("set", &PyScenario::set, py::arg("key"), py::arg("value"), py::arg("label") = "")
-        .def("to_toml", &PyScenario::to_toml)
         .def("values", &PyScenario::values)
         .def_property_readonly("file", [](const PyScenario& s) { return s.resolved().file; })
         .def("__copy__", [](const PyScenario& s) { return PyScenario(s); });

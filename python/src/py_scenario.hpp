@@ -23,7 +23,6 @@ class PyScenario {
     void set(const std::string& dotted, const pybind11::handle& value, const std::string& label);
 
     const Scenario& resolved() const { return resolved_; }
-    std::string to_toml() const;
     pybind11::object values() const;  // {table: {key: value}} for every parameter
 
   private:
