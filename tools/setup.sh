@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libxsimd-dev libtbb-dev libbenchmark-dev libgtest-dev librandom123-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libboost-math-dev
   python3 python3-matplotlib
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pandas python3-xarray
+  python3-netcdf4 python3-pytest python3-tqdm
 )
 # Optional extras used by the test suite when present (qemu for the AVX2-only CPU test,
 # clang for the sanitizer/fuzz builds).

@@ -14,9 +14,10 @@ from ._paths import DATA_DIR as _BUILT_DATA_DIR
 from ._result import Result, SweepResult
 from ._run import info, run, sweep
 from ._scenario import Scenario
+from . import plot  # noqa: F401 (ewhflex.plot.draw after import ewhflex)
 
 __all__ = ["InputError", "Result", "Scenario", "SweepResult", "data_dir", "info", "run",
-           "sweep"]
+           "plot", "sweep"]
 
 
 def data_dir():

@@ -33,7 +33,7 @@ fi
 
 cmake -S "$root" -B "$build" -G Ninja \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DEWHFLEX_BUILD_BENCH=OFF -DEWHFLEX_BUILD_TESTS=OFF -DEWHFLEX_BUILD_FUZZ=ON \
+  -DEWHFLEX_BUILD_BENCH=OFF -DEWHFLEX_BUILD_TESTS=OFF -DEWHFLEX_BUILD_FUZZ=ON -DEWHFLEX_BUILD_PYTHON=OFF \
   "-DCMAKE_CXX_FLAGS=$sanitizers"
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
