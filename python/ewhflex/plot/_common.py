@@ -112,7 +112,7 @@ def month_grid(plt, months, title, ylabel):
         ax.set_visible(False)
     used = flat[:len(months)]
     for i, (ax, month) in enumerate(zip(used, months)):
-        ax.set_title(MONTH_NAMES[month - 1])
+        ax.set_title(MONTH_NAMES[month - 1], y=1.0)  # fixed: no search of the tick labels
         r, c = divmod(i, ncols)
         # x label on the lowest visible panel of each column
         lowest = (r + 1) * ncols + c >= len(months)
@@ -154,6 +154,7 @@ def use_agg():
     matplotlib.use("Agg")
     matplotlib.rcParams.update({
         "svg.hashsalt": "ewhflex",  # reproducible SVG ids
+        "svg.fonttype": "none",  # text as text: a third of the SVG time, smaller files
         "axes.titlesize": 12, "axes.labelsize": 11,
         "xtick.labelsize": 10, "ytick.labelsize": 10,
         "axes.spines.top": False, "axes.spines.right": False,

@@ -28,13 +28,16 @@ def _parse_int(text, path, lineno, col):
     return int(value)
 
 
+_MONTH_BY_NAME = {n.lower(): i + 1 for names in (MONTH_NAMES, MONTH_ABBR)
+                  for i, n in enumerate(names)}
+
+
 def _parse_month(text, path, lineno):
     """Month as 1..12; accepts integers or English month names / abbreviations."""
     t = (text or "").strip()
-    low = t.lower()
-    for i, (name, abbr) in enumerate(zip(MONTH_NAMES, MONTH_ABBR)):
-        if low in (name.lower(), abbr.lower()):
-            return i + 1
+    by_name = _MONTH_BY_NAME.get(t.lower())
+    if by_name:
+        return by_name
     m = _parse_int(t, path, lineno, "month")
     if not 1 <= m <= 12:
         raise InputError(f"{path}:{lineno}: month {m} is outside 1..12")

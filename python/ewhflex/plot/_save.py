@@ -26,8 +26,11 @@ class Saver:
             try:
                 with os.fdopen(fd, "wb") as f:
                     metadata = {"Date": None} if fmt in ("svg", "pdf") else None
+                    # zlib level 1: a quarter of the PNG time for files about 15 % larger
+                    extra = {"pil_kwargs": {"compress_level": 1}} if fmt == "png" else {}
                     fig.savefig(f, format=fmt, dpi=self.dpi, metadata=metadata,
-                                bbox_inches="tight" if tight else None, pad_inches=0.15)
+                                bbox_inches="tight" if tight else None, pad_inches=0.15,
+                                **extra)
                 os.chmod(tmp, 0o644)
                 os.replace(tmp, os.path.join(self.fig_dir, name))
             except BaseException:

@@ -39,7 +39,7 @@ def plot_setpoints(plt, saver, area, slug, zones_data, base_setpoint):
                         markersize=size, markerfacecolor=colours[cls] if filled else "none")
         if base_setpoint is not None:
             ax.axhline(base_setpoint, color="#555555", linestyle=(0, (6, 3)), linewidth=1.0)
-        ax.set_title(f"Climate zone {zone}")
+        ax.set_title(f"Climate zone {zone}", y=1.0)  # fixed: no search of the tick labels
         ax.grid(True, color="#dddddd", linewidth=0.6)
         ax.set_xticks(months)
         ax.set_xticklabels([MONTH_ABBR[m - 1] for m in months])
