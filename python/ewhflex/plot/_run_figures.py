@@ -49,6 +49,13 @@ def figure_jobs(run):
     return jobs
 
 
+def _free_cores():
+    """Cores not already busy (1-minute load average): on a loaded machine extra drawing
+    processes only compete for the same cores and were measured slower than one."""
+    cores = os.cpu_count() or 1
+    return max(1, min(cores, round(cores - os.getloadavg()[0])))
+
+
 # What the forked workers draw from: set before the fork, so that nothing is pickled.
 _JOB_STATE = None
 
@@ -73,7 +80,7 @@ def draw_run(plt, args, run, run_dir, fig_dir, note=None, preamble=()):
     global _JOB_STATE
     os.makedirs(fig_dir, exist_ok=True)
     jobs = figure_jobs(run)
-    workers = min(getattr(args, "workers", 0) or os.cpu_count() or 1, len(jobs))
+    workers = min(getattr(args, "workers", 0) or _free_cores(), len(jobs))
     _JOB_STATE = (plt, args, run, fig_dir, note)
     try:
         if workers > 1:

@@ -88,7 +88,7 @@ def parse_args(argv):
     p.add_argument("--dpi", type=float, default=150.0, help="resolution of raster output (default: 150)")
     p.add_argument("--workers", type=int, default=0, metavar="N",
                    help="processes drawing the figures of a run in parallel (default: one per "
-                        "core)")
+                        "idle core)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--per-case", dest="per_case", action="store_const", const=True, default=None,
                    help="sweep folders: draw every case's ordinary figures into FIG_DIR/cases/NNNN "
