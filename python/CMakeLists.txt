@@ -26,7 +26,8 @@ add_dependencies(ewhflex_python ewhflex_python_files)
 
 # Where the data is, relative to the package: the source tree's data/ in the build tree, the
 # installed share/ewhflex after `cmake --install` (a path relative to the package, so the
-# installed tree can move with its prefix).
+# installed tree can move with its prefix). The package hands it to the engine, whose own
+# search (engine/data_location.hpp) starts from the executable, here python3.
 if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
   set(default_site lib/python3/dist-packages)  # Debian's own packages
 else()
@@ -34,9 +35,8 @@ else()
 endif()
 set(EWHFLEX_PYTHON_INSTALL_DIR ${default_site} CACHE STRING
     "Install folder of the ewhflex Python package, relative to the prefix")
-set(EWHFLEX_DATA_INSTALL_DIR share/ewhflex)
 file(RELATIVE_PATH installed_data_dir /prefix/${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex
-     /prefix/${EWHFLEX_DATA_INSTALL_DIR})
+     /prefix/${EWHFLEX_INSTALL_DATADIR})
 set(EWHFLEX_PY_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 configure_file(paths.py.in ${package_dir}/_paths.py @ONLY)
 set(EWHFLEX_PY_DATA_DIR ${installed_data_dir})
@@ -47,7 +47,6 @@ install(DIRECTORY ewhflex/ DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
         DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
 install(TARGETS ewhflex_python LIBRARY DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${EWHFLEX_DATA_INSTALL_DIR})
 
 # The package's tests (pytest from Debian), with Debian's python3 and the build tree's package.
 if(EWHFLEX_BUILD_TESTS)

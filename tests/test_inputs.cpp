@@ -22,7 +22,7 @@ TEST(Inputs, TableIClassesAndShellResistance) {
     const char* names[] = {"50l", "80l", "100l"};
     const double capacity[] = {50, 80, 100};
     const double power_w[] = {1200, 1200, 1500};
-    const double r[] = {1.0909, 0.8000, 0.6923};  // SPEC.md section 1
+    const double r[] = {1.0909, 0.8000, 0.6923};  // docs/model.md §1
     const double diffusion[] = {22, 60, 18};
     for (int c = 0; c < 3; ++c) {
         SCOPED_TRACE(names[c]);
@@ -130,6 +130,22 @@ TEST(InputsErrors, NonNumericCellNamesLineAndColumn) {
     // Line 6 (comment, header, months 1..3), column 2.
     expect_input_error([&] { load_inputs(s); }, {s.cold_water_csv.string() + ":6:2:", "'warm'",
                                                  "cold_water_c", "not a number"});
+}
+
+// A value just beyond either end of a column's range is refused, one at the end accepted
+// (cold water: 0 to 60 degC).
+TEST(InputsErrors, ValuesAtAndBeyondAColumnsRange) {
+    TempDir dir;
+    Scenario s = test::paper_scenario();
+    for (const char* bad : {"4,60.001", "4,-0.001"}) {
+        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
+        expect_input_error([&] { load_inputs(s); },
+                           {s.cold_water_csv.string() + ":6:2:", "out of range", "0 to 60"});
+    }
+    for (const char* good : {"4,60", "4,0"}) {
+        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, good));
+        EXPECT_NO_THROW(load_inputs(s)) << good;
+    }
 }
 
 TEST(InputsErrors, NaNIsRejected) {

@@ -9,6 +9,7 @@ al.), with the engine itself inside Python.
 See docs/python.md.
 """
 
+from . import _ewhflex
 from ._ewhflex import InputError
 from ._paths import DATA_DIR as _BUILT_DATA_DIR
 from ._result import Result, SweepResult
@@ -25,3 +26,7 @@ def data_dir():
     one this package was built or installed with."""
     import os
     return os.environ.get("EWHFLEX_DATA_DIR") or _BUILT_DATA_DIR
+
+
+# The engine looks for its data next to its executable, which here is python3: tell it.
+_ewhflex.set_data_dir(data_dir())

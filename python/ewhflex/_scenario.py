@@ -5,9 +5,6 @@ import os
 
 from . import _ewhflex
 
-_TABLE_ORDER = ["run", "thermal", "demand", "room", "flexibility", "data"]
-
-
 def _toml_value(value):
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -26,7 +23,7 @@ class _TableView:
         object.__setattr__(self, "_table", table)
 
     def _values(self):
-        return self._scenario._handle.values()[self._table]
+        return self._scenario.to_dict()[self._table]
 
     def __getattr__(self, key):
         values = self._values()
@@ -80,25 +77,29 @@ class Scenario:
         return Scenario(copy.copy(self._handle))
 
     def to_dict(self):
-        """{table: {key: value}} of every parameter."""
-        return self._handle.values()
+        """{table: {key: value}} of every parameter (data paths absolute)."""
+        out = {}
+        for table, key, value, is_path in self._handle.parameters():
+            value = json.loads(value)
+            out.setdefault(table, {})[key] = os.path.abspath(value) if is_path else value
+        return out
 
     def to_toml(self):
         """Every parameter as a scenario file (data paths absolute, so it means the same
         scenario from any folder); floats in their shortest exact form."""
         lines = []
-        for table in _TABLE_ORDER + [t for t in self.to_dict() if t not in _TABLE_ORDER]:
+        for table, values in self.to_dict().items():
             lines += [f"[{table}]"] + [f"{key} = {_toml_value(value)}"
-                                       for key, value in self.to_dict()[table].items()] + [""]
+                                       for key, value in values.items()] + [""]
         return "\n".join(lines)
 
     def __getattr__(self, table):
-        if table.startswith("_") or table not in self._handle.values():
+        if table.startswith("_") or table not in self.to_dict():
             raise AttributeError(table)
         return _TableView(self, table)
 
     def __dir__(self):
-        return list(super().__dir__()) + list(self._handle.values())
+        return list(super().__dir__()) + list(self.to_dict())
 
     def __repr__(self):
         return f"ewhflex.Scenario({str(self.file)!r})"

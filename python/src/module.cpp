@@ -2,9 +2,11 @@
 // the package's pure-Python files.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 #include <tbb/info.h>
 
 #include "cancel.hpp"
+#include "data_location.hpp"
 #include "input_error.hpp"
 #include "kernel_table.hpp"
 #include "py_run.hpp"
@@ -59,6 +61,8 @@ PYBIND11_MODULE(_ewhflex, m) {
         }
     });
     m.def("info", &info);
+    m.def("set_data_dir", &ewhflex::set_data_dir_option, py::arg("path"),
+          "The data folder the engine uses (its --data-dir); call before the first run.");
     ewhflex::python::bind_scenario(m);
     ewhflex::python::bind_run(m);
 }

@@ -5,7 +5,7 @@
 
 #include "input_error.hpp"
 #include "scenario_override.hpp"
-#include "scenario_table.hpp"
+#include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 
 namespace ewhflex::python {
@@ -35,23 +35,6 @@ std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& 
                      "cannot use a value of type " +
                          std::string(py::str(value.get_type().attr("__name__"))) +
                          "; expected a bool, number, string, path or a list of them");
-}
-
-py::object to_python(const toml::node& n) {
-    if (const toml::array* a = n.as_array()) {
-        py::list out;
-        for (const toml::node& e : *a) out.append(to_python(e));
-        return out;
-    }
-    if (const toml::table* t = n.as_table()) {
-        py::dict out;
-        for (const auto& [key, value] : *t) out[py::str(std::string(key.str()))] = to_python(value);
-        return out;
-    }
-    if (n.is_boolean()) return py::bool_(*n.value<bool>());
-    if (n.is_integer()) return py::int_(*n.value<std::int64_t>());
-    if (n.is_floating_point()) return py::float_(*n.value<double>());
-    return py::str(*n.value<std::string>());
 }
 
 }  // namespace
@@ -86,15 +69,20 @@ void PyScenario::set(const std::string& dotted, const py::handle& value, const s
     root_ = std::move(root);
 }
 
-py::object PyScenario::values() const {
-    return to_python(scenario_table(resolved_));
+std::vector<std::tuple<std::string, std::string, std::string, bool>> PyScenario::parameters()
+    const {
+    std::vector<std::tuple<std::string, std::string, std::string, bool>> out;
+    for (const ScenarioParam& p : scenario_params())
+        out.emplace_back(p.table, p.key, param_value_json(p, resolved_),
+                         std::holds_alternative<Field<std::filesystem::path>>(p.member));
+    return out;
 }
 
 void bind_scenario(py::module_& m) {
     py::class_<PyScenario>(m, "_Scenario")
         .def_static("load", &PyScenario::load, py::arg("path"))
         .def("set", &PyScenario::set, py::arg("key"), py::arg("value"), py::arg("label") = "")
-        .def("values", &PyScenario::values)
+        .def("parameters", &PyScenario::parameters)
         .def_property_readonly("file", [](const PyScenario& s) { return s.resolved().file; })
         .def("__copy__", [](const PyScenario& s) { return PyScenario(s); });
 }

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "scenario.hpp"
 
@@ -23,7 +25,9 @@ class PyScenario {
     void set(const std::string& dotted, const pybind11::handle& value, const std::string& label);
 
     const Scenario& resolved() const { return resolved_; }
-    pybind11::object values() const;  // {table: {key: value}} for every parameter
+    // (table, key, value as JSON, whether it is a file path) of every parameter, in the order
+    // of the parameter descriptors.
+    std::vector<std::tuple<std::string, std::string, std::string, bool>> parameters() const;
 
   private:
     std::filesystem::path file_;

@@ -46,7 +46,7 @@ def plot_sensitivity(plt, saver, sens, slug, has_band):
                 if c == 0:
                     ax.set_ylabel(_sens_ylabel(d))
                 if r == len(directions) - 1:
-                    ax.set_xlabel(axis_label(a))
+                    ax.set_xlabel(axis_label(a, cases.labels))
             if len(combos) > 1:
                 column_legends.append((c, f"marker: {', '.join(others)}", [
                     Line2D([], [], color="#444444", marker=COMBO_MARKERS[k % len(COMBO_MARKERS)],
@@ -78,7 +78,7 @@ def plot_sensitivity(plt, saver, sens, slug, has_band):
                 ax.set_title(head + _combo_label(others, combo, cases), fontsize=10)
                 ax.set_ylabel(_sens_ylabel(d).replace("Peak ", "Peak\n"))  # columns differ
                 if r == nrows - 1:
-                    ax.set_xlabel(axis_label(a))
+                    ax.set_xlabel(axis_label(a, cases.labels))
         for c in range(len(directions)):
             _zero_floor(axs[0][c])
         _layout_with_title(fig, f"Sensitivity of peak flexibility to {a} — {area}")
