@@ -48,12 +48,14 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
         DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
 install(TARGETS ewhflex_python LIBRARY DESTINATION ${EWHFLEX_PYTHON_INSTALL_DIR}/ewhflex)
 
-# The package's tests (pytest from Debian), with Debian's python3 and the build tree's package.
+# The package's tests (pytest from Debian), with Debian's python3 and the build tree's package;
+# the docs' worked example (a year of Italy) is a test of its own so that ctest -j runs it
+# beside the others.
 if(EWHFLEX_BUILD_TESTS)
-  add_test(NAME python_module
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-            ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python_module PROPERTIES
+  set(pytest ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  add_test(NAME python_module COMMAND ${pytest} -k "not test_worked_example")
+  add_test(NAME python_docs_example COMMAND ${pytest} -k test_worked_example)
+  set_tests_properties(python_module python_docs_example PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EWHFLEX_CLI=$<TARGET_FILE:ewhflex>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 900)
 endif()

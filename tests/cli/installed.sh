@@ -18,6 +18,16 @@ run_installed() {
         --months 2 --out out
     test -s out/flexibility.csv && test -s out/profiles.csv
     echo "installed ewhflex ran from an empty folder"
+    # The Python package, when built: Debian's python3 from the same empty folder.
+    for site in "$tmp"/prefix/lib/python3*/dist-packages; do
+        [[ -d $site/ewhflex ]] || continue
+        env -u EWHFLEX_DATA_DIR PYTHONPATH="$site" /usr/bin/python3 -c "
+import ewhflex
+assert ewhflex.data_dir() == '$tmp/prefix/share/ewhflex', ewhflex.data_dir()
+r = ewhflex.run(heaters=256, months=[2], areas=['Sicily'])
+assert len(r.flexibility) > 0"
+        echo "installed ewhflex package ran from an empty folder"
+    done
 }
 if unshare --mount true 2>/dev/null; then
     export -f run_installed
