@@ -141,7 +141,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     const double delta = s.half_band_c();
     const std::size_t months = s.months.size();
 
-    r.quarter_p99_l = quarter_volume_p99_l(draws, s.seed, s.t0min_profiles);
+    r.quarter_p99_l = quarter_volume_p99_l(draws, s.seed, s.t0min_profiles, progress.cancel);
     for (const EwhClass& c : in.classes) {
         std::vector<SetPoints> per_month;
         for (int month : s.months) {

@@ -83,7 +83,8 @@ struct ModelRun {
 
 struct Progress {
     std::function<void(int done, int total)> on_simulation_done;  // one per sub-aggregate type
-    // When set, polled between heater blocks: run_model then throws Cancelled (cancel.hpp).
+    // When set, polled between heater blocks (and chunks of T_0^min profiles): run_model then
+    // throws Cancelled (cancel.hpp).
     const std::atomic<bool>* cancel = nullptr;
 };
 

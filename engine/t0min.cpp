@@ -9,6 +9,8 @@
 #include <queue>
 #include <vector>
 
+#include "cancel.hpp"
+
 namespace ewhflex {
 namespace {
 
@@ -42,7 +44,8 @@ class TopValues {
 
 }  // namespace
 
-QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles) {
+QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles,
+                                    const std::atomic<bool>* cancel) {
     // Nearest rank: the value at rank ceil(0.99 L) in ascending order, i.e. the smallest of
     // the L - ceil(0.99 L) + 1 largest values.
     const long rank = (99 * profiles + 99) / 100;
@@ -53,6 +56,7 @@ QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, 
 
     constexpr long CHUNK = 4096;
     tbb::parallel_for(tbb::blocked_range<long>(0, profiles, CHUNK), [&](const auto& range) {
+        throw_if_cancelled(cancel);
         PerQuarter& top = local.local();
         for (long j = range.begin(); j < range.end(); ++j) {
             QuarterVolumes volume{};

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "draw_model.hpp"
@@ -14,7 +15,9 @@ using QuarterVolumes = std::array<double, QUARTERS_PER_DAY>;
 // W~_99(q): the nearest-rank 99th percentile, over `profiles` one-day draw profiles, of the
 // mixed volume drawn in each quarter hour (eq. (7) without the dimensionally wrong factor 15;
 // draws running past midnight are cut). Depends on the draw model only, not on class or month.
-QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles);
+// `cancel`, when given, is polled between chunks of profiles (throws Cancelled, cancel.hpp).
+QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles,
+                                    const std::atomic<bool>* cancel = nullptr);
 
 // eq. (10) in closed form: T_0^min(q) = T_o + (T* - T_o) k / W_0(k), k = W~_99(q)/V, and
 // eq. (11): the maximum over all 96 quarters.
