@@ -56,9 +56,10 @@ QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, 
 
     constexpr long CHUNK = 4096;
     tbb::parallel_for(tbb::blocked_range<long>(0, profiles, CHUNK), [&](const auto& range) {
-        throw_if_cancelled(cancel);
         PerQuarter& top = local.local();
         for (long j = range.begin(); j < range.end(); ++j) {
+            // TBB's ranges hold many chunks: poll often enough to stop within milliseconds.
+            if (j % CHUNK == 0) throw_if_cancelled(cancel);
             QuarterVolumes volume{};
             model.for_each_draw(seed, Stream::T0minDraws, 0, std::uint32_t(j), 0,
                                 [&](const Draw& d) {
