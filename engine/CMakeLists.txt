@@ -15,7 +15,9 @@ add_library(ewhflex_engine STATIC
   output_tables.cpp
   output_dir.cpp
   result_tables.cpp
+  run_files.cpp
   scenario.cpp
+  scenario_override.cpp
   scenario_params.cpp
   sha256.cpp
   simulation.cpp

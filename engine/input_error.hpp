@@ -1,5 +1,6 @@
 // The one exception type for bad input: it names the file, the line (and column where it
-// applies), the offending value and what was expected. The command line maps it to exit 2.
+// applies), the offending value and what was expected. The command line maps it to exit 2;
+// the Python module raises it as ewhflex.InputError with the same parts.
 #pragma once
 
 #include <stdexcept>

@@ -9,6 +9,8 @@
 #include <queue>
 #include <vector>
 
+#include "cancel.hpp"
+
 namespace ewhflex {
 namespace {
 
@@ -42,7 +44,8 @@ class TopValues {
 
 }  // namespace
 
-QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles) {
+QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, long profiles,
+                                    const std::atomic<bool>* cancel) {
     // Nearest rank: the value at rank ceil(0.99 L) in ascending order, i.e. the smallest of
     // the L - ceil(0.99 L) + 1 largest values.
     const long rank = (99 * profiles + 99) / 100;
@@ -55,6 +58,8 @@ QuarterVolumes quarter_volume_p99_l(const DrawModel& model, std::uint32_t seed, 
     tbb::parallel_for(tbb::blocked_range<long>(0, profiles, CHUNK), [&](const auto& range) {
         PerQuarter& top = local.local();
         for (long j = range.begin(); j < range.end(); ++j) {
+            // TBB's ranges hold many chunks: poll often enough to stop within milliseconds.
+            if (j % CHUNK == 0) throw_if_cancelled(cancel);
             QuarterVolumes volume{};
             model.for_each_draw(seed, Stream::T0minDraws, 0, std::uint32_t(j), 0,
                                 [&](const Draw& d) {
