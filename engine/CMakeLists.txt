@@ -1,8 +1,12 @@
 # Orchestration, data loading and outputs; baseline flags only.
 add_library(ewhflex_engine STATIC
+  activation.cpp
   block_inputs.cpp
   csv_table.cpp
   draw_model.cpp
+  event_block.cpp
+  event_results.cpp
+  event_tables.cpp
   flexibility.cpp
   input_error.cpp
   inputs.cpp

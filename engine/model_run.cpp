@@ -176,8 +176,27 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     r.tallies.assign(r.types.size(), MonthTallies(months));
     std::vector<std::vector<MonthTallies>> replica_tallies(
         std::size_t(replicas), std::vector<MonthTallies>(r.types.size(), MonthTallies(months)));
+    r.nominal_mw =
+        Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
+    for (std::size_t a = 0; a < s.areas.size(); ++a) {
+        const Area& area = in.area(s.areas[a]);
+        for (std::size_t t = 0; t < r.types.size(); ++t)
+            r.nominal_mw(Eigen::Index(a), Eigen::Index(t)) =
+                area.installed_mw * area.zone_percent[r.types[t].zone] / 100.0 *
+                in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
+    }
+    const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
+    const std::vector<EventSpec> event_specs = scenario_events(s.activation);
+    const bool events = !event_specs.empty();
+    // Event tallies are large (events x minutes x replicas per type): each type's are added
+    // into the areas as soon as it finishes, in type order, so the types run one after the
+    // other (their heater blocks still run in parallel) and the sums do not depend on timing.
+    // The cache holds operating conditions only, so event runs do not use it.
+    EventAccumulator event_sums(event_specs, s.areas.size(), months, replica_n, s.heaters,
+                                s.measured_days);
+    if (events) cache = nullptr;
     std::atomic<int> done{0};
-    tbb::parallel_for(0, total, [&](int t) {
+    const auto run_type = [&](int t) {
         const SubaggregateType& type = r.types[std::size_t(t)];
         const EwhClass& c = in.classes[type.ewh_class];
         const std::string key =
@@ -186,7 +205,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
         std::optional<SimulationCache::Entry> cached;
         if (cache) cached = cache->find(key);
         if (!cached) {
-            SimulationSetup setup{type.type_id, {}};
+            SimulationSetup setup{type.type_id, {}, {}};
             // condition_of[mi][oc]: the stepped condition of (month, OC). A min-OC clamped to
             // the base set-point is the base-OC itself (same households, same parameters, so
             // the same bits): it is stepped once.
@@ -206,8 +225,18 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                     condition_of[mi][oc] = setup.conditions.size();
                     setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint[oc]));
                 }
+                for (const EventSpec& e : event_specs)
+                    setup.activation.events.push_back(
+                        {condition_of[mi][BASE],
+                         condition_of[mi][e.direction == Direction::Up ? MAX : MIN], e.start_min,
+                         e.window_min, e.length_min()});
             }
+            setup.activation.ramp_min = s.activation.ramp_min;
+            setup.activation.release_min = s.activation.release_min;
             const SimulationResult result = simulate(s, draws, setup, kernel);
+            if (events)
+                event_sums.add_type(r.nominal_mw.col(Eigen::Index(t)), c.power_w,
+                                    result.event_replica);
             cached = SimulationCache::Entry{
                 MonthTallies(months),
                 std::vector<MonthTallies>(std::size_t(replicas), MonthTallies(months))};
@@ -226,22 +255,16 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             replica_tallies[std::size_t(rep)][std::size_t(t)] = cached->replicas[std::size_t(rep)];
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
-    });
+    };
+    if (events)
+        for (int t = 0; t < total; ++t) run_type(t);
+    else
+        tbb::parallel_for(0, total, run_type);
     // Every type ran. Reading the count also orders this thread after every task in a way
     // ThreadSanitizer sees: Debian's libtbb is not instrumented, so TBB's own join is not.
     if (done.load(std::memory_order_acquire) != total)
         throw std::logic_error("run_model: not every sub-aggregate type was simulated");
 
-    r.nominal_mw =
-        Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));
-    for (std::size_t a = 0; a < s.areas.size(); ++a) {
-        const Area& area = in.area(s.areas[a]);
-        for (std::size_t t = 0; t < r.types.size(); ++t)
-            r.nominal_mw(Eigen::Index(a), Eigen::Index(t)) =
-                area.installed_mw * area.zone_percent[r.types[t].zone] / 100.0 *
-                in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
-    }
-    const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
     const AreaProfiles full =
         area_profiles(r.nominal_mw, r.tallies, double(s.heaters) * s.measured_days);
     std::vector<AreaProfiles> parts;
@@ -264,6 +287,14 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             am.down = flexibility_with_interval(s, full[a][mi], parts, a, mi, BASE, MIN, interval);
             r.area_months.push_back(std::move(am));
         }
+    }
+    if (events) {
+        std::vector<std::vector<std::array<std::vector<double>, 2>>> margins(s.areas.size());
+        for (std::size_t a = 0; a < s.areas.size(); ++a)
+            for (std::size_t mi = 0; mi < months; ++mi)
+                margins[a].push_back(
+                    {margin(full[a][mi], MAX, BASE), margin(full[a][mi], BASE, MIN)});
+        r.events = event_sums.results(s.months, margins, interval);
     }
     return r;
 }

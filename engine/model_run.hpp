@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "event_results.hpp"
 #include "flexibility.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
@@ -79,6 +80,9 @@ struct ModelRun {
     // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
     Eigen::MatrixXd nominal_mw;
     std::vector<AreaMonth> area_months;  // ordered by area, then month
+    // Activation events, ordered by area, month, direction, start, window; empty without an
+    // [activation] table.
+    std::vector<EventResult> events;
 };
 
 struct Progress {

@@ -17,6 +17,7 @@ enum class Stream : std::uint32_t {
     Household = 1,    // room thresholds, cooling, initial temperature and thermostat
     HeaterDraws = 2,  // hot-water draws of the simulated heaters
     T0minDraws = 3,   // the L draw profiles of the T_0^min percentile (Sec. II.E)
+    Activation = 4,   // each heater's switch and release delay in staggered events
 };
 
 using PhiloxWords = std::array<std::uint32_t, 4>;

@@ -25,6 +25,9 @@ const std::map<std::string, std::vector<std::string>>& schema() {
         {"demand", {"daily_volume_l", "draw_duration_min", "draw_flow_lpm"}},
         {"room", {"cooled_share", "min_temp_c", "max_temp_c"}},
         {"flexibility", {"windows_min", "start_step_min"}},
+        {"activation",
+         {"directions", "start_min", "start_step_min", "windows_min", "horizon_min", "ramp_min",
+          "release_min"}},
         {"data", {"classes", "areas", "ambient", "cold_water", "hot_water_share"}},
     };
     return s;
@@ -137,6 +140,10 @@ class Reader {
         out = p.lexically_normal();
     }
 
+    [[noreturn]] void fail_at(const char* table, const char* key, const std::string& msg) const {
+        fail(*find(table, key), msg);
+    }
+
   private:
     static std::string name(const char* table, const char* key) {
         return std::string(table) + "." + key;
@@ -191,7 +198,48 @@ class Reader {
     std::map<std::string, Scenario::Source>& sources_;
 };
 
+template <class Fail>
+void validate_activation(const Scenario& s, const Fail& fail_at) {
+    const Activation& a = s.activation;
+    if (!a.enabled) return;
+    for (const std::string& d : a.directions)
+        if (d != "up" && d != "down")
+            fail_at("activation.directions",
+                    "activation.directions contains '" + d + "'; expected \"up\" and/or \"down\"");
+    if (a.start_min.empty() && 1440 % a.start_step_min != 0)
+        fail_at("activation.start_step_min",
+                "activation.start_step_min = " + std::to_string(a.start_step_min) +
+                    " does not divide the 1440 minutes of a day");
+    for (int w : a.windows_min) {
+        if (w + a.horizon_min > 1440)
+            fail_at("activation.windows_min",
+                    "window " + std::to_string(w) + " min + horizon_min " +
+                        std::to_string(a.horizon_min) +
+                        " min exceed 1440: an event may run at most into the next day");
+        if (a.ramp_min > w)
+            fail_at("activation.ramp_min",
+                    "activation.ramp_min = " + std::to_string(a.ramp_min) +
+                        " is longer than the window of " + std::to_string(w) +
+                        " min; expected every heater to switch before the release");
+    }
+    if (a.release_min > a.horizon_min)
+        fail_at("activation.release_min",
+                "activation.release_min = " + std::to_string(a.release_min) +
+                    " is longer than horizon_min = " + std::to_string(a.horizon_min));
+}
+
 }  // namespace
+
+std::vector<int> Activation::starts() const {
+    if (!start_min.empty()) {
+        std::vector<int> sorted = start_min;
+        std::sort(sorted.begin(), sorted.end());
+        return sorted;
+    }
+    std::vector<int> all;
+    for (int m = 0; m < 1440; m += start_step_min) all.push_back(m);
+    return all;
+}
 
 std::filesystem::path default_scenario_path() {
     return std::filesystem::path(EWHFLEX_DATA_DIR) / "scenarios" / "paper.toml";
@@ -264,6 +312,22 @@ Scenario scenario_from_table(const toml::table& root, const std::filesystem::pat
     r.int_list("flexibility", "windows_min", s.windows_min, 1, 180);
     r.integer("flexibility", "start_step_min", s.start_step_min, 1, 1440);
 
+    if (root.contains("activation")) {
+        Activation& a = s.activation;
+        a.enabled = true;
+        r.string_list("activation", "directions", a.directions);
+        r.int_list("activation", "start_min", a.start_min, 0, 1439);
+        r.integer("activation", "start_step_min", a.start_step_min, 1, 1440);
+        r.int_list("activation", "windows_min", a.windows_min, 1, 1440);
+        r.integer("activation", "horizon_min", a.horizon_min, 1, 1440);
+        r.integer("activation", "ramp_min", a.ramp_min, 0, 1440);
+        r.integer("activation", "release_min", a.release_min, 0, 1440);
+        if (!a.start_min.empty() && s.sources.contains("activation.start_step_min"))
+            r.fail_at("activation", "start_step_min",
+                      "give either activation.start_min (a list) or activation.start_step_min "
+                      "(every k minutes), not both");
+    }
+
     r.path("data", "classes", s.classes_csv, dir);
     r.path("data", "areas", s.areas_csv, dir);
     r.path("data", "ambient", s.ambient_csv, dir);
@@ -312,6 +376,7 @@ void validate_scenario(const Scenario& s) {
     if (s.heaters < 1 || s.heaters > 100000000)
         fail_at("run.heaters",
                 "heaters = " + std::to_string(s.heaters) + " is out of range, expected 1 to 10^8");
+    validate_activation(s, fail_at);
     for (std::size_t i = 0; i < s.areas.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (s.areas[i] == s.areas[j])

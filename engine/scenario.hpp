@@ -16,6 +16,22 @@ struct Range {
     double hi = 0.0;
 };
 
+// Activation events (docs/model.md, "Activation events"): the product directions x starts x
+// windows, each run beside the base until start + window + horizon.
+struct Activation {
+    bool enabled = false;  // the scenario has an [activation] table
+    std::vector<std::string> directions{"up", "down"};
+    std::vector<int> start_min;  // minutes of the day; empty: every start_step_min
+    int start_step_min = 60;
+    std::vector<int> windows_min{60};
+    int horizon_min = 720;  // H
+    int ramp_min = 0;       // heater i switches at start + U{0..ramp-1}
+    int release_min = 0;    // and returns at start + window + U{0..release-1}
+
+    // The event start minutes, ascending.
+    std::vector<int> starts() const;
+};
+
 struct Scenario {
     std::filesystem::path file;  // empty for the built-in defaults
 
@@ -50,6 +66,9 @@ struct Scenario {
     // [flexibility]
     std::vector<int> windows_min{15, 30, 45, 60};
     int start_step_min = 15;
+
+    // [activation]
+    Activation activation;
 
     // [data]
     std::filesystem::path classes_csv;

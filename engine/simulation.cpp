@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "block_inputs.hpp"
+#include "event_block.hpp"
 
 namespace ewhflex {
 
@@ -24,19 +25,30 @@ namespace {
 
 // What one worker thread reuses from block to block: nothing here outlives a block's result.
 struct Workspace {
-    Workspace(int max_duration, std::size_t conditions, int replicas)
+    Workspace(int max_duration, const SimulationSetup& setup, int replicas)
         : flows(max_duration),
-          state(conditions),
-          on_count(conditions),
-          pass(conditions),
-          tally(std::size_t(replicas), std::vector<ConditionTally>(conditions)) {}
+          tomorrow(max_duration),
+          state(setup.conditions.size()),
+          on_count(setup.conditions.size()),
+          pass(setup.conditions.size()),
+          tally(std::size_t(replicas), std::vector<ConditionTally>(setup.conditions.size())),
+          events(setup.activation, setup.conditions) {
+        for (int r = 0; r < (setup.activation.events.empty() ? 0 : replicas); ++r) {
+            event_tally.emplace_back();
+            for (const EventCondition& e : setup.activation.events)
+                event_tally.back().emplace_back(e.length_min);
+        }
+    }
     FlowRows flows;
+    FlowRows tomorrow;  // the next day's flows, for events that run past midnight
     kernels::HouseholdBlock households{};
     kernels::ThermalBlock initial{};
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
     std::vector<kernels::BlockCondition> pass;       // every condition, stepped in one kernel call
     std::vector<std::vector<ConditionTally>> tally;  // [replica][condition]
+    BlockEvents events;
+    std::vector<std::vector<EventTally>> event_tally;  // [replica][event]
 };
 
 void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
@@ -47,15 +59,41 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
     w.flows.clear();
     const std::size_t conditions = setup.conditions.size();
     const int days = s.warmup_days + s.measured_days;
+    const bool events = !setup.activation.events.empty();
+    if (events) w.events.start_block(id, kernel.philox_batch);
+    bool flows_ready = false;  // today's flows were made for yesterday's events
     for (int day = 0; day < days; ++day) {
-        w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
+        if (!flows_ready) w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
+        flows_ready = false;
         const bool measured = day >= s.warmup_days;
         for (std::size_t c = 0; c < conditions; ++c)
             w.pass[c] = {&setup.conditions[c], &w.state[c],
                          measured ? w.on_count[c].data() : nullptr};
-        kernel.step_block(w.households, w.flows.data(), {0, MINUTES_PER_DAY}, w.pass.data(),
+        if (!(measured && events)) {
+            kernel.step_block(w.households, w.flows.data(), {0, MINUTES_PER_DAY}, w.pass.data(),
+                              int(conditions));
+            w.flows.next_day();
+            continue;
+        }
+        // The day in pieces, keeping the base states at the event starts (call boundaries do
+        // not change bits), then the events on today's and tomorrow's flows.
+        int from = 0;
+        for (int minute : w.events.snapshot_minutes()) {
+            if (minute > from)
+                kernel.step_block(w.households, w.flows.data(), {from, minute}, w.pass.data(),
+                                  int(conditions));
+            w.events.snapshot(minute, w.state);
+            from = minute;
+        }
+        kernel.step_block(w.households, w.flows.data(), {from, MINUTES_PER_DAY}, w.pass.data(),
                           int(conditions));
-        w.flows.next_day();
+        w.tomorrow = w.flows;
+        w.tomorrow.next_day();
+        w.tomorrow.add_day(draws, id, std::uint32_t(day + 1), kernel.philox_batch);
+        w.events.run_day(kernel, w.households, w.flows, w.tomorrow,
+                         w.event_tally[std::size_t(replica)]);
+        std::swap(w.flows, w.tomorrow);
+        flows_ready = true;
     }
     for (std::size_t c = 0; c < conditions; ++c) {
         ConditionTally& t = w.tally[std::size_t(replica)][c];
@@ -75,7 +113,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
     const std::size_t conditions = setup.conditions.size();
     const int replicas = replicas_used(s);
     tbb::enumerable_thread_specific<Workspace> workspaces(
-        [&] { return Workspace(draws.max_duration_min(), conditions, replicas); });
+        [&] { return Workspace(draws.max_duration_min(), setup, replicas); });
     std::atomic<long> blocks_done{0};
     tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
         Workspace& w = workspaces.local();
@@ -93,13 +131,22 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
         throw std::logic_error("simulate: not every heater block was simulated");
     SimulationResult result{std::vector<ConditionTally>(conditions),
                             std::vector<std::vector<ConditionTally>>(
-                                std::size_t(replicas), std::vector<ConditionTally>(conditions))};
+                                std::size_t(replicas), std::vector<ConditionTally>(conditions)),
+                            {}};
     for (const Workspace& w : workspaces)
         for (std::size_t r = 0; r < result.replica.size(); ++r)
             for (std::size_t c = 0; c < conditions; ++c) {
                 result.replica[r][c].add(w.tally[r][c]);
                 result.total[c].add(w.tally[r][c]);
             }
+    result.event_replica.resize(setup.activation.events.empty() ? 0 : std::size_t(replicas));
+    for (std::size_t r = 0; r < result.event_replica.size(); ++r)
+        for (const EventCondition& e : setup.activation.events)
+            result.event_replica[r].emplace_back(e.length_min);
+    for (const Workspace& w : workspaces)
+        for (std::size_t r = 0; r < w.event_tally.size(); ++r)
+            for (std::size_t e = 0; e < w.event_tally[r].size(); ++e)
+                result.event_replica[r][e].add(w.event_tally[r][e]);
     return result;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "activation.hpp"
 #include "draw_model.hpp"
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
@@ -22,6 +23,7 @@ inline constexpr const char* OC_NAMES[OPERATING_CONDITIONS] = {"base", "max", "m
 struct SimulationSetup {
     std::uint32_t type_id;
     std::vector<kernels::StepParams> conditions;  // one per (month, operating condition)
+    ActivationSetup activation;                   // no events: none stepped
 };
 
 // Integer tallies of one condition: sums of 0/1 thermostat states and of episode counts are
@@ -39,8 +41,9 @@ struct ConditionTally {
 // (R = replicas_used()), so replicas are independent samples of about N/R heaters whose
 // spread gives the Monte Carlo uncertainty; their sum is the full-sample tally.
 struct SimulationResult {
-    std::vector<ConditionTally> total;                 // [condition]
-    std::vector<std::vector<ConditionTally>> replica;  // [replica][condition]
+    std::vector<ConditionTally> total;                   // [condition]
+    std::vector<std::vector<ConditionTally>> replica;    // [replica][condition]
+    std::vector<std::vector<EventTally>> event_replica;  // [replica][event]; empty: no events
 };
 
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "event_tables.hpp"
 #include "input_error.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
@@ -88,6 +89,15 @@ std::string read_file(const std::filesystem::path& p) {
     std::stringstream buffer;
     buffer << in.rdbuf();
     return buffer.str();
+}
+
+// The events a case asks for, in its fingerprint (empty without [activation], so that
+// fingerprints of sweeps without events stay as they were).
+std::string activation_key(const Activation& a) {
+    if (!a.enabled) return "";
+    return fmt::format(" activation={};{};{};{};{};{}", fmt::join(a.directions, ","),
+                       fmt::join(a.starts(), ","), fmt::join(a.windows_min, ","), a.horizon_min,
+                       a.ramp_min, a.release_min);
 }
 
 std::string case_folder(int index) {
@@ -191,7 +201,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         definition += simulation_key(c.scenario, c.inputs) +
                       " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
                       " windows=" + fmt::format("{}", fmt::join(c.scenario.windows_min, ";")) +
-                      " step=" + std::to_string(c.scenario.start_step_min) + "\n";
+                      " step=" + std::to_string(c.scenario.start_step_min) +
+                      activation_key(c.scenario.activation) + "\n";
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);
@@ -241,6 +252,10 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             out.stage("flexibility.csv", flexibility_csv(c.scenario, r));
             out.stage("subaggregates.csv", subaggregates_csv(c.scenario, c.inputs, r));
             out.stage("energy.csv", energy_csv(c.scenario, c.inputs, r));
+            if (c.scenario.activation.enabled) {
+                out.stage("events.csv", events_csv(c.scenario, r));
+                out.stage("activation.csv", activation_csv(c.scenario, r));
+            }
             out.stage("run.json",
                       run_json(c.scenario, c.inputs, r, {threads, std::string(kernel.name), wall}));
             nlohmann::ordered_json marker;
@@ -260,14 +275,17 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     std::string columns = "case";
     for (const std::string& axis : sweep.axes) columns += "," + axis;
     std::string cases = columns + "\n";
-    std::vector<std::string> combined(TABLES.size());
+    std::vector<std::string> tables = TABLES;
+    if (!sweep.cases.empty() && sweep.cases.front().scenario.activation.enabled)
+        tables.insert(tables.end(), {"events.csv", "activation.csv"});
+    std::vector<std::string> combined(tables.size());
     for (const SweepCase& c : sweep.cases) {
         std::string prefix = std::to_string(c.index);
         for (const std::string& v : c.values) prefix += "," + v;
         cases += prefix + "\n";
         const std::filesystem::path folder = out_dir / "cases" / case_folder(c.index);
-        for (std::size_t t = 0; t < TABLES.size(); ++t) {
-            const std::string text = read_file(folder / TABLES[t]);
+        for (std::size_t t = 0; t < tables.size(); ++t) {
+            const std::string text = read_file(folder / tables[t]);
             if (combined[t].empty())
                 combined[t] = columns + "," + text.substr(0, text.find('\n')) + "\n";
             append_rows(combined[t], text, prefix + ",");
@@ -275,7 +293,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     }
     OutputDir top(out_dir);
     top.stage("cases.csv", cases);
-    for (std::size_t t = 0; t < TABLES.size(); ++t) top.stage(TABLES[t], combined[t]);
+    for (std::size_t t = 0; t < tables.size(); ++t) top.stage(tables[t], combined[t]);
     top.commit();
 }
 

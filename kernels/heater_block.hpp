@@ -64,6 +64,19 @@ struct BlockCondition {
     std::int32_t* on_count;
 };
 
+// A condition whose set-point changes during a call, heater by heater (an activation event's
+// switch-on or release, docs/model.md section on events): heater i holds `from` before minute
+// switch_minute[i] of the call's day and `to` from it on. switch_minute may lie outside the
+// call's range (already switched, or not yet). The state's theta is relative to each heater's
+// current set-point. on_count is never null: events are always measured.
+struct TransitionCondition {
+    const StepParams* from;
+    const StepParams* to;
+    const float* switch_minute;  // BLOCK_HEATERS whole minutes, 64-byte aligned
+    ThermalBlock* state;
+    std::int32_t* on_count;
+};
+
 // A batch of Philox4x32-10 counters {c0, c1[i], c2, c3[i]} with one key {k0, k1}: the random
 // words of many heaters (or draws) at once. out[w * stride + i] receives word w of counter i.
 // The arrays hold `count` rounded up to a multiple of PHILOX_BATCH_ALIGN entries.
@@ -84,5 +97,8 @@ using PhiloxBatchFn = void (*)(const PhiloxBatch&);
 // alone. flow_rows: minute-major mixed flows, flow_rows[m * BLOCK_HEATERS + heater].
 using StepBlockFn = void (*)(const HouseholdBlock&, const float* flow_rows, MinuteRange,
                              const BlockCondition* conditions, int count);
+// Steps one condition of a block whose set-point changes inside `range`.
+using StepTransitionFn = void (*)(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                                  const TransitionCondition&);
 
 }  // namespace ewhflex::kernels

@@ -11,6 +11,11 @@ void step_block_avx2(const HouseholdBlock& hh, const float* flow_rows, MinuteRan
     step_block<xsimd::batch<float, xsimd::avx2>, 4>(hh, flow_rows, range, conditions, count);
 }
 
+void step_transition_avx2(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                          const TransitionCondition& condition) {
+    step_transition<xsimd::batch<float, xsimd::avx2>>(hh, flow_rows, range, condition);
+}
+
 void philox_batch_avx2(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b);
 }

@@ -11,6 +11,11 @@ void step_block_avx512bw(const HouseholdBlock& hh, const float* flow_rows, Minut
     step_block<xsimd::batch<float, xsimd::avx512bw>, 4>(hh, flow_rows, range, conditions, count);
 }
 
+void step_transition_avx512bw(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                              const TransitionCondition& condition) {
+    step_transition<xsimd::batch<float, xsimd::avx512bw>>(hh, flow_rows, range, condition);
+}
+
 void philox_batch_avx512bw(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(b);
 }

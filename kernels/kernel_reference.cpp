@@ -10,6 +10,11 @@ void step_block_reference(const HouseholdBlock& hh, const float* flow_rows, Minu
     step_block<float, 1>(hh, flow_rows, range, conditions, count);
 }
 
+void step_transition_reference(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                               const TransitionCondition& condition) {
+    step_transition<float>(hh, flow_rows, range, condition);
+}
+
 void philox_batch_reference(const PhiloxBatch& b) {
     philox_batch<std::uint32_t>(b);
 }

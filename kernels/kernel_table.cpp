@@ -53,9 +53,11 @@ bool has_avx512bw() {
 }
 
 constexpr std::array<Kernel, 3> TABLE{{
-    {"avx512bw", 16, step_block_avx512bw, philox_batch_avx512bw, has_avx512bw},
-    {"avx2", 8, step_block_avx2, philox_batch_avx2, has_avx2},
-    {"reference", 1, step_block_reference, philox_batch_reference, always},
+    {"avx512bw", 16, step_block_avx512bw, step_transition_avx512bw, philox_batch_avx512bw,
+     has_avx512bw},
+    {"avx2", 8, step_block_avx2, step_transition_avx2, philox_batch_avx2, has_avx2},
+    {"reference", 1, step_block_reference, step_transition_reference, philox_batch_reference,
+     always},
 }};
 
 }  // namespace

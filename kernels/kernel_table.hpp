@@ -14,6 +14,7 @@ struct Kernel {
     std::string_view name;  // "reference", "avx2", "avx512bw"
     int lanes;              // heaters per vector register
     StepBlockFn step_block;
+    StepTransitionFn step_transition;
     PhiloxBatchFn philox_batch;
     bool (*available)();  // CPUID and XCR0 (OS saves the registers)
 };

@@ -13,6 +13,13 @@ void step_block_avx2(const HouseholdBlock&, const float* flow_rows, MinuteRange,
 void step_block_avx512bw(const HouseholdBlock&, const float* flow_rows, MinuteRange,
                          const BlockCondition* conditions, int count);
 
+void step_transition_reference(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                               const TransitionCondition&);
+void step_transition_avx2(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                          const TransitionCondition&);
+void step_transition_avx512bw(const HouseholdBlock&, const float* flow_rows, MinuteRange,
+                              const TransitionCondition&);
+
 void philox_batch_reference(const PhiloxBatch&);
 void philox_batch_avx2(const PhiloxBatch&);
 void philox_batch_avx512bw(const PhiloxBatch&);

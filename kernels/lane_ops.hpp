@@ -27,6 +27,9 @@ inline void store_lanes(float* p, float v) {
 inline float select(bool m, float a, float b) {
     return m ? a : b;
 }
+inline bool select_mask(bool m, bool a, bool b) {
+    return m ? a : b;
+}
 inline bool mask_and(bool a, bool b) {
     return a && b;
 }
@@ -56,6 +59,12 @@ template <class A>
 inline xsimd::batch<float, A> select(xsimd::batch_bool<float, A> m, xsimd::batch<float, A> a,
                                      xsimd::batch<float, A> b) {
     return xsimd::select(m, a, b);
+}
+template <class A>
+inline xsimd::batch_bool<float, A> select_mask(xsimd::batch_bool<float, A> m,
+                                               xsimd::batch_bool<float, A> a,
+                                               xsimd::batch_bool<float, A> b) {
+    return (m & a) | ((!m) & b);
 }
 template <class A>
 inline xsimd::batch_bool<float, A> mask_and(xsimd::batch_bool<float, A> a,

@@ -81,6 +81,13 @@ inline void start_episodes(const StepConstants<F>& p, LaneGroup<F>& g, Mask<F> s
     }
 }
 
+// eq. (2): off above the band, on below it, unchanged inside. Applied to the new temperature
+// after every step, and at a set-point change to the temperature relative to the new band.
+template <class F>
+inline Mask<F> thermostat(const StepConstants<F>& p, F theta_c, Mask<F> on) {
+    return mask_or(theta_c < p.minus_half_band_c, mask_and(on, theta_c <= p.half_band_c));
+}
+
 // Steps 3-5 of SPEC.md section 2. The power of the minute is the `on` mask as it was before
 // this call (step 6), which the caller counts.
 template <class F>
@@ -96,8 +103,7 @@ inline void heat_and_switch(const StepConstants<F>& p, LaneGroup<F>& g, F flow_l
     const F after_room_loss = g.theta_c + g.room_gain_c;
     const F gained = select(g.on, after_room_loss + p.heat_c_per_min, after_room_loss);
     g.theta_c = gained - (loss + drain);
-    // eq. (2), hysteresis on the new temperature.
-    g.on = mask_or(g.theta_c < p.minus_half_band_c, mask_and(g.on, g.theta_c <= p.half_band_c));
+    g.on = thermostat<F>(p, g.theta_c, g.on);
 }
 
 template <class F>
@@ -240,6 +246,67 @@ inline void step_block(const HouseholdBlock& hh, const float* flow_rows, MinuteR
         else
             step_pass<F, GROUPS, false>(hh, flow_rows, range, c, n);
         first += n;
+    }
+}
+
+// Per lane, the constants of `to` where the heater has switched and of `from` elsewhere. The
+// values are those a uniform call would splat, so a lane's bits do not depend on whether its
+// minute ran here or in step_block.
+template <class F>
+inline StepConstants<F> select_constants(Mask<F> switched, const StepConstants<F>& to,
+                                         const StepConstants<F>& from) {
+    auto pick = [switched](F a, F b) { return select(switched, a, b); };
+    return {pick(to.loss_per_min, from.loss_per_min),
+            pick(to.draw_per_lpm, from.draw_per_lpm),
+            pick(to.heat_c_per_min, from.heat_c_per_min),
+            pick(to.half_band_c, from.half_band_c),
+            pick(to.minus_half_band_c, from.minus_half_band_c),
+            pick(to.cold_offset_c, from.cold_offset_c),
+            pick(to.desired_offset_c, from.desired_offset_c),
+            pick(to.desired_minus_cold_c, from.desired_minus_cold_c),
+            pick(to.setpoint_c, from.setpoint_c)};
+}
+
+// One condition through minutes in which heaters change set-point, each at its own minute:
+// the path of an event's switch-on and release only (step_block keeps the common path free of
+// per-lane set-points). At a heater's switch minute the tank temperature is unchanged, so
+// theta = T - T_sp moves by T_sp,from - T_sp,to, and the thermostat decides again on the new
+// band before the minute's power is counted. The room-loss term depends on the set-point, so
+// it is formed every minute, by the same operations enter_hour uses once an hour.
+template <class F>
+inline void step_transition(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
+                            const TransitionCondition& t) {
+    constexpr int W = LANES<F>;
+    const StepConstants<F> from = step_constants<F>(*t.from);
+    const StepConstants<F> to = step_constants<F>(*t.to);
+    const F shift(t.from->setpoint_c - t.to->setpoint_c);
+    ThermalBlock& st = *t.state;
+    for (int h = 0; h < BLOCK_HEATERS && h < hh.active_heaters; h += W) {
+        const F switch_minute = load_lanes(t.switch_minute + h, F{});
+        const unsigned active_bits = active_lane_bits<F>(hh, h);
+        LaneGroup<F> g;
+        g.theta_c = load_lanes(st.theta_c + h, F{});
+        g.hot_draw = hot_draw_of(from, load_lanes(st.hot_fraction + h, F{}));
+        g.on = load_lanes(st.on + h, F{}) > F(0.5f);
+        Mask<F> was_drawing = load_lanes(st.was_drawing + h, F{}) > F(0.0f);
+        for (int m = range.begin; m < range.end; ++m) {
+            const F minute = F(float(m));
+            const Mask<F> switching = minute == switch_minute;
+            const StepConstants<F> p = select_constants(minute >= switch_minute, to, from);
+            g.theta_c = select(switching, g.theta_c + shift, g.theta_c);
+            g.on = select_mask(switching, thermostat<F>(p, g.theta_c, g.on), g.on);
+            enter_hour<F>(p, hh, h, t.to->ambient_c[m / 60], g);
+            const F flow = load_lanes(flow_rows + m * BLOCK_HEATERS + h, F{});
+            const Mask<F> drawing = flow > F(0.0f);
+            const Mask<F> start = mask_and(drawing, mask_not(was_drawing));
+            if (any_lane(start)) start_episodes<F, true>(p, g, start, st, h);
+            was_drawing = drawing;
+            t.on_count[m] += std::popcount(lane_bits(g.on) & active_bits);
+            heat_and_switch<F>(p, g, flow);
+        }
+        store_lanes(st.theta_c + h, g.theta_c);
+        store_lanes(st.was_drawing + h, select(was_drawing, F(1.0f), F(0.0f)));
+        store_lanes(st.on + h, select(g.on, F(1.0f), F(0.0f)));
     }
 }
 

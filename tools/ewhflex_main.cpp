@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 
+#include "event_tables.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
@@ -151,13 +152,18 @@ int command_run(const RunOptions& o) {
     out.stage("flexibility.csv", flexibility_csv(s, r));
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
     out.stage("energy.csv", energy_csv(s, in, r));
+    if (s.activation.enabled) {
+        out.stage("events.csv", events_csv(s, r));
+        out.stage("activation.csv", activation_csv(s, r));
+    }
     out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
     out.commit();
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
         std::cout << run_summary(s, r);
         std::cout << "wrote " << out.path().string()
-                  << "/{profiles,flexibility,subaggregates,energy}.csv"
+                  << "/{profiles,flexibility,subaggregates,energy"
+                  << (s.activation.enabled ? ",events,activation" : "") << "}.csv"
                   << " and run.json in " << wall << " s\n";
     }
     return 0;

@@ -1,0 +1,27 @@
+#include "activation.hpp"
+
+namespace ewhflex {
+
+std::vector<EventSpec> scenario_events(const Activation& a) {
+    std::vector<EventSpec> events;
+    if (!a.enabled) return events;
+    for (const std::string& d : a.directions)
+        for (int start : a.starts())
+            for (int window : a.windows_min)
+                events.push_back(
+                    {d == "up" ? Direction::Up : Direction::Down, start, window, a.horizon_min});
+    return events;
+}
+
+void EventTally::add(const EventTally& o) {
+    for (std::size_t t = 0; t < base_on.size(); ++t) {
+        base_on[t] += o.base_on[t];
+        event_on[t] += o.event_on[t];
+    }
+    base_episodes += o.base_episodes;
+    base_cold += o.base_cold;
+    event_episodes += o.event_episodes;
+    event_cold += o.event_cold;
+}
+
+}  // namespace ewhflex

@@ -1,0 +1,58 @@
+// Activation events (docs/model.md, "Activation events"): what one type's simulation steps
+// beside its operating conditions, and the integer tallies it returns. An event is a
+// set-point schedule of its own: the base set-point until its start, the held set-point (the
+// max-OC for up, the min-OC for down) over its window, the base again until the horizon ends.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace ewhflex {
+
+enum class Direction { Up, Down };
+inline const char* direction_name(Direction d) {
+    return d == Direction::Up ? "up" : "down";
+}
+
+// One event of a scenario without its area and month: directions x starts x windows, in this
+// order (direction slowest).
+struct EventSpec {
+    Direction direction;
+    int start_min;   // tau, minute of the measured day
+    int window_min;  // Delta t
+    int horizon_min;
+    int length_min() const { return window_min + horizon_min; }
+    int sign() const { return direction == Direction::Up ? 1 : -1; }
+};
+std::vector<EventSpec> scenario_events(const Activation& a);
+
+// One event of one month in a type's simulation: indices into SimulationSetup::conditions.
+struct EventCondition {
+    std::size_t base;  // the month's base-OC
+    std::size_t held;  // the month's max-OC (up) or min-OC (down); the base if min is clamped
+    int start_min;
+    int window_min;
+    int length_min;
+};
+
+struct ActivationSetup {
+    std::vector<EventCondition> events;
+    int ramp_min = 0;
+    int release_min = 0;
+};
+
+// Integer tallies of one event, summed over heaters and measured days: exact, so blocks add in
+// any order. Minute t counts from the event's start, t = 0 .. length - 1.
+struct EventTally {
+    std::vector<std::int64_t> base_on, event_on;
+    std::int64_t base_episodes = 0, base_cold = 0, event_episodes = 0, event_cold = 0;
+
+    explicit EventTally(int length_min = 0)
+        : base_on(std::size_t(length_min), 0), event_on(std::size_t(length_min), 0) {}
+    void add(const EventTally& other);
+};
+
+}  // namespace ewhflex

@@ -1,0 +1,38 @@
+#include "event_tables.hpp"
+
+#include <fmt/format.h>
+
+namespace ewhflex {
+
+std::string events_csv(const Scenario& s, const ModelRun& r) {
+    std::string out =
+        "area,month,direction,start_min,window_min,potential_mw,delivered_mw,delivered_lo_mw,"
+        "delivered_hi_mw,delivered_mean_mw,window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,"
+        "recovery_min,net_energy_mwh,cold_share_base,cold_share_event\n";
+    for (const EventResult& e : r.events)
+        out += fmt::format(
+            "{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.6f},"
+            "{:.6f},{:.6f}\n",
+            s.areas[e.area], e.month, direction_name(e.spec.direction), e.spec.start_min,
+            e.spec.window_min, e.potential_mw, e.delivered_mw, e.delivered_lo_mw, e.delivered_hi_mw,
+            e.delivered_mean_mw, e.window_energy_mwh, e.rebound_peak_mw, e.rebound_energy_mwh,
+            e.recovery_min, e.net_energy_mwh, e.cold_share_base, e.cold_share_event);
+    return out;
+}
+
+std::string activation_csv(const Scenario& s, const ModelRun& r) {
+    std::string out =
+        "area,month,direction,start_min,window_min,minute,base_mw,event_mw,delta_mw,"
+        "delta_se_mw\n";
+    for (const EventResult& e : r.events) {
+        const std::string key =
+            fmt::format("{},{},{},{},{}", s.areas[e.area], e.month,
+                        direction_name(e.spec.direction), e.spec.start_min, e.spec.window_min);
+        for (std::size_t m = 0; m < e.base_mw.size(); ++m)
+            out += fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f}\n", key, m, e.base_mw[m],
+                               e.event_mw[m], e.event_mw[m] - e.base_mw[m], e.delta_se_mw[m]);
+    }
+    return out;
+}
+
+}  // namespace ewhflex
