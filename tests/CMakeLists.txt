@@ -17,7 +17,8 @@ add_executable(ewhflex_tests
   test_interval.cpp
   test_energy.cpp
   test_sweep.cpp
-  test_rounding.cpp)
+  test_rounding.cpp
+  test_events.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off and EWHFLEX_DATA_DIR (the source tree's data/).
 target_link_libraries(ewhflex_tests PRIVATE ewhflex_flags ewhflex_engine GTest::gtest_main TBB::tbb)

@@ -1,0 +1,425 @@
+// Activation events (docs/model.md, "Activation events"): the set-point change in the kernels
+// (bit for bit against the reference, staggering included), the event beside its base in a
+// simulation (independence from other events, the next day's draws, thread counts), the
+// physics (per-heater energy balance, a long hold tending to the steady operating condition,
+// an event at the base set-point deviating by exactly zero) and the per-event metrics.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "block_inputs.hpp"
+#include "event_results.hpp"
+#include "kernel_table.hpp"
+#include "kernels.hpp"
+#include "model_run.hpp"
+#include "random_streams.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+namespace ewhflex {
+namespace {
+
+using kernels::BLOCK_HEATERS;
+using kernels::MINUTES_PER_DAY;
+using kernels::StepParams;
+using kernels::ThermalBlock;
+
+bool same_state(const ThermalBlock& a, const ThermalBlock& b, int active) {
+    for (int i = 0; i < active; ++i)
+        if (std::bit_cast<std::uint32_t>(a.theta_c[i]) !=
+                std::bit_cast<std::uint32_t>(b.theta_c[i]) ||
+            a.on[i] != b.on[i] || a.hot_fraction[i] != b.hot_fraction[i] ||
+            a.was_drawing[i] != b.was_drawing[i] || a.episodes[i] != b.episodes[i] ||
+            a.cold_episodes[i] != b.cold_episodes[i])
+            return false;
+    return true;
+}
+
+// The paper's 80 l class in zone B in August: base, max and min set-points.
+struct TypeCase {
+    Scenario s = test::small_paper_scenario(256, 2000, {8});
+    const Inputs& in = test::paper_inputs();
+    const EwhClass& c = test::class_named(in, "80l");
+    const char* zone = "B";
+    std::uint32_t type_id = subaggregate_type_id("B", "80l");
+    StepParams params(double setpoint_c) const {
+        return make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at(zone)[7], setpoint_c);
+    }
+    double max_c() const { return s.max_temp_c - s.half_band_c(); }
+    double min_c() const { return 52.0; }  // a min-OC below base, as T_0^min gives for 80 l
+};
+
+class EventKernel : public ::testing::TestWithParam<std::size_t> {};
+
+// Heaters switching each at its own minute, spread over the day: every kernel gives the
+// reference's bits and counts, whether the day is one call or many.
+TEST_P(EventKernel, StaggeredTransitionMatchesReferenceBitForBit) {
+    const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
+    if (!kernel.available()) GTEST_SKIP() << kernel.name << " not supported here";
+    const kernels::Kernel& ref = kernels::select_kernel("reference");
+    const TypeCase tc;
+    const DrawModel model(tc.s, tc.in.hot_water_share_percent);
+    const StepParams base = tc.params(tc.s.base_setpoint_c), held = tc.params(tc.max_c()),
+                     low = tc.params(tc.min_c());
+    for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
+        const BlockId id{tc.s.seed, tc.type_id, first, active};
+        kernels::HouseholdBlock hh;
+        ThermalBlock initial;
+        sample_households(tc.s, id, ref.philox_batch, hh, initial);
+        FlowRows flows(model.max_duration_min());
+        flows.add_day(model, id, 0, ref.philox_batch);
+        alignas(64) float switch_minute[BLOCK_HEATERS];
+        for (int i = 0; i < BLOCK_HEATERS; ++i)
+            switch_minute[i] = float((i * 397) % MINUTES_PER_DAY);
+        for (const StepParams* to : {&held, &low}) {
+            ThermalBlock a = initial, b = initial, c = initial;
+            std::array<std::int32_t, MINUTES_PER_DAY> na{}, nb{}, nc{};
+            ref.step_transition(hh, flows.data(), {0, MINUTES_PER_DAY},
+                                {&base, to, switch_minute, &a, na.data()});
+            for (int m = 0; m < MINUTES_PER_DAY; m += 90)
+                kernel.step_transition(hh, flows.data(), {m, m + 90},
+                                       {&base, to, switch_minute, &b, nb.data()});
+            kernel.step_transition(hh, flows.data(), {0, MINUTES_PER_DAY},
+                                   {&base, to, switch_minute, &c, nc.data()});
+            EXPECT_TRUE(same_state(a, b, active)) << kernel.name << " in pieces, block " << first;
+            EXPECT_TRUE(same_state(a, c, active)) << kernel.name << " whole day, block " << first;
+            EXPECT_EQ(na, nb);
+            EXPECT_EQ(na, nc);
+        }
+    }
+}
+
+// A transition to the same set-point is the uniform step, bit for bit: an event whose held
+// set-point equals the base (a clamped min-OC) cannot move anything.
+TEST_P(EventKernel, TransitionToTheSameSetPointIsTheUniformStep) {
+    const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
+    if (!kernel.available()) GTEST_SKIP() << kernel.name << " not supported here";
+    const TypeCase tc;
+    const DrawModel model(tc.s, tc.in.hot_water_share_percent);
+    const StepParams base = tc.params(tc.s.base_setpoint_c), copy = base;
+    const BlockId id{tc.s.seed, tc.type_id, 128, 64};
+    kernels::HouseholdBlock hh;
+    ThermalBlock initial;
+    sample_households(tc.s, id, kernel.philox_batch, hh, initial);
+    FlowRows flows(model.max_duration_min());
+    flows.add_day(model, id, 0, kernel.philox_batch);
+    alignas(64) float switch_minute[BLOCK_HEATERS];
+    for (int i = 0; i < BLOCK_HEATERS; ++i) switch_minute[i] = float(100 + 7 * i);
+    ThermalBlock a = initial, b = initial;
+    std::array<std::int32_t, MINUTES_PER_DAY> na{}, nb{};
+    kernel.step_transition(hh, flows.data(), {0, MINUTES_PER_DAY},
+                           {&base, &copy, switch_minute, &a, na.data()});
+    const kernels::BlockCondition uniform{&base, &b, nb.data()};
+    kernel.step_block(hh, flows.data(), {0, MINUTES_PER_DAY}, &uniform, 1);
+    EXPECT_TRUE(same_state(a, b, 64));
+    EXPECT_EQ(na, nb);
+}
+
+// A set-point change is acted on at once: in the switch minute the power is that of eq. (2)
+// applied to the unchanged tank temperature against the new band, whatever the thermostat
+// held before. Stepping on to the end of the minute first would count the old state.
+TEST_P(EventKernel, TheThermostatDecidesAgainBeforeTheMinutesPowerIsCounted) {
+    const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
+    if (!kernel.available()) GTEST_SKIP() << kernel.name << " not supported here";
+    const TypeCase tc;
+    const DrawModel model(tc.s, tc.in.hot_water_share_percent);
+    const StepParams base = tc.params(tc.s.base_setpoint_c), up = tc.params(tc.max_c()),
+                     down = tc.params(tc.min_c());
+    const BlockId id{tc.s.seed, tc.type_id, 0, 64};
+    kernels::HouseholdBlock hh;
+    ThermalBlock initial;
+    sample_households(tc.s, id, kernel.philox_batch, hh, initial);
+    FlowRows flows(model.max_duration_min());
+    flows.add_day(model, id, 0, kernel.philox_batch);
+    alignas(64) float switch_minute[BLOCK_HEATERS];
+    std::fill(std::begin(switch_minute), std::end(switch_minute), 600.0f);
+    for (const StepParams* to : {&up, &down}) {
+        ThermalBlock st = initial;
+        std::array<std::int32_t, MINUTES_PER_DAY> on{};
+        const kernels::BlockCondition before{&base, &st, on.data()};
+        kernel.step_block(hh, flows.data(), {0, 600}, &before, 1);
+        const double half_band = tc.s.half_band_c();
+        int expected = 0, unchanged = 0;
+        for (int i = 0; i < 64; ++i) {
+            const double t_c = double(st.theta_c[i]) + base.setpoint_c - to->setpoint_c;
+            expected += t_c < -half_band || (st.on[i] > 0.5f && t_c <= half_band);
+            unchanged += st.on[i] > 0.5f;
+        }
+        ASSERT_NE(expected, unchanged) << "the change must move some thermostats";
+        kernel.step_transition(hh, flows.data(), {600, 601},
+                               {&base, to, switch_minute, &st, on.data()});
+        EXPECT_EQ(on[600], expected) << "to " << to->setpoint_c;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, EventKernel, test::every_kernel(), test::kernel_name);
+
+// One type's simulation with events: conditions 0 base, 1 max, 2 min, 3 a copy of base.
+struct EventRun {
+    TypeCase tc;
+    SimulationSetup setup;
+    EventRun(int warmup, std::vector<EventCondition> events, int ramp = 0, int release = 0) {
+        tc.s.warmup_days = warmup;
+        tc.s.replicas = 2;
+        setup.type_id = tc.type_id;
+        setup.conditions = {tc.params(tc.s.base_setpoint_c), tc.params(tc.max_c()),
+                            tc.params(tc.min_c()), tc.params(tc.s.base_setpoint_c)};
+        setup.activation = {std::move(events), ramp, release};
+    }
+    SimulationResult run(const kernels::Kernel& k, int threads = 2) const {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  std::size_t(threads));
+        tbb::task_arena arena(threads);
+        const DrawModel draws(tc.s, tc.in.hot_water_share_percent);
+        SimulationResult r;
+        arena.execute([&] { r = simulate(tc.s, draws, setup, k); });
+        return r;
+    }
+};
+
+EventTally total(const SimulationResult& r, std::size_t event) {
+    EventTally t(int(r.event_replica.front()[event].base_on.size()));
+    for (const auto& replica : r.event_replica) t.add(replica[event]);
+    return t;
+}
+
+void expect_same(const EventTally& a, const EventTally& b) {
+    EXPECT_EQ(a.base_on, b.base_on);
+    EXPECT_EQ(a.event_on, b.event_on);
+    EXPECT_EQ(a.base_episodes, b.base_episodes);
+    EXPECT_EQ(a.base_cold, b.base_cold);
+    EXPECT_EQ(a.event_episodes, b.event_episodes);
+    EXPECT_EQ(a.event_cold, b.event_cold);
+}
+
+const std::vector<EventCondition> SOME_EVENTS{
+    {0, 1, 1020, 240, 960}, {0, 2, 1020, 60, 780}, {0, 1, 300, 15, 735}, {0, 3, 600, 60, 200}};
+
+TEST(EventSimulation, StaggeredEventsMatchTheReferenceOnEveryKernelAndThreadCount) {
+    const EventRun run(1, SOME_EVENTS, 30, 45);
+    const SimulationResult ref = run.run(kernels::select_kernel("reference"), 1);
+    for (const kernels::Kernel& k : kernels::kernel_table()) {
+        if (!k.available()) continue;
+        for (int threads : {1, 3}) {
+            const SimulationResult r = run.run(k, threads);
+            for (std::size_t rep = 0; rep < ref.event_replica.size(); ++rep)
+                for (std::size_t e = 0; e < SOME_EVENTS.size(); ++e) {
+                    SCOPED_TRACE(testing::Message() << k.name << ", " << threads << " threads, "
+                                                    << "replica " << rep << ", event " << e);
+                    expect_same(r.event_replica[rep][e], ref.event_replica[rep][e]);
+                }
+        }
+    }
+    // The staggered event really differs from its base, and the base from the other events'.
+    const EventTally up = total(ref, 0);
+    EXPECT_NE(up.base_on, up.event_on);
+}
+
+TEST(EventSimulation, AnEventDoesNotDependOnTheOtherEventsNorMovesTheOperatingConditions) {
+    const kernels::Kernel& k = kernels::select_kernel("");
+    const EventRun all(1, SOME_EVENTS, 20, 10), alone(1, {SOME_EVENTS[1]}, 20, 10), none(1, {});
+    const SimulationResult a = all.run(k), b = alone.run(k), c = none.run(k);
+    expect_same(total(a, 1), total(b, 0));
+    for (std::size_t cond = 0; cond < 4; ++cond) {
+        EXPECT_EQ(a.total[cond].on, c.total[cond].on) << "condition " << cond;
+        EXPECT_EQ(a.total[cond].episodes, c.total[cond].episodes);
+    }
+    EXPECT_TRUE(c.event_replica.empty());
+}
+
+// Held at a set-point equal to the base (condition 3, the way a min-OC clamped to the base
+// would be): the event is its base, minute by minute and episode by episode.
+TEST(EventSimulation, AnEventAtTheBaseSetPointDeviatesByExactlyZero) {
+    const EventRun run(1, {{0, 3, 700, 240, 960}, {0, 0, 100, 60, 600}}, 40, 30);
+    const SimulationResult r = run.run(kernels::select_kernel(""));
+    for (std::size_t e = 0; e < 2; ++e) {
+        const EventTally t = total(r, e);
+        EXPECT_EQ(t.base_on, t.event_on) << "event " << e;
+        EXPECT_EQ(t.base_episodes, t.event_episodes);
+        EXPECT_EQ(t.base_cold, t.event_cold);
+        EXPECT_GT(t.base_episodes, 0);
+    }
+}
+
+// Past midnight the event and its base run on the streams of the next day: the base
+// continuation of an event started at 20:00 of measured day 0 (warm-up 1) is, after midnight,
+// the base-OC profile of a run whose measured day is that next day (warm-up 2).
+TEST(EventSimulation, PastMidnightTheBaseRunsOnTheNextDaysDraws) {
+    const kernels::Kernel& k = kernels::select_kernel("");
+    const EventRun with_event(1, {{0, 1, 1200, 60, 600}}), next_day(2, {});
+    const EventTally t = total(with_event.run(k), 0);
+    const ConditionTally base_next = next_day.run(k).total[0];
+    for (int m = 0; m < 1200 + 600 - MINUTES_PER_DAY; ++m)
+        ASSERT_EQ(t.base_on[std::size_t(MINUTES_PER_DAY - 1200 + m)], base_next.on[std::size_t(m)])
+            << "minute " << m << " after midnight";
+    // Before midnight it is the measured day's own base-OC.
+    const ConditionTally base_today = with_event.run(k).total[0];
+    for (int m = 1200; m < MINUTES_PER_DAY; ++m)
+        ASSERT_EQ(t.base_on[std::size_t(m - 1200)], base_today.on[std::size_t(m)]) << m;
+}
+
+// A hold through a whole day tends to the steady operating condition: fast for up (the
+// element heats the tanks to the new band within hours), slowly for down (they cool through
+// losses and draws; SPEC's independent model: still -21 MW against a steady -12 MW after
+// 12-18 h for Sicily in August). Over hours 12-18 of a 23-hour hold from 00:00 of the measured
+// day, the up deviation must be within 10 % of the steady max-base margin plus four standard
+// errors of a duty difference over the 360 minutes; the down deviation must have the steady
+// sign and be no smaller in size than the steady one (it has not yet cooled to the new band).
+TEST(EventPhysics, ALongHoldTendsToTheSteadyOperatingCondition) {
+    const int hold = 23 * 60;
+    EventRun run(2, {{0, 1, 0, hold, hold + 1}, {0, 2, 0, hold, hold + 1}});
+    run.tc.s.heaters = 4096;
+    run.tc.s.replicas = 4;
+    const SimulationResult r = run.run(kernels::select_kernel(""));
+    const double n = double(run.tc.s.heaters);
+    auto mean_duty = [&](const auto& on, int from, int to, int offset) {
+        double sum = 0;
+        for (int m = from; m < to; ++m) sum += double(on[std::size_t(m + offset)]);
+        return sum / (n * (to - from));
+    };
+    const int from = 12 * 60, to = 18 * 60;
+    const double base = mean_duty(r.total[0].on, from, to, 0);
+    for (std::size_t e = 0; e < 2; ++e) {
+        const EventTally t = total(r, e);
+        const double steady = mean_duty(r.total[e + 1].on, from, to, 0) - base;
+        const double event = mean_duty(t.event_on, from, to, 0) - mean_duty(t.base_on, from, to, 0);
+        // Duty differences of two correlated fleets: at most twice a duty's standard error.
+        const double se = 2.0 * std::sqrt(0.25 / n / 360.0) * std::sqrt(30.0);
+        if (e == 0) {
+            EXPECT_GT(steady, 0.0);
+            EXPECT_NEAR(event, steady, 0.1 * steady + 4.0 * se) << "up";
+        } else {
+            EXPECT_LT(steady, 0.0);
+            EXPECT_LT(event, steady + 4.0 * se) << "down";
+        }
+    }
+}
+
+// Per heater, minute by minute with the reference kernel: the element's energy equals the
+// change of stored energy plus room losses plus hot water drawn, for the event (switching at
+// its own minute, T continuous across the change) and for the base alike.
+TEST(EventPhysics, EnergyBalancePerHeaterForEventAndBase) {
+    const kernels::Kernel& ref = kernels::select_kernel("reference");
+    const TypeCase tc;
+    const DrawModel model(tc.s, tc.in.hot_water_share_percent);
+    const StepParams base = tc.params(tc.s.base_setpoint_c);
+    const double heat_capacity = tc.s.water_specific_heat * tc.c.capacity_l * tc.s.water_density;
+    const double cold_c = tc.in.cold_water_c[7];
+    for (long heater : {3L, 17L, 40L}) {
+        const BlockId id{tc.s.seed, tc.type_id, heater, 1};
+        kernels::HouseholdBlock hh;
+        ThermalBlock initial;
+        sample_households(tc.s, id, ref.philox_batch, hh, initial);
+        FlowRows flows(model.max_duration_min());
+        flows.add_day(model, id, 0, ref.philox_batch);
+        for (const double held_c : {tc.max_c(), tc.min_c(), tc.s.base_setpoint_c}) {
+            const StepParams held = tc.params(held_c);
+            ThermalBlock st = initial;
+            alignas(64) float on_at[BLOCK_HEATERS], off_at[BLOCK_HEATERS];
+            std::fill(std::begin(on_at), std::end(on_at), 300.0f);
+            std::fill(std::begin(off_at), std::end(off_at), 900.0f);
+            std::array<std::int32_t, MINUTES_PER_DAY> on{};
+            double element_j = 0, loss_j = 0, drawn_j = 0;
+            // The set-point heater 0 holds in minute m; theta is relative to it after the step.
+            auto setpoint = [&](int m) {
+                return m >= 300 && m < 900 ? held_c : tc.s.base_setpoint_c;
+            };
+            const double t_start = double(st.theta_c[0]) + setpoint(-1);
+            double worst_j = 0;
+            for (int m = 0; m < MINUTES_PER_DAY; ++m) {
+                // T at the start of the minute, before any set-point change: the change must
+                // leave it as it is.
+                const double t_before = double(st.theta_c[0]) + setpoint(m - 1);
+                if (m == 300)
+                    ref.step_transition(hh, flows.data(), {m, m + 1},
+                                        {&base, &held, on_at, &st, on.data()});
+                else if (m == 900)
+                    ref.step_transition(hh, flows.data(), {m, m + 1},
+                                        {&held, &base, off_at, &st, on.data()});
+                else {
+                    const kernels::BlockCondition one{m >= 300 && m < 900 ? &held : &base, &st,
+                                                      on.data()};
+                    ref.step_block(hh, flows.data(), {m, m + 1}, &one, 1);
+                }
+                const double ambient = tc.in.ambient_c.at(tc.zone)[7][std::size_t(m / 60)];
+                const double room = ambient < hh.room_min_c[0] ? hh.room_min_c[0]
+                                    : (ambient > hh.room_max_c[0] && hh.cooled[0] > 0.5f)
+                                        ? hh.room_max_c[0]
+                                        : ambient;
+                const double flow = flows.data()[m * BLOCK_HEATERS];
+                element_j += on[std::size_t(m)] * tc.c.power_w * tc.s.step_s;
+                loss_j += (t_before - room) / tc.c.shell_resistance_c_per_w * tc.s.step_s;
+                if (flow > 0)
+                    drawn_j += tc.s.water_specific_heat * tc.s.water_density * tc.s.step_s / 60.0 *
+                               double(st.hot_fraction[0]) * flow * (t_before - cold_c);
+                const double stored_j =
+                    heat_capacity * (double(st.theta_c[0]) + setpoint(m) - t_start);
+                worst_j = std::max(worst_j, std::abs(element_j - (stored_j + loss_j + drawn_j)));
+            }
+            // Float rounding of theta: a few 1e-7 K per minute; 0.01 K of the tank over the day.
+            EXPECT_LT(worst_j, 0.01 * heat_capacity) << "heater " << heater << ", held " << held_c;
+            EXPECT_GT(element_j, 0.0);
+        }
+    }
+}
+
+TEST(EventMetrics, FollowTheirDefinitions) {
+    const EventSpec up{Direction::Up, 60, 3, 4};
+    // delta: +5 +3 +4 in the window, then -2 -6 0 +1 after it.
+    const std::vector<double> delta{5, 3, 4, -2, -6, 0, 1};
+    EventResult r;
+    event_metrics(up, delta, r);
+    EXPECT_DOUBLE_EQ(r.delivered_mw, 3.0);
+    EXPECT_DOUBLE_EQ(r.delivered_mean_mw, 4.0);
+    EXPECT_DOUBLE_EQ(r.window_energy_mwh, 12.0 / 60.0);
+    EXPECT_DOUBLE_EQ(r.rebound_peak_mw, 6.0);
+    EXPECT_DOUBLE_EQ(r.rebound_energy_mwh, 8.0 / 60.0);
+    EXPECT_EQ(r.recovery_min, 2);  // 2 of 8 after one minute, 8 of 8 after two
+    EXPECT_DOUBLE_EQ(r.net_energy_mwh, 5.0 / 60.0);
+    const EventSpec down{Direction::Down, 60, 3, 4};
+    event_metrics(down, delta, r);  // s = -1: the window delivers -5, -3, -4
+    EXPECT_DOUBLE_EQ(r.delivered_mw, -5.0);
+    EXPECT_DOUBLE_EQ(r.rebound_peak_mw, 1.0);
+    EXPECT_DOUBLE_EQ(r.rebound_energy_mwh, 1.0 / 60.0);
+    EXPECT_EQ(r.recovery_min, 4);
+}
+
+TEST(EventScenario, ActivationTableIsReadAndChecked) {
+    test::TempDir dir;
+    const std::string head = "[run]\nheaters = 64\n[activation]\n";
+    const Scenario s = load_scenario(dir.write(
+        "a.toml", head + "directions = [\"down\"]\nstart_min = [1020, 60]\nwindows_min = [240]\n"
+                         "horizon_min = 600\nramp_min = 30\nrelease_min = 15\n"));
+    EXPECT_TRUE(s.activation.enabled);
+    EXPECT_EQ(s.activation.starts(), (std::vector<int>{60, 1020}));
+    const std::vector<EventSpec> events = scenario_events(s.activation);
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_EQ(events[1].direction, Direction::Down);
+    EXPECT_EQ(events[1].length_min(), 840);
+    EXPECT_FALSE(load_scenario(dir.write("b.toml", "[run]\nheaters = 64\n")).activation.enabled);
+    EXPECT_EQ(
+        load_scenario(dir.write("c.toml", head + "start_step_min = 360\n")).activation.starts(),
+        (std::vector<int>{0, 360, 720, 1080}));
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("d.toml", head + "windows_min = [30]\nramp_min = 40\n")); },
+        {"d.toml", "ramp_min = 40", "window of 30"});
+    test::expect_input_error(
+        [&] {
+            load_scenario(dir.write("e.toml", head + "start_min = [0]\nstart_step_min = 60\n"));
+        },
+        {"e.toml:5", "not both"});
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("f.toml", head + "windows_min = [900]\n")); },
+        {"f.toml", "exceed 1440"});
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("g.toml", head + "directions = [\"sideways\"]\n")); },
+        {"g.toml:4", "sideways"});
+}
+
+}  // namespace
+}  // namespace ewhflex
