@@ -1241,6 +1241,9 @@ def draw_run(plt, args, run, run_dir, fig_dir, note=None, preamble=()):
                           args.se_multiplier)
         if subagg and area in subagg:
             plot_setpoints(plt, saver, area, slug, subagg[area], args.base_setpoint)
+    import plot_events  # activation events: their own module, beside this file
+    if plot_events.has_events(run_dir):
+        plot_events.draw(plt, saver, run_dir, slugs)
     write_index(saver, fig_dir, run_dir, preamble)
     return saver
 
