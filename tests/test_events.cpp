@@ -11,6 +11,8 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "block_inputs.hpp"
 #include "event_results.hpp"
@@ -19,6 +21,7 @@
 #include "model_run.hpp"
 #include "random_streams.hpp"
 #include "simulation.hpp"
+#include "sweep.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -419,6 +422,71 @@ TEST(EventScenario, ActivationTableIsReadAndChecked) {
     test::expect_input_error(
         [&] { load_scenario(dir.write("g.toml", head + "directions = [\"sideways\"]\n")); },
         {"g.toml:4", "sideways"});
+}
+
+}  // namespace
+}  // namespace ewhflex
+
+namespace ewhflex {
+namespace {
+
+std::string slurp_file(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream b;
+    b << in.rdbuf();
+    return b.str();
+}
+
+// Sweep axes vary [activation] keys like any other: the combined events.csv and
+// activation.csv carry the swept value; a sweep without [activation] writes neither.
+TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
+    test::TempDir dir;
+    const std::string head = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+                             "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 128\n"
+                             "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
+                             "\"run.replicas\" = 2\n\"run.months\" = [8]\n"
+                             "\"run.areas\" = [\"Sicily\"]\n"
+                             "\"activation.start_min\" = [1020]\n"
+                             "\"activation.start_step_min\" = 60\n";
+    // start_min and start_step_min together are refused in every case.
+    test::expect_input_error(
+        [&] {
+            load_sweep(dir.write("bad.toml", head + "[axes]\n\"activation.ramp_min\" = [0]\n"),
+                       [](Scenario&) {});
+        },
+        {"not both"});
+    const std::string ok = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+                           "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 128\n"
+                           "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
+                           "\"run.replicas\" = 2\n\"run.months\" = [8]\n"
+                           "\"run.areas\" = [\"Sicily\"]\n\"activation.horizon_min\" = 60\n"
+                           "[axes]\n\"activation.windows_min\" = [[30], [60, 120]]\n";
+    const Sweep sw = load_sweep(dir.write("ok.toml", ok), [](Scenario&) {});
+    ASSERT_EQ(sw.cases.size(), 2u);
+    EXPECT_EQ(sw.cases[1].scenario.activation.windows_min, (std::vector<int>{60, 120}));
+    run_sweep(sw, dir.path() / "out", kernels::select_kernel(""), 2, {});
+    const std::string events = slurp_file(dir.path() / "out" / "events.csv");
+    EXPECT_EQ(events.substr(0, events.find('\n')),
+              "case,activation.windows_min,area,month,direction,start_min,window_min,"
+              "potential_mw,delivered_mw,delivered_lo_mw,delivered_hi_mw,delivered_mean_mw,"
+              "window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
+              "net_energy_mwh,cold_share_base,cold_share_event");
+    // 2 directions x 24 starts x (1 + 2) windows.
+    EXPECT_EQ(std::count(events.begin(), events.end(), '\n'), 1 + 2 * 24 * 3);
+    EXPECT_NE(events.find("\n1,60;120,Sicily,8,down,1020,120,"), std::string::npos);
+    const std::string activation = slurp_file(dir.path() / "out" / "activation.csv");
+    EXPECT_EQ(std::count(activation.begin(), activation.end(), '\n'),
+              1 + 2 * 24 * ((30 + 60) + (60 + 60) + (120 + 60)));
+
+    const std::string plain = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+                              "/scenarios/paper.toml\"\n[set]\n\"run.heaters\" = 64\n"
+                              "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
+                              "\"run.months\" = [8]\n\"run.areas\" = [\"Sicily\"]\n";
+    const Sweep none = load_sweep(dir.write("plain.toml", plain), [](Scenario&) {});
+    run_sweep(none, dir.path() / "plain", kernels::select_kernel(""), 2, {});
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "plain" / "flexibility.csv"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "plain" / "events.csv"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "plain" / "cases" / "0000" / "events.csv"));
 }
 
 }  // namespace
