@@ -2,14 +2,14 @@
 
 namespace ewhflex {
 
-std::vector<EventSpec> scenario_events(const Activation& a) {
+std::vector<EventSpec> scenario_events(const Scenario& s) {
     std::vector<EventSpec> events;
-    if (!a.enabled) return events;
-    for (const std::string& d : a.directions)
-        for (int start : a.starts())
-            for (int window : a.windows_min)
-                events.push_back(
-                    {d == "up" ? Direction::Up : Direction::Down, start, window, a.horizon_min});
+    if (!s.activation) return events;
+    for (const std::string& d : s.activation_directions)
+        for (int start : s.activation_starts())
+            for (int window : s.activation_windows_min)
+                events.push_back({d == "up" ? Direction::Up : Direction::Down, start, window,
+                                  s.activation_horizon_min});
     return events;
 }
 

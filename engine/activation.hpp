@@ -27,7 +27,7 @@ struct EventSpec {
     int length_min() const { return window_min + horizon_min; }
     int sign() const { return direction == Direction::Up ? 1 : -1; }
 };
-std::vector<EventSpec> scenario_events(const Activation& a);
+std::vector<EventSpec> scenario_events(const Scenario& s);
 
 // One event of one month in a type's simulation: indices into SimulationSetup::conditions.
 struct EventCondition {

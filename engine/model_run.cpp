@@ -1,13 +1,12 @@
 #include "model_run.hpp"
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <stdexcept>
 
 #include "interval.hpp"
+#include "scenario_params.hpp"
 
 namespace ewhflex {
 
@@ -131,17 +130,7 @@ void SimulationCache::insert(const std::string& key, Entry entry) {
 }
 
 std::string simulation_key(const Scenario& s, const Inputs& in) {
-    std::string key = fmt::format(
-        "seed={} N={} R={} L={} days={}+{} months={} T*={} base={} Tmax={} band={} wd={} "
-        "dur={}-{} flow={}-{} pc={} room={}-{},{}-{} step={} Sw={} rho={}",
-        s.seed, s.heaters, s.replicas, s.t0min_profiles, s.warmup_days, s.measured_days,
-        fmt::join(s.months, ","), s.desired_temp_c, s.base_setpoint_c, s.max_temp_c, s.deadband_c,
-        s.daily_volume_l, s.draw_min_duration_min, s.draw_max_duration_min, s.draw_min_flow_lpm,
-        s.draw_max_flow_lpm, s.cooled_share, s.room_min_c.lo, s.room_min_c.hi, s.room_max_c.lo,
-        s.room_max_c.hi, s.step_s, s.water_specific_heat, s.water_density);
-    for (const auto& c : in.checksums)
-        if (c.role != "areas") key += " " + c.role + "=" + c.sha256;
-    return key;
+    return parameters_key(s, in, true);
 }
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
@@ -186,7 +175,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 in.classes[r.types[t].ewh_class].diffusion_percent / 100.0;
     }
     const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
-    const std::vector<EventSpec> event_specs = scenario_events(s.activation);
+    const std::vector<EventSpec> event_specs = scenario_events(s);
     const bool events = !event_specs.empty();
     // Event tallies are large (events x minutes x replicas per type): each type's are added
     // into the areas as soon as it finishes, in type order, so the types run one after the
@@ -231,8 +220,8 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                          condition_of[mi][e.direction == Direction::Up ? MAX : MIN], e.start_min,
                          e.window_min, e.length_min()});
             }
-            setup.activation.ramp_min = s.activation.ramp_min;
-            setup.activation.release_min = s.activation.release_min;
+            setup.activation.ramp_min = s.activation_ramp_min;
+            setup.activation.release_min = s.activation_release_min;
             const SimulationResult result = simulate(s, draws, setup, kernel);
             if (events)
                 event_sums.add_type(r.nominal_mw.col(Eigen::Index(t)), c.power_w,

@@ -13,6 +13,7 @@
 #include "model_run.hpp"
 #include "output_dir.hpp"
 #include "result_tables.hpp"
+#include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
@@ -89,15 +90,6 @@ std::string read_file(const std::filesystem::path& p) {
     std::stringstream buffer;
     buffer << in.rdbuf();
     return buffer.str();
-}
-
-// The events a case asks for, in its fingerprint (empty without [activation], so that
-// fingerprints of sweeps without events stay as they were).
-std::string activation_key(const Activation& a) {
-    if (!a.enabled) return "";
-    return fmt::format(" activation={};{};{};{};{};{}", fmt::join(a.directions, ","),
-                       fmt::join(a.starts(), ","), fmt::join(a.windows_min, ","), a.horizon_min,
-                       a.ramp_min, a.release_min);
 }
 
 std::string case_folder(int index) {
@@ -198,11 +190,10 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
             throw InputError(name, 0, 0,
                              "case " + std::to_string(index) + " (" + which + "): " + e.what());
         }
-        definition += simulation_key(c.scenario, c.inputs) +
-                      " areas=" + fmt::format("{}", fmt::join(c.scenario.areas, ";")) +
-                      " windows=" + fmt::format("{}", fmt::join(c.scenario.windows_min, ";")) +
-                      " step=" + std::to_string(c.scenario.start_step_min) +
-                      activation_key(c.scenario.activation) + "\n";
+        // With or without events is not a parameter value but the [activation] table's
+        // presence.
+        definition += parameters_key(c.scenario, c.inputs, false) +
+                      (c.scenario.activation ? " activation" : "") + "\n";
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);
@@ -252,7 +243,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             out.stage("flexibility.csv", flexibility_csv(c.scenario, r));
             out.stage("subaggregates.csv", subaggregates_csv(c.scenario, c.inputs, r));
             out.stage("energy.csv", energy_csv(c.scenario, c.inputs, r));
-            if (c.scenario.activation.enabled) {
+            if (c.scenario.activation) {
                 out.stage("events.csv", events_csv(c.scenario, r));
                 out.stage("activation.csv", activation_csv(c.scenario, r));
             }
@@ -276,7 +267,7 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     for (const std::string& axis : sweep.axes) columns += "," + axis;
     std::string cases = columns + "\n";
     std::vector<std::string> tables = TABLES;
-    if (!sweep.cases.empty() && sweep.cases.front().scenario.activation.enabled)
+    if (!sweep.cases.empty() && sweep.cases.front().scenario.activation)
         tables.insert(tables.end(), {"events.csv", "activation.csv"});
     std::vector<std::string> combined(tables.size());
     for (const SweepCase& c : sweep.cases) {

@@ -14,10 +14,15 @@ add_executable(ewhflex_tests
   test_kernel_bitwise.cpp
   test_end_to_end.cpp
   test_scenario.cpp
+  test_scenario_params.cpp
+  test_switching_timing.cpp
+  test_simulation_wiring.cpp
+  test_household_distributions.cpp
   test_interval.cpp
   test_energy.cpp
   test_sweep.cpp
   test_rounding.cpp
+  test_text_helpers.cpp
   test_events.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off and EWHFLEX_DATA_DIR (the source tree's data/).

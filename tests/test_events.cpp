@@ -398,15 +398,15 @@ TEST(EventScenario, ActivationTableIsReadAndChecked) {
     const Scenario s = load_scenario(dir.write(
         "a.toml", head + "directions = [\"down\"]\nstart_min = [1020, 60]\nwindows_min = [240]\n"
                          "horizon_min = 600\nramp_min = 30\nrelease_min = 15\n"));
-    EXPECT_TRUE(s.activation.enabled);
-    EXPECT_EQ(s.activation.starts(), (std::vector<int>{60, 1020}));
-    const std::vector<EventSpec> events = scenario_events(s.activation);
+    EXPECT_TRUE(s.activation);
+    EXPECT_EQ(s.activation_starts(), (std::vector<int>{60, 1020}));
+    const std::vector<EventSpec> events = scenario_events(s);
     ASSERT_EQ(events.size(), 2u);
     EXPECT_EQ(events[1].direction, Direction::Down);
     EXPECT_EQ(events[1].length_min(), 840);
-    EXPECT_FALSE(load_scenario(dir.write("b.toml", "[run]\nheaters = 64\n")).activation.enabled);
+    EXPECT_FALSE(load_scenario(dir.write("b.toml", "[run]\nheaters = 64\n")).activation);
     EXPECT_EQ(
-        load_scenario(dir.write("c.toml", head + "start_step_min = 360\n")).activation.starts(),
+        load_scenario(dir.write("c.toml", head + "start_step_min = 360\n")).activation_starts(),
         (std::vector<int>{0, 360, 720, 1080}));
     test::expect_input_error(
         [&] { load_scenario(dir.write("d.toml", head + "windows_min = [30]\nramp_min = 40\n")); },
@@ -463,7 +463,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                            "[axes]\n\"activation.windows_min\" = [[30], [60, 120]]\n";
     const Sweep sw = load_sweep(dir.write("ok.toml", ok), [](Scenario&) {});
     ASSERT_EQ(sw.cases.size(), 2u);
-    EXPECT_EQ(sw.cases[1].scenario.activation.windows_min, (std::vector<int>{60, 120}));
+    EXPECT_EQ(sw.cases[1].scenario.activation_windows_min, (std::vector<int>{60, 120}));
     run_sweep(sw, dir.path() / "out", kernels::select_kernel(""), 2, {});
     const std::string events = slurp_file(dir.path() / "out" / "events.csv");
     EXPECT_EQ(events.substr(0, events.find('\n')),

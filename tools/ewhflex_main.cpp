@@ -152,7 +152,7 @@ int command_run(const RunOptions& o) {
     out.stage("flexibility.csv", flexibility_csv(s, r));
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
     out.stage("energy.csv", energy_csv(s, in, r));
-    if (s.activation.enabled) {
+    if (s.activation) {
         out.stage("events.csv", events_csv(s, r));
         out.stage("activation.csv", activation_csv(s, r));
     }
@@ -163,7 +163,7 @@ int command_run(const RunOptions& o) {
         std::cout << run_summary(s, r);
         std::cout << "wrote " << out.path().string()
                   << "/{profiles,flexibility,subaggregates,energy"
-                  << (s.activation.enabled ? ",events,activation" : "") << "}.csv"
+                  << (s.activation ? ",events,activation" : "") << "}.csv"
                   << " and run.json in " << wall << " s\n";
     }
     return 0;
