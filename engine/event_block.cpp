@@ -45,7 +45,7 @@ void BlockEvents::start_block(const BlockId& id, kernels::PhiloxBatchFn philox) 
     for (int i = 0; i < BLOCK_HEATERS; ++i) batch.push(std::uint32_t(id.first_heater + i), 0);
     batch.run(philox, id.seed, Stream::Activation, id.type_id, 0);
     for (int i = 0; i < BLOCK_HEATERS; ++i) {
-        // U{0..n-1}; no delay when n is 0 or 1 (SPEC: whole minutes).
+        // U{0..n-1}; no delay when n is 0 or 1 (docs/model.md §19: whole minutes).
         ramp_delay_[std::size_t(i)] =
             setup_.ramp_min > 1 ? uniform_below(batch.word(i, 0), setup_.ramp_min) : 0;
         release_delay_[std::size_t(i)] =

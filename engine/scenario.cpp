@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "data_location.hpp"
 #include "input_error.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
@@ -260,7 +261,7 @@ std::vector<int> Scenario::activation_starts() const {
 }
 
 std::filesystem::path default_scenario_path() {
-    return std::filesystem::path(EWHFLEX_DATA_DIR) / "scenarios" / "paper.toml";
+    return data_dir().path / "scenarios" / "paper.toml";
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
@@ -294,7 +295,7 @@ Scenario read_scenario_table(const toml::table& root, const std::filesystem::pat
 
     s.file = file;
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
-    const std::filesystem::path data = std::filesystem::path(EWHFLEX_DATA_DIR);
+    const std::filesystem::path& data = data_dir().path;
     s.classes_csv = data / "ewh_classes.csv";
     s.areas_csv = data / "areas.csv";
     s.ambient_csv = data / "ambient_zone_month_hour.csv";
@@ -343,6 +344,11 @@ void validate_scenario(const Scenario& s) {
                 "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
                     " does not divide the 1440 minutes of a day");
     validate_activation(s, fail_at);
+    // Ranges are the descriptors' (above); repeats are checked here for every source (file,
+    // --months, sweep axis).
+    for (auto m = s.months.begin(); m != s.months.end(); ++m)
+        if (std::find(s.months.begin(), m, *m) != m)
+            fail_at("run.months", "month " + std::to_string(*m) + " is listed twice");
     for (std::size_t i = 0; i < s.areas.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (s.areas[i] == s.areas[j])

@@ -114,7 +114,7 @@ const std::vector<ScenarioParam>& scenario_params() {
         {"flexibility", "start_step_min", &S::start_step_min, 1, 1440, "min", "start step", false},
 
         // Events are stepped beside the operating conditions, never cached with them
-        // (docs/model.md section 18), so they are not part of the simulation key.
+        // (docs/model.md section 19), so they are not part of the simulation key.
         {"activation", "directions", &S::activation_directions, 0, 0, "", "event directions",
          false},
         {"activation", "start_min", &S::activation_start_min, 0, 1439, "min", "τ, event starts",

@@ -268,11 +268,12 @@ TEST(EventSimulation, PastMidnightTheBaseRunsOnTheNextDaysDraws) {
 
 // A hold through a whole day tends to the steady operating condition: fast for up (the
 // element heats the tanks to the new band within hours), slowly for down (they cool through
-// losses and draws; SPEC's independent model: still -21 MW against a steady -12 MW after
-// 12-18 h for Sicily in August). Over hours 12-18 of a 23-hour hold from 00:00 of the measured
-// day, the up deviation must be within 10 % of the steady max-base margin plus four standard
-// errors of a duty difference over the 360 minutes; the down deviation must have the steady
-// sign and be no smaller in size than the steady one (it has not yet cooled to the new band).
+// losses and draws; an independent model of the same physics: still -21 MW against a steady -12 MW
+// after 12-18 h for Sicily in August). Over hours 12-18 of a 23-hour hold from 00:00 of the
+// measured day, the up deviation must be within 10 % of the steady max-base margin plus four
+// standard errors of a duty difference over the 360 minutes; the down deviation must have the
+// steady sign and be no smaller in size than the steady one (it has not yet cooled to the new
+// band).
 TEST(EventPhysics, ALongHoldTendsToTheSteadyOperatingCondition) {
     const int hold = 23 * 60;
     EventRun run(2, {{0, 1, 0, hold, hold + 1}, {0, 2, 0, hold, hold + 1}});
@@ -441,7 +442,7 @@ std::string slurp_file(const std::filesystem::path& p) {
 // activation.csv carry the swept value; a sweep without [activation] writes neither.
 TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
     test::TempDir dir;
-    const std::string head = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+    const std::string head = "scenario = \"" + (std::string(EWHFLEX_SOURCE_DIR) + "/data") +
                              "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 128\n"
                              "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
                              "\"run.replicas\" = 2\n\"run.months\" = [8]\n"
@@ -455,7 +456,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                        [](Scenario&) {});
         },
         {"not both"});
-    const std::string ok = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+    const std::string ok = "scenario = \"" + (std::string(EWHFLEX_SOURCE_DIR) + "/data") +
                            "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 128\n"
                            "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
                            "\"run.replicas\" = 2\n\"run.months\" = [8]\n"
@@ -478,7 +479,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
     EXPECT_EQ(std::count(activation.begin(), activation.end(), '\n'),
               1 + 2 * 24 * ((30 + 60) + (60 + 60) + (120 + 60)));
 
-    const std::string plain = "scenario = \"" + std::string(EWHFLEX_DATA_DIR) +
+    const std::string plain = "scenario = \"" + (std::string(EWHFLEX_SOURCE_DIR) + "/data") +
                               "/scenarios/paper.toml\"\n[set]\n\"run.heaters\" = 64\n"
                               "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
                               "\"run.months\" = [8]\n\"run.areas\" = [\"Sicily\"]\n";

@@ -93,11 +93,10 @@ void expect_same(const ConditionTally& a, const ConditionTally& b) {
     EXPECT_EQ(a.cold_episodes, b.cold_episodes);
 }
 
-class SimulationWiring : public ::testing::TestWithParam<std::size_t> {};
+class SimulationWiring : public test::KernelTest {};
 
 TEST_P(SimulationWiring, SimulateIsTheBlocksSteppedByHand) {
-    const kernels::Kernel& k = kernels::kernel_table()[GetParam()];
-    if (!k.available()) GTEST_SKIP() << "kernel '" << k.name << "' is not supported here";
+    const kernels::Kernel& k = kernel();
     const Fixture f;
     const SimulationResult want = by_hand(f);
     const SimulationResult got = simulate(f.s, f.draws, f.setup, k);

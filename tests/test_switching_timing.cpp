@@ -106,14 +106,7 @@ Trace minute_by_minute(const kernels::Kernel& k, double setpoint_c) {
     return t;
 }
 
-class SwitchingTiming : public ::testing::TestWithParam<std::size_t> {
-  protected:
-    const kernels::Kernel& kernel() const { return kernels::kernel_table()[GetParam()]; }
-    void SetUp() override {
-        if (!kernel().available())
-            GTEST_SKIP() << "kernel '" << kernel().name << "' is not supported here";
-    }
-};
+class SwitchingTiming : public test::KernelTest {};
 
 TEST_P(SwitchingTiming, PowerOfAMinuteIsTheStateHeldDuringIt) {
     for (const double setpoint : {65.0, 56.0}) {
