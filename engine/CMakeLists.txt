@@ -1,10 +1,14 @@
 # Orchestration, data loading and outputs; baseline flags only.
 add_library(ewhflex_engine STATIC
+  activation.cpp
   block_inputs.cpp
   csv_table.cpp
   data_location.cpp
   file_access.cpp
   draw_model.cpp
+  event_block.cpp
+  event_results.cpp
+  event_tables.cpp
   flexibility.cpp
   input_error.cpp
   inputs.cpp

@@ -8,8 +8,8 @@ std::vector<RunFile> run_files(const Scenario& s, const Inputs& in, const ModelR
                                const RunInfo& info) {
     const TableContext context{s, in, r, info};
     std::vector<RunFile> files;
-    for (const OutputTable& t : output_tables())
-        files.push_back({std::string(t.name), table_text(t, context)});
+    for (const OutputTable* t : output_tables_for(s))
+        files.push_back({std::string(t->name), table_text(*t, context)});
     return files;
 }
 

@@ -283,8 +283,8 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
             OutputDir out(folder);
             const TableContext context{
                 c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}};
-            for (const OutputTable& t : output_tables())
-                out.stage(std::string(t.name), table_text(t, context));
+            for (const OutputTable* t : output_tables_for(c.scenario))
+                out.stage(std::string(t->name), table_text(*t, context));
             out.commit(c.fingerprint);
         }
         ++done;
@@ -297,9 +297,11 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
     std::string columns = "case";
     for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
     std::string cases = columns + "\n";
+    // Every case writes the same tables: [activation]'s presence is not a sweep axis.
     std::vector<const OutputTable*> tables;
-    for (const OutputTable& t : output_tables())
-        if (t.combined) tables.push_back(&t);
+    if (!sweep.cases.empty())
+        for (const OutputTable* t : output_tables_for(sweep.cases.front().scenario))
+            if (t->combined) tables.push_back(t);
     std::vector<std::string> combined;
     for (const OutputTable* t : tables)
         combined.push_back(columns + "," + std::string(t->columns) + "\n");

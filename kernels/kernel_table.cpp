@@ -28,13 +28,16 @@ bool has_avx512bw() {
 // The kernels this build compiled for its processor family, best first.
 constexpr Kernel TABLE[] = {
 #ifdef EWHFLEX_KERNELS_X86
-    {"avx512bw", 16, step_block_avx512bw, philox_batch_avx512bw, has_avx512bw},
-    {"avx2", 8, step_block_avx2, philox_batch_avx2, has_avx2},
+    {"avx512bw", 16, step_block_avx512bw, step_transition_avx512bw, philox_batch_avx512bw,
+     has_avx512bw},
+    {"avx2", 8, step_block_avx2, step_transition_avx2, philox_batch_avx2, has_avx2},
 #endif
 #ifdef EWHFLEX_KERNELS_NEON64
-    {"neon64", 4, step_block_neon64, philox_batch_neon64, aarch64_has_asimd},
+    {"neon64", 4, step_block_neon64, step_transition_neon64, philox_batch_neon64,
+     aarch64_has_asimd},
 #endif
-    {"reference", 1, step_block_reference, philox_batch_reference, always},
+    {"reference", 1, step_block_reference, step_transition_reference, philox_batch_reference,
+     always},
 };
 
 }  // namespace

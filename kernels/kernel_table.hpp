@@ -14,6 +14,7 @@ struct Kernel {
     std::string_view name;  // "reference", "avx2", "avx512bw", "neon64"
     int lanes;              // heaters per vector register
     StepBlockFn step_block;
+    StepTransitionFn step_transition;
     PhiloxBatchFn philox_batch;
     bool (*available)();  // exactly the extensions its flags enable (cpu_features.hpp)
 };

@@ -38,8 +38,9 @@ constexpr std::size_t member_count() {
 }
 
 // Members of Scenario that are not parameters: the file, the constants of eq. (1) (not
-// settable, but in the key) and the sources of values for messages.
-constexpr std::size_t NON_PARAMETER_MEMBERS = 5;
+// settable, but in the key), the sources of values for messages and whether the scenario has
+// an [activation] table.
+constexpr std::size_t NON_PARAMETER_MEMBERS = 6;
 
 TEST(ScenarioParams, MembersHaveDescriptors) {
     std::size_t described = 0;
