@@ -68,8 +68,8 @@ class EventAccumulator {
     std::vector<Sums> sums_;
 };
 
-// The metrics of one event from its signed deviation s * delta(t) (docs/model.md §19: delivered, energies,
-// rebound, recovery); exposed for the tests.
+// The metrics of one event from its signed deviation s * delta(t) (docs/model.md §19: delivered,
+// energies, rebound, recovery); exposed for the tests.
 void event_metrics(const EventSpec& spec, const std::vector<double>& delta_mw, EventResult& r);
 
 }  // namespace ewhflex

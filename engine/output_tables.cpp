@@ -80,8 +80,8 @@ const std::vector<OutputTable>& output_tables() {
              std::uint64_t minutes = 0;
              for (int w : s.activation_windows_min)
                  minutes += std::uint64_t(w + s.activation_horizon_min);
-             return area_months(s) * s.activation_directions.size() *
-                    s.activation_starts().size() * minutes;
+             return area_months(s) * s.activation_directions.size() * s.activation_starts().size() *
+                    minutes;
          },
          70, has_events},
     };

@@ -100,9 +100,9 @@ std::string resolved_parameters_json(const Scenario& s) {
 }
 
 std::string run_fingerprint(const Scenario& s, const Inputs& in) {
-    std::string text =
-        std::string("ewhflex ") + EWHFLEX_VERSION + "\n" + resolved_parameters_json(s) + "\n" +
-        (s.activation ? "with [activation]\n" : "");
+    std::string text = std::string("ewhflex ") + EWHFLEX_VERSION + "\n" +
+                       resolved_parameters_json(s) + "\n" +
+                       (s.activation ? "with [activation]\n" : "");
     for (const auto& c : in.checksums) text += c.role + " " + c.sha256 + "\n";
     return sha256_hex(text);
 }

@@ -195,7 +195,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         std::map<std::string, SweepSource> where = set_at;
         std::string which;
         for (std::size_t a = 0; a < axis_values.size(); ++a) {
-            assign_override(table, axis_keys[a].first, axis_keys[a].second, *axis_values[a][pick[a]]);
+            assign_override(table, axis_keys[a].first, axis_keys[a].second,
+                            *axis_values[a][pick[a]]);
             where[sweep.axes[a]] = axis_at[a][pick[a]];
             if (!which.empty()) which += ", ";
             which += sweep.axes[a] + " = " + printable(axis_display[a][pick[a]]);

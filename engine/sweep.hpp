@@ -3,8 +3,8 @@
 // sweep rerun with the same command skips what is done and ends with the same bytes.
 #pragma once
 
-#include <cstdint>
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
