@@ -55,7 +55,7 @@ class BlockEvents {
     std::vector<kernels::ThermalBlock> state_;
     std::vector<std::array<std::int32_t, 2 * kernels::MINUTES_PER_DAY>> on_;
     std::vector<kernels::BlockCondition> pass_;
-    alignas(64) float switch_minute_[kernels::BLOCK_HEATERS];
+    alignas(64) float switch_minute_[kernels::BLOCK_HEATERS]{};  // written before each use
 };
 
 }  // namespace ewhflex
