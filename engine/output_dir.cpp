@@ -188,11 +188,12 @@ void OutputDir::commit(const std::string& fingerprint) {
     if (::unlink((dir_ / MANIFEST_FILE).c_str()) != 0 && errno != ENOENT)
         io_failure(dir_ / MANIFEST_FILE, "remove");
     sync_folder(dir_);
-    for (const auto& [name, sha] : staged_) {
+    for (const auto& file : staged_) {
+        const auto& name = file.first;  // not a structured binding: clang 14 cannot capture one
         if (::rename((staging_ / name).c_str(), (dir_ / name).c_str()) != 0)
             io_failure(dir_ / name, "move");
-        std::erase_if(committed_, [&](const auto& c) { return c.first == name; });
-        committed_.emplace_back(name, sha);
+        std::erase_if(committed_, [&name](const auto& c) { return c.first == name; });
+        committed_.push_back(file);
     }
     staged_.clear();
     sync_folder(dir_);
