@@ -1,6 +1,7 @@
 # Orchestration, data loading and outputs; baseline flags only.
 add_library(ewhflex_engine STATIC
   block_inputs.cpp
+  $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   csv_table.cpp
   data_location.cpp
   draw_model.cpp
@@ -18,11 +19,15 @@ add_library(ewhflex_engine STATIC
   simulation.cpp
   suggest.cpp
   sweep.cpp
-  t0min.cpp)
+  t0min.cpp
+  work_split.cpp)
 target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ewhflex_engine
   PUBLIC ewhflex_flags ewhflex_kernels Eigen3::Eigen TBB::tbb Random123 xsimd
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Boost::headers)
+if(EWHFLEX_WITH_MPI)
+  target_link_libraries(ewhflex_engine PRIVATE MPI::MPI_CXX)
+endif()
 # The installed layout, relative to the executable's folder (the top-level CMakeLists.txt).
 set_source_files_properties(data_location.cpp PROPERTIES COMPILE_DEFINITIONS
   "EWHFLEX_INSTALL_DATA_REL=\"${EWHFLEX_INSTALL_DATA_REL}\";EWHFLEX_INSTALL_LIBEXEC_REL=\"${EWHFLEX_INSTALL_LIBEXEC_REL}\"")

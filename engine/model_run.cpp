@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cluster.hpp"
 #include "interval.hpp"
 #include "scenario_params.hpp"
+#include "work_split.hpp"
 
 namespace ewhflex {
 
@@ -109,6 +111,28 @@ std::vector<FlexPoint> flexibility_with_interval(
     return points;
 }
 
+// Every count of `tallies` in one fixed order, for packing into a message and back.
+template <typename Visit>
+void for_each_count(std::vector<std::vector<MonthTallies>>& replica_tallies, Visit visit) {
+    for (std::vector<MonthTallies>& types : replica_tallies)
+        for (MonthTallies& months : types)
+            for (auto& conditions : months)
+                for (ConditionTally& t : conditions) {
+                    for (std::int64_t& on : t.on) visit(on);
+                    visit(t.episodes);
+                    visit(t.cold_episodes);
+                }
+}
+
+// [replica][type] tallies of every rank summed into rank 0's (one message of every count).
+void sum_to_root(std::vector<std::vector<MonthTallies>>& replica_tallies) {
+    std::vector<std::int64_t> counts;
+    for_each_count(replica_tallies, [&](std::int64_t v) { counts.push_back(v); });
+    cluster::sum_to_root(counts);
+    std::size_t next = 0;
+    for_each_count(replica_tallies, [&](std::int64_t& v) { v = counts[next++]; });
+}
+
 }  // namespace
 
 std::optional<SimulationCache::Entry> SimulationCache::find(const std::string& key) const {
@@ -134,7 +158,7 @@ std::string simulation_key(const Scenario& s, const Inputs& in) {
 }
 
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
-                   const Progress& progress, SimulationCache* cache) {
+                   const Progress& progress, SimulationCache* cache, Spread spread) {
     ModelRun r;
     r.types = expand_types(s, in);
     const DrawModel draws(s, in.hot_water_share_percent);
@@ -158,16 +182,22 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     }
 
     // One simulation per sub-aggregate type steps all its (month, operating condition) pairs
-    // on the same households and draws, so the draws are generated once. TBB runs the types
-    // and, nested, their heater blocks; each type writes only its own slot.
-    const int total = int(r.types.size());
+    // on the same households and draws, so the draws are generated once. TBB runs this
+    // process's pieces (whole types when alone) and, nested, their heater blocks; each piece
+    // writes only its own type's slot.
+    const int ranks = spread == Spread::all_ranks ? cluster::size() : 1;
+    const int rank = spread == Spread::all_ranks ? cluster::rank() : 0;
+    if (ranks > 1) cache = nullptr;  // a piece is not the whole simulation the cache keys
+    const std::vector<Piece> pieces = rank_pieces(r.types.size(), heater_blocks(s), rank, ranks);
+    const int total = int(pieces.size());
     const int replicas = replicas_used(s);
     r.tallies.assign(r.types.size(), MonthTallies(months));
     std::vector<std::vector<MonthTallies>> replica_tallies(
         std::size_t(replicas), std::vector<MonthTallies>(r.types.size(), MonthTallies(months)));
     std::atomic<int> done{0};
-    tbb::parallel_for(0, total, [&](int t) {
-        const SubaggregateType& type = r.types[std::size_t(t)];
+    tbb::parallel_for(0, total, [&](int p) {
+        const Piece& piece = pieces[std::size_t(p)];
+        const SubaggregateType& type = r.types[piece.type];
         const EwhClass& c = in.classes[type.ewh_class];
         const std::string key =
             cache ? simulation_key(s, in) + " type=" + in.zones[type.zone] + "/" + c.name
@@ -196,7 +226,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                     setup.conditions.push_back(make_step_params(s, c, cold, ambient, setpoint[oc]));
                 }
             }
-            const SimulationResult result = simulate(s, draws, setup, kernel);
+            const SimulationResult result = simulate(s, draws, setup, kernel, piece.blocks);
             cached = SimulationCache::Entry{
                 MonthTallies(months),
                 std::vector<MonthTallies>(std::size_t(replicas), MonthTallies(months))};
@@ -210,16 +240,28 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                 }
             if (cache) cache->insert(key, *cached);
         }
-        r.tallies[std::size_t(t)] = cached->total;
+        r.tallies[piece.type] = cached->total;
         for (int rep = 0; rep < replicas; ++rep)
-            replica_tallies[std::size_t(rep)][std::size_t(t)] = cached->replicas[std::size_t(rep)];
+            replica_tallies[std::size_t(rep)][piece.type] = cached->replicas[std::size_t(rep)];
         const int finished = ++done;
         if (progress.on_simulation_done) progress.on_simulation_done(finished, total);
     });
-    // Every type ran. Reading the count also orders this thread after every task in a way
+    // Every piece ran. Reading the count also orders this thread after every task in a way
     // ThreadSanitizer sees: Debian's libtbb is not instrumented, so TBB's own join is not.
     if (done.load(std::memory_order_acquire) != total)
-        throw std::logic_error("run_model: not every sub-aggregate type was simulated");
+        throw std::logic_error("run_model: not every simulation piece was run");
+    if (ranks > 1) {
+        sum_to_root(replica_tallies);
+        if (!cluster::is_root()) return r;
+        // The full sample is the sum of its replicas (simulation.hpp), in exact integers.
+        for (std::size_t t = 0; t < r.types.size(); ++t)
+            for (std::size_t mi = 0; mi < months; ++mi)
+                for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
+                    ConditionTally sum;
+                    for (const auto& rep : replica_tallies) sum.add(rep[t][mi][oc]);
+                    r.tallies[t][mi][oc] = sum;
+                }
+    }
 
     r.nominal_mw =
         Eigen::MatrixXd::Zero(Eigen::Index(s.areas.size()), Eigen::Index(r.types.size()));

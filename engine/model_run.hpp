@@ -82,11 +82,20 @@ struct ModelRun {
 };
 
 struct Progress {
-    std::function<void(int done, int total)> on_simulation_done;  // one per sub-aggregate type
+    std::function<void(int done, int total)> on_simulation_done;  // one per simulation piece
 };
 
+// Who runs the simulations: this process alone, or every rank of the job (cluster.hpp), each
+// its part (work_split.hpp), the tallies summed into rank 0. With all_ranks only rank 0 gets
+// the full result; the other ranks return after sending their tallies, with partial tallies
+// and no area_months, and write nothing.
+enum class Spread { this_process, all_ranks };
+
+// `progress` counts this process's simulation pieces (a whole type each when alone). The
+// cache is used only when the process runs alone.
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
-                   const Progress& progress = {}, SimulationCache* cache = nullptr);
+                   const Progress& progress = {}, SimulationCache* cache = nullptr,
+                   Spread spread = Spread::this_process);
 
 // Duty of one (type, month, OC): mean thermostat state over heaters and measured days.
 double mean_duty(const ConditionTally& t, const Scenario& s);

@@ -95,6 +95,7 @@ std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, con
     j["heaters"] = s.heaters;
     j["replicas"] = replicas_used(s);
     j["threads"] = info.threads;
+    j["ranks"] = info.ranks;
     j["kernel"] = info.kernel;
     j["wall_seconds"] = info.wall_seconds;
     nlohmann::ordered_json sc;

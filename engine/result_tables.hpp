@@ -13,6 +13,7 @@ struct RunInfo {
     int threads;
     std::string kernel;
     double wall_seconds;
+    int ranks = 1;  // processes the simulations were spread over (cluster.hpp)
 };
 
 // area,month,minute,base_mw,max_mw,min_mw, and their standard errors

@@ -69,23 +69,32 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
 
 }  // namespace
 
+long heater_blocks(const Scenario& s) {
+    return (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
+}
+
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                           const kernels::Kernel& kernel) {
-    const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
+    return simulate(s, draws, setup, kernel, {0, heater_blocks(s)});
+}
+
+SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
+                          const kernels::Kernel& kernel, BlockRange range) {
+    const long blocks = range.last - range.first;
     const std::size_t conditions = setup.conditions.size();
     const int replicas = replicas_used(s);
     tbb::enumerable_thread_specific<Workspace> workspaces(
         [&] { return Workspace(draws.max_duration_min(), conditions, replicas); });
     std::atomic<long> blocks_done{0};
-    tbb::parallel_for(tbb::blocked_range<long>(0, blocks), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<long>(range.first, range.last), [&](const auto& part) {
         Workspace& w = workspaces.local();
-        for (long b = range.begin(); b < range.end(); ++b) {
+        for (long b = part.begin(); b < part.end(); ++b) {
             const long first = b * BLOCK_HEATERS;
             const BlockId id{s.seed, setup.type_id, first,
                              int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};
             simulate_block(s, draws, setup, kernel, id, int(b % replicas), w);
         }
-        blocks_done.fetch_add(long(range.size()), std::memory_order_release);
+        blocks_done.fetch_add(long(part.size()), std::memory_order_release);
     });
     // Every block ran once. Reading the count also orders this thread after every block in a
     // way ThreadSanitizer sees: Debian's libtbb is not instrumented, so TBB's own join is not.
@@ -104,8 +113,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
 }
 
 int replicas_used(const Scenario& s) {
-    const long blocks = (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
-    return int(std::min<long>(s.replicas, blocks));
+    return int(std::min<long>(s.replicas, heater_blocks(s)));
 }
 
 std::vector<long> replica_heaters(long heaters, int replicas) {

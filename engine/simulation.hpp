@@ -43,8 +43,19 @@ struct SimulationResult {
     std::vector<std::vector<ConditionTally>> replica;  // [replica][condition]
 };
 
+// Heater blocks of BLOCK_HEATERS heaters (the last may be partial) that make the N heaters.
+long heater_blocks(const Scenario& s);
+// Blocks [first, last) of the N heaters: a part of the simulation whose tallies, added to the
+// other parts', give the whole simulation's (each block's draws depend on its index only).
+struct BlockRange {
+    long first;
+    long last;
+};
+
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                           const kernels::Kernel& kernel);
+SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
+                          const kernels::Kernel& kernel, BlockRange blocks);
 
 // The replicas a run uses: as many as requested, but no more than there are heater blocks.
 int replicas_used(const Scenario& s);

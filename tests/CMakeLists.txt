@@ -22,7 +22,8 @@ add_executable(ewhflex_tests
   test_energy.cpp
   test_sweep.cpp
   test_rounding.cpp
-  test_text_helpers.cpp)
+  test_text_helpers.cpp
+  test_work_split.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off; the data folder is found as the program finds it
 # (engine/data_location.hpp): BUILD/bin/../data.

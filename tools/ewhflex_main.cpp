@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 
+#include "cluster.hpp"
 #include "data_location.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
@@ -145,21 +146,28 @@ int command_run(const RunOptions& o) {
     const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
 
-    if (!o.quiet)
+    // Under mpirun every rank simulates its part; rank 0 alone reports and writes.
+    const int ranks = cluster::size();
+    const bool quiet = o.quiet || !cluster::is_root();
+    if (!quiet)
         std::fprintf(
-            stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads\n",
-            s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(), threads);
-    ProgressPrinter printer(o.quiet);
+            stderr, "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads%s\n",
+            s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(), threads,
+            ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "");
+    ProgressPrinter printer(quiet);
     Progress progress{[&printer](int done, int total) { printer(done, total); }};
-    OutputDir out(o.out);  // checked before hours of simulation, not after
-    const ModelRun r = run_model(s, in, kernel, progress);
+    std::optional<OutputDir> written;
+    if (cluster::is_root()) written.emplace(o.out);  // checked before hours of simulation
+    const ModelRun r = run_model(s, in, kernel, progress, nullptr, Spread::all_ranks);
     const double wall = ProgressPrinter::seconds_since(start);
+    if (!written) return 0;
+    OutputDir& out = *written;
 
     out.stage("profiles.csv", profiles_csv(s, r));
     out.stage("flexibility.csv", flexibility_csv(s, r));
     out.stage("subaggregates.csv", subaggregates_csv(s, in, r));
     out.stage("energy.csv", energy_csv(s, in, r));
-    out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall}));
+    out.stage("run.json", run_json(s, in, r, {threads, std::string(kernel.name), wall, ranks}));
     out.commit();
     if (!o.no_plots) draw_figures(out.path(), o.quiet);
     if (!o.quiet) {
@@ -215,6 +223,7 @@ int command_sweep(const RunOptions& o) {
 }
 
 int command_info(const RunOptions& o) {
+    if (!cluster::is_root()) return 0;  // one report per job, not per rank
     set_data_dir_option(o.data_dir);
     std::cout << "ewhflex " << EWHFLEX_VERSION << "\n";
     std::cout << "kernels (best first):\n";
@@ -232,6 +241,13 @@ int command_info(const RunOptions& o) {
         std::cout << "selected: none: EWHFLEX_ARCH: " << e.what() << "\n";
     }
     std::cout << "threads: " << tbb::info::default_concurrency() << " (default; --threads N)\n";
+    const std::string mpi = cluster::mpi_library();
+    if (mpi.empty())
+        std::cout << "mpi: not compiled in (single process)\n";
+    else
+        std::cout << "mpi: " << mpi << ", " << cluster::size()
+                  << (cluster::size() == 1 ? " rank (standalone; run under mpirun for more)\n"
+                                           : " ranks\n");
     try {
         const Location& data = data_dir();
         std::cout << "data: " << data.path.string() << " (" << data.found_by << ")\n";
@@ -275,6 +291,7 @@ void add_common_options(CLI::App& command, RunOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    const ewhflex::cluster::Session session(argc, argv);
     CLI::App app{
         "ewhflex: how much a fleet of domestic electric water heaters can raise or lower its\n"
         "power, for how long, at what time of day, per month and area (Monte Carlo method of\n"
@@ -321,19 +338,22 @@ int main(int argc, char** argv) {
                   << "<command> --help' for usage.\n";
         return EXIT_BAD_INPUT;
     }
+    // Under mpirun an error on one rank ends the whole job: the others would wait for it.
+    const auto fail = [](const char* kind, const std::exception& e, int code) {
+        std::cerr << "ewhflex: " << kind << e.what() << "\n";
+        ewhflex::cluster::abort_job(code);
+        return code;
+    };
     try {
         if (*run) return command_run(o);
         if (*sweep) return command_sweep(o);
         if (*info) return command_info(o);
     } catch (const InputError& e) {
-        std::cerr << "ewhflex: error: " << e.what() << "\n";
-        return EXIT_BAD_INPUT;
+        return fail("error: ", e, EXIT_BAD_INPUT);
     } catch (const std::invalid_argument& e) {  // e.g. an unknown or unavailable --arch
-        std::cerr << "ewhflex: error: " << e.what() << "\n";
-        return EXIT_BAD_INPUT;
+        return fail("error: ", e, EXIT_BAD_INPUT);
     } catch (const std::exception& e) {
-        std::cerr << "ewhflex: internal error: " << e.what() << "\n";
-        return EXIT_INTERNAL;
+        return fail("internal error: ", e, EXIT_INTERNAL);
     }
     return EXIT_INTERNAL;
 }

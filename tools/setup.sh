@@ -7,6 +7,7 @@ packages=(
   cmake ninja-build g++ git
   libeigen3-dev libxsimd-dev libtbb-dev libbenchmark-dev libgtest-dev librandom123-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libboost-math-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-matplotlib
 )
 # Optional extras used by the test suite when present (qemu for the AVX2-only CPU test,

@@ -20,3 +20,11 @@ add_test(NAME cli_installed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_installed PROPERTIES TIMEOUT 300 LABELS cli)
+
+# Under mpirun, any rank count writes the standalone run's bytes (docs/scale-out.md).
+if(EWHFLEX_WITH_MPI)
+  add_test(NAME cli_mpi_identical
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_identical.sh $<TARGET_FILE:ewhflex>
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli_mpi_identical PROPERTIES TIMEOUT 600 LABELS "cli;mpi")
+endif()

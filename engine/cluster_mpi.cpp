@@ -1,0 +1,101 @@
+// The cluster of a build with MPI. MPI is initialised only when a launcher started the
+// process, so a standalone run behaves, and costs, exactly as in a build without MPI.
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "cluster.hpp"
+
+namespace ewhflex::cluster {
+namespace {
+
+bool joined = false;
+
+// Open MPI's mpirun, PMIx launchers (srun --mpi=pmix) and PMI-1/2 launchers set these.
+bool launched_by_mpi() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+        if (std::getenv(name)) return true;
+    return false;
+}
+
+void check(int code, const char* what) {
+    if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+}  // namespace
+
+Session::Session(int& argc, char**& argv) {
+    if (!launched_by_mpi()) return;
+    // Only the main thread calls MPI; TBB's workers never do.
+    int provided = 0;
+    check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+    joined = true;
+}
+
+Session::~Session() {
+    if (joined) MPI_Finalize();
+    joined = false;
+}
+
+std::string mpi_library() {
+    char version[MPI_MAX_LIBRARY_VERSION_STRING];
+    int length = 0;
+    MPI_Get_library_version(version, &length);
+    const std::string text(version, std::size_t(length));
+    return text.substr(0, text.find(','));  // "Open MPI v4.1.4, package: ..." -> name and version
+}
+
+int rank() {
+    int r = 0;
+    if (joined) MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+}
+
+int size() {
+    int n = 1;
+    if (joined) MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+}
+
+void sum_to_root(std::span<std::int64_t> values) {
+    if (size() == 1) return;
+    // MPI counts are ints: large buffers go in pieces.
+    constexpr std::size_t PIECE = std::size_t(1) << 26;  // 512 MiB of int64
+    for (std::size_t first = 0; first < values.size(); first += PIECE) {
+        const int count = int(std::min(PIECE, values.size() - first));
+        std::int64_t* data = values.data() + first;
+        if (is_root())
+            check(MPI_Reduce(MPI_IN_PLACE, data, count, MPI_INT64_T, MPI_SUM, 0, MPI_COMM_WORLD),
+                  "MPI_Reduce");
+        else
+            check(MPI_Reduce(data, nullptr, count, MPI_INT64_T, MPI_SUM, 0, MPI_COMM_WORLD),
+                  "MPI_Reduce");
+    }
+}
+
+void send(int to, std::int64_t value) {
+    check(MPI_Send(&value, 1, MPI_INT64_T, to, 0, MPI_COMM_WORLD), "MPI_Send");
+}
+
+Message receive_from_any() {
+    Message m{0, 0};
+    MPI_Status status;
+    check(MPI_Recv(&m.value, 1, MPI_INT64_T, MPI_ANY_SOURCE, 0, MPI_COMM_WORLD, &status),
+          "MPI_Recv");
+    m.from = status.MPI_SOURCE;
+    return m;
+}
+
+std::int64_t receive_from(int from) {
+    std::int64_t value = 0;
+    check(MPI_Recv(&value, 1, MPI_INT64_T, from, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+    return value;
+}
+
+void abort_job(int exit_code) {
+    if (size() > 1) MPI_Abort(MPI_COMM_WORLD, exit_code);
+}
+
+}  // namespace ewhflex::cluster
