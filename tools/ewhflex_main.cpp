@@ -180,6 +180,12 @@ int command_run(const RunOptions& o) {
 }
 
 int command_sweep(const RunOptions& o) {
+    // Every rank would run every case into the same folders: refused until sweeps schedule
+    // their cases over ranks (docs/scale-out.md, "Sweeps").
+    if (cluster::size() > 1)
+        throw InputError("sweep", 0, 0,
+                         "sweeps do not distribute over MPI ranks yet; run 'ewhflex sweep' as "
+                         "one process (mpirun -n 1, or without mpirun)");
     const auto start = std::chrono::steady_clock::now();
     set_data_dir_option(o.data_dir);
     const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
