@@ -4,13 +4,16 @@ add_library(ewhflex_engine STATIC
   $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   csv_table.cpp
   data_location.cpp
+  file_access.cpp
   draw_model.cpp
-  file_text.cpp
   flexibility.cpp
   input_error.cpp
   inputs.cpp
   interval.cpp
   model_run.cpp
+  memory_estimate.cpp
+  output_guard.cpp
+  output_tables.cpp
   output_dir.cpp
   result_tables.cpp
   scenario.cpp
@@ -18,6 +21,7 @@ add_library(ewhflex_engine STATIC
   sha256.cpp
   simulation.cpp
   suggest.cpp
+  toml_nesting.cpp
   sweep.cpp
   t0min.cpp
   work_split.cpp)

@@ -27,3 +27,12 @@ check() {
 }
 check types --heaters 700 --months 2,8
 check blocks --areas Sicily --heaters 300 --months 8
+# Sweeps do not distribute yet: several ranks are refused, not left to write the same folders.
+sweep_file=$(dirname "$bin")/../data/sweeps/$(ls "$(dirname "$bin")/../data/sweeps" | head -1)
+if "${launch[@]}" -n 2 "$bin" sweep "$sweep_file" -q --no-plots --out "$tmp/sweep" 2>"$tmp/err"; then
+    echo "sweep under 2 ranks was not refused"
+    exit 1
+fi
+grep -q "sweeps do not distribute over MPI ranks yet" "$tmp/err"
+test ! -e "$tmp/sweep"
+echo "sweep under 2 ranks refused with a message"
