@@ -9,6 +9,10 @@ add_library(ewhflex_engine STATIC
   condition_tallies.cpp
   csv_table.cpp
   data_location.cpp
+  dispatch_pass.cpp
+  dispatch_run.cpp
+  dispatch_spec.cpp
+  dispatch_tables.cpp
   file_access.cpp
   draw_model.cpp
   event_block.cpp
@@ -22,6 +26,8 @@ add_library(ewhflex_engine STATIC
   memory_estimate.cpp
   output_guard.cpp
   output_tables.cpp
+  product_results.cpp
+  products.cpp
   output_dir.cpp
   rank_tallies.cpp
   result_tables.cpp
@@ -40,6 +46,7 @@ add_library(ewhflex_engine STATIC
   sweep.cpp
   sweep_schedule.cpp
   t0min.cpp
+  type_fleet.cpp
   type_simulation.cpp
   work_split.cpp)
 target_include_directories(ewhflex_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

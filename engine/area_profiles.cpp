@@ -1,5 +1,8 @@
 #include "area_profiles.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace ewhflex {
 
 using kernels::MINUTES_PER_DAY;
@@ -35,6 +38,15 @@ std::vector<double> margin_mw(const AreaProfiles& p, std::size_t area, std::size
     std::vector<double> d(MINUTES_PER_DAY);
     for (int m = 0; m < MINUTES_PER_DAY; ++m) d[m] = upper[m] - lower[m];
     return d;
+}
+
+double window_potential_mw(const AreaProfiles& p, std::size_t area, std::size_t month,
+                           const DirectionKind& direction, int start, int window) {
+    const std::vector<double> margin = margin_mw(p, area, month, direction);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int t = start; t < start + window; ++t)
+        lowest = std::min(lowest, margin[std::size_t(t % MINUTES_PER_DAY)]);
+    return std::max(0.0, lowest);
 }
 
 }  // namespace ewhflex

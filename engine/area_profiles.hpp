@@ -36,4 +36,9 @@ class AreaProfiles {
 std::vector<double> margin_mw(const AreaProfiles& p, std::size_t area, std::size_t month,
                               const DirectionKind& direction);
 
+// The potential Delta P of docs/model.md §10 for a window [start, start + window) of any
+// length up to a day, minutes taken modulo 1440: max(0, the smallest steady margin in it).
+double window_potential_mw(const AreaProfiles& p, std::size_t area, std::size_t month,
+                           const DirectionKind& direction, int start, int window);
+
 }  // namespace ewhflex

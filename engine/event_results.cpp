@@ -130,12 +130,8 @@ std::vector<EventResult> EventAccumulator::results(const std::vector<int>& month
                         values[k] = s.replica_delta[k][m];
                     r.delta_se_mw[m] = interval.standard_error(values);
                 }
-                const std::vector<double> margin =
-                    margin_mw(steady, a, mi, direction_kind(spec.direction));
-                double lowest = std::numeric_limits<double>::infinity();
-                for (int t = spec.start_min; t < spec.start_min + spec.window_min; ++t)
-                    lowest = std::min(lowest, margin[std::size_t(t % 1440)]);
-                r.potential_mw = std::max(0.0, lowest);
+                r.potential_mw = window_potential_mw(steady, a, mi, direction_kind(spec.direction),
+                                                     spec.start_min, spec.window_min);
                 r.cold_share_base = s.base_episodes > 0 ? s.base_cold / s.base_episodes : 0.0;
                 r.cold_share_event = s.event_episodes > 0 ? s.event_cold / s.event_episodes : 0.0;
                 r.base_mw = s.base;

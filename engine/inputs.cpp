@@ -11,6 +11,7 @@
 #include "csv_table.hpp"
 #include "draw_model.hpp"
 #include "input_error.hpp"
+#include "sha256.hpp"
 #include "suggest.hpp"
 
 namespace ewhflex {
@@ -180,6 +181,9 @@ Inputs load_inputs(const Scenario& s) {
     load_ambient(read("ambient", s.ambient_csv), in);
     load_cold_water(read("cold_water", s.cold_water_csv), in);
     load_hot_water(read("hot_water_share", s.hot_water_share_csv), in);
+    in.products = scenario_products(s);
+    for (const Product& p : in.products)
+        in.checksums.push_back({"product", p.file.string(), sha256_file_hex(p.file)});
 
     std::vector<std::string> area_names;
     for (const Area& a : in.areas) area_names.push_back(a.name);

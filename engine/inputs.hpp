@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "products.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -43,6 +44,7 @@ struct Inputs {
         std::string sha256;
     };
     std::vector<Checksum> checksums;
+    std::vector<Product> products;  // the scenario's dispatch.products, read and checked
 
     const Area& area(const std::string& name) const;
 };

@@ -12,9 +12,11 @@
 
 #include "area_months.hpp"
 #include "condition_tallies.hpp"
+#include "dispatch_run.hpp"
 #include "event_results.hpp"
 #include "inputs.hpp"
 #include "kernel_table.hpp"
+#include "product_results.hpp"
 #include "scenario.hpp"
 #include "set_points.hpp"
 #include "simulation_cache.hpp"
@@ -34,6 +36,11 @@ struct ModelRun {
     // Activation events, ordered by area, month, direction, start, window; empty without an
     // [activation] table.
     std::vector<EventResult> events;
+    // Dispatches (docs/model.md §20), ordered by area, month, then scenario_dispatches();
+    // and the products' qualification (§21), by area, month, product, direction. Empty
+    // without a [dispatch] table.
+    std::vector<DispatchResult> dispatches;
+    std::vector<ProductResult> products;
 };
 
 struct Progress {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "condition_kinds.hpp"
+#include "dispatch_tables.hpp"
 #include "event_tables.hpp"
 
 namespace ewhflex {
@@ -21,6 +22,18 @@ bool has_events(const Scenario& s) {
 std::uint64_t events_per_area_month(const Scenario& s) {
     return s.activation_directions.size() * s.activation_starts().size() *
            s.activation_windows_min.size();
+}
+
+bool has_dispatch(const Scenario& s) {
+    return s.dispatch;
+}
+
+// Dispatches per area and month: the [dispatch] grid plus the products' (the products are
+// not read here, so their starts are estimated from their count: one a quarter-hour at most).
+std::uint64_t dispatches_per_area_month(const Scenario& s) {
+    return s.dispatch_directions.size() * s.dispatch_starts().size() *
+               s.dispatch_windows_min.size() +
+           s.dispatch_products.size() * 2 * 96;
 }
 
 }  // namespace
@@ -86,6 +99,45 @@ const std::vector<OutputTable>& output_tables() {
                     minutes;
          },
          70, has_events},
+        {"dispatch.csv",
+         "area,month,direction,start_min,window_min,rebound_cap,firm_mw,firm_lo_mw,firm_hi_mw,"
+         "open_loop_mw,potential_mw,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
+         "net_energy_mwh,stored_mwh_at_horizon,cold_share_base,cold_share_dispatch,horizon_min,"
+         "firm_replica_mean_mw,measured_day,candidate_passes",
+         "per dispatch (with `[dispatch]`): the firm MW the priority controller holds and its "
+         "95 % interval, beside the open-loop step and the potential ΔP±; rebound, recovery, "
+         "net and stored energy, cold shares (empty `rebound_cap`: free release)",
+         true, [](const TableContext& c) { return dispatch_rows(c.scenario, c.run); },
+         [](const Scenario& s, const Inputs&) {
+             return area_months(s) * dispatches_per_area_month(s);
+         },
+         190, has_dispatch},
+        {"dispatch_minutes.csv",
+         "area,month,direction,start_min,window_min,rebound_cap,minute,base_mw,dispatched_mw,"
+         "delta_mw,delta_se_mw",
+         "per dispatch and minute since τ (with `[dispatch]`): base and dispatched power at the "
+         "firm bid, their difference and its standard error",
+         true, [](const TableContext& c) { return dispatch_minute_rows(c.scenario, c.run); },
+         [](const Scenario& s, const Inputs&) {
+             std::uint64_t minutes = 0;
+             for (int w : s.dispatch_windows_min)
+                 minutes += std::uint64_t(w + s.dispatch_horizon_min);
+             return area_months(s) *
+                    (s.dispatch_directions.size() * s.dispatch_starts().size() * minutes +
+                     s.dispatch_products.size() * 2 * 96 * 1440);
+         },
+         75, has_dispatch},
+        {"products.csv",
+         "area,month,product,direction,qualified_mw,firm_lo_mw,binding_start_min,criterion,"
+         "rebound_peak_mw",
+         "per product of `dispatch.products` and fleet direction: the MW the fleet qualifies "
+         "for (the smallest firm lower bound over the product's starts, if at least its "
+         "minimum), the binding start and criterion",
+         true, [](const TableContext& c) { return product_rows(c.scenario, c.inputs, c.run); },
+         [](const Scenario& s, const Inputs&) {
+             return area_months(s) * s.dispatch_products.size() * 2;
+         },
+         80, has_dispatch},
     };
     return tables;
 }

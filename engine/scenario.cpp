@@ -271,17 +271,60 @@ void validate_activation(const Scenario& s, const Fail& fail_at) {
                     " is longer than horizon_min = " + std::to_string(s.activation_horizon_min));
 }
 
+template <class Fail>
+void validate_dispatch(const Scenario& s, const Fail& fail_at) {
+    if (!s.dispatch) return;
+    if (s.sources.contains("dispatch.start_min") && s.sources.contains("dispatch.start_step_min") &&
+        s.dispatch_start_step_min > 0)
+        fail_at("dispatch.start_step_min",
+                "give either dispatch.start_min (a list) or dispatch.start_step_min (every k "
+                "minutes, 0: the list), not both");
+    for (const std::string& d : s.dispatch_directions)
+        if (!find_direction(d)) {
+            std::vector<std::string> names;
+            for (const DirectionKind& k : DIRECTION_KINDS)
+                names.push_back(fmt::format("\"{}\"", k.name));
+            fail_at("dispatch.directions",
+                    fmt::format("dispatch.directions contains '{}'; expected one or more of {}", d,
+                                fmt::join(names, ", ")));
+        }
+    if (s.dispatch_start_step_min > 0 && 1440 % s.dispatch_start_step_min != 0)
+        fail_at("dispatch.start_step_min",
+                "dispatch.start_step_min = " + std::to_string(s.dispatch_start_step_min) +
+                    " does not divide the 1440 minutes of a day");
+    for (int w : s.dispatch_windows_min)
+        if (w + s.dispatch_horizon_min > 1440)
+            fail_at("dispatch.windows_min",
+                    "window " + std::to_string(w) + " min + horizon_min " +
+                        std::to_string(s.dispatch_horizon_min) +
+                        " min exceed 1440: a dispatch may run at most into the next day");
+    if (s.dispatch_rebound_cap != -1.0 && s.dispatch_rebound_cap < 0.0)
+        fail_at("dispatch.rebound_cap",
+                fmt::format("dispatch.rebound_cap = {}; expected -1 (free release) or a share of "
+                            "the bid from 0 to 10",
+                            s.dispatch_rebound_cap));
+}
+
+// Every `step` minutes of the day when step > 0, else the listed minutes, ascending.
+std::vector<int> start_minutes(const std::vector<int>& listed, int step) {
+    if (step > 0) {
+        std::vector<int> all;
+        for (int m = 0; m < 1440; m += step) all.push_back(m);
+        return all;
+    }
+    std::vector<int> sorted = listed;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+}
+
 }  // namespace
 
 std::vector<int> Scenario::activation_starts() const {
-    if (activation_start_step_min > 0) {
-        std::vector<int> all;
-        for (int m = 0; m < 1440; m += activation_start_step_min) all.push_back(m);
-        return all;
-    }
-    std::vector<int> sorted = activation_start_min;
-    std::sort(sorted.begin(), sorted.end());
-    return sorted;
+    return start_minutes(activation_start_min, activation_start_step_min);
+}
+
+std::vector<int> Scenario::dispatch_starts() const {
+    return start_minutes(dispatch_start_min, dispatch_start_step_min);
 }
 
 std::filesystem::path default_scenario_path() {
@@ -328,6 +371,7 @@ Scenario read_scenario_table(const toml::table& root, const std::filesystem::pat
 
     for (const ScenarioParam& p : scenario_params()) r.read(p, s, dir);
     s.activation = root.contains("activation");
+    s.dispatch = root.contains("dispatch");
     return s;
 }
 
@@ -365,6 +409,7 @@ void validate_scenario(const Scenario& s) {
                 "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
                     " does not divide the 1440 minutes of a day");
     validate_activation(s, fail_at);
+    validate_dispatch(s, fail_at);
     // Ranges are the descriptors' (above); repeats are checked here for every source (file,
     // --months, sweep axis).
     for (auto m = s.months.begin(); m != s.months.end(); ++m)

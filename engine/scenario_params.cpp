@@ -129,6 +129,22 @@ const std::vector<ScenarioParam>& scenario_params() {
         {"activation", "release_min", &S::activation_release_min, 0, 1440, "min",
          "staggered release", true},
 
+        // Dispatches run after the types' simulations, from their base states (docs/model.md
+        // §20): they do not change the tallies the simulation cache keeps.
+        {"dispatch", "directions", &S::dispatch_directions, 0, 0, "", "dispatch directions",
+         false},
+        {"dispatch", "start_min", &S::dispatch_start_min, 0, 1439, "min", "τ, dispatch starts",
+         false},
+        {"dispatch", "start_step_min", &S::dispatch_start_step_min, 0, 1440, "min",
+         "dispatch start step (0: the start_min list)", false},
+        {"dispatch", "windows_min", &S::dispatch_windows_min, 1, 1440, "min",
+         "D, dispatch windows", false},
+        {"dispatch", "horizon_min", &S::dispatch_horizon_min, 0, 1440, "min",
+         "H, dispatch horizon", false},
+        {"dispatch", "rebound_cap", &S::dispatch_rebound_cap, -1, 10, "–",
+         "c, rebound cap (share of the bid; -1: free release)", false},
+        {"dispatch", "products", &S::dispatch_products, 0, 0, "", "products checked", false},
+
         // Files change the simulation through their content (keyed by SHA-256); the areas
         // table only weights the sub-aggregate types.
         {"data", "classes", &S::classes_csv, 0, 0, "", "EWH classes table (file)", true},

@@ -1,0 +1,458 @@
+#include "dispatch_pass.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <bit>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
+
+#include "cancel.hpp"
+
+namespace ewhflex {
+
+using kernels::BLOCK_HEATERS;
+using kernels::MINUTES_PER_DAY;
+
+double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t> on_per_type) {
+    double p = 0.0;
+    for (std::size_t k = 0; k < fleet.types.size(); ++k)
+        p += fleet.types[k].weight_mw * double(on_per_type[k]);
+    return p;
+}
+
+namespace {
+
+// The controller's temperature bins over theta in [-64, 32) degC, about 16 heaters a bin on
+// average (from 64 bins to 16384): the bins before the one where the target is crossed are
+// switched whole and only that bin's heaters are sorted, so a minute costs a pass over the
+// heaters, not a sort. A bin follows theta's order (a monotone rounding, scaled).
+struct Bins {
+    explicit Bins(long heaters)
+        : count(int(std::clamp<unsigned long>(std::bit_ceil((unsigned long)(heaters) / 16 + 1), 64,
+                                              16384))),
+          scale(float(count) / 96.0f) {}
+    int count;
+    float scale;
+    int of(float theta) const {
+        const float x = (theta + 64.0f) * scale;
+        return x <= 0.0f ? 0 : x >= float(count - 1) ? count - 1 : int(x);
+    }
+};
+
+// Which heaters the controller may switch: on (+1) only those off below T_max, off (-1) only
+// those on above T_lo (docs/model.md §20).
+inline bool switchable(int action, float theta, bool on, const FleetType& t) {
+    return action > 0 ? !on && theta < t.theta_max : on && theta > t.theta_lo;
+}
+
+// One block of the controlled fleet.
+struct BlockRef {
+    std::size_t type;  // position in ControlledFleet::types
+    const FleetBlock* block;
+};
+
+// What the controller reads off the states each minute, per type: heaters on, on below T_max,
+// and the histograms over bins of those it may switch on and off.
+struct Stats {
+    Stats(std::size_t types, const Bins& b)
+        : bins(b),
+          on(types),
+          on_below_max(types),
+          can_on(types),
+          can_off(types),
+          hist_on(types * std::size_t(b.count)),
+          hist_off(types * std::size_t(b.count)) {}
+    Bins bins;
+    std::vector<std::int64_t> on, on_below_max, can_on, can_off;
+    std::vector<std::int32_t> hist_on, hist_off;  // [type * bins + bin]
+
+    void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active) {
+        for (int i = 0; i < active; ++i) {
+            const float theta = st.theta_c[i];
+            const bool is_on = st.on[i] > 0.5f;
+            const std::size_t bin = k * std::size_t(bins.count) + std::size_t(bins.of(theta));
+            if (is_on) {
+                ++on[k];
+                if (theta < t.theta_max) ++on_below_max[k];
+                if (theta > t.theta_lo) {
+                    ++can_off[k];
+                    ++hist_off[bin];
+                }
+            } else if (theta < t.theta_max) {
+                ++can_on[k];
+                ++hist_on[bin];
+            }
+        }
+    }
+    // this = other, and other back to zero for the next minute (exact integers: the order of
+    // the threads' parts does not matter).
+    void take(Stats& o) {
+        auto move = [](auto& to, auto& from) {
+            for (std::size_t i = 0; i < to.size(); ++i) {
+                to[i] += from[i];
+                from[i] = 0;
+            }
+        };
+        move(on, o.on);
+        move(on_below_max, o.on_below_max);
+        move(can_on, o.can_on);
+        move(can_off, o.can_off);
+        move(hist_on, o.hist_on);
+        move(hist_off, o.hist_off);
+    }
+    void clear() {
+        for (auto* v : {&on, &on_below_max, &can_on, &can_off}) std::fill(v->begin(), v->end(), 0);
+        for (auto* v : {&hist_on, &hist_off}) std::fill(v->begin(), v->end(), 0);
+    }
+};
+
+// A heater of the crossing bin, in the controller's priority order.
+struct Contender {
+    float theta;
+    std::uint32_t type;
+    long heater;
+    std::uint32_t block;  // index into the pass's blocks
+    int lane;
+};
+
+// One candidate's state through the pass and the controller's decision of the current minute.
+struct Working {
+    Working(CandidateTrace t, std::size_t types, std::size_t blocks, const Bins& bins)
+        : trace(std::move(t)),
+          state(blocks),
+          marks(blocks, 0),
+          stats(types, bins),
+          switched(types) {}
+    CandidateTrace trace;
+    std::vector<kernels::ThermalBlock> state;
+    std::vector<std::uint64_t> marks;  // lanes of the crossing bin switched this minute
+    Stats stats;
+    bool alive = true;
+    int action = 0;    // +1 switch on, -1 switch off, 0 leave
+    int crossing = 0;  // heaters in bins before it (in the action's order) are switched
+    bool gather = false;
+    double gap_threshold = 0.0;  // the minute's gap is s (P - P_base) - threshold
+    std::vector<std::int64_t> switched;
+};
+
+// Bins before `crossing` in the order the action takes them: ascending (coldest first) to
+// switch on, descending (hottest first) to switch off.
+inline bool before(int action, int bin, int crossing) {
+    return action > 0 ? bin < crossing : bin > crossing;
+}
+
+class Pass {
+  public:
+    Pass(const ControlledFleet& fleet, const PassPlan& plan, std::vector<CandidateTrace> traces,
+         bool stop_on_fail, const kernels::Kernel& kernel)
+        : fleet_(fleet), plan_(plan), kernel_(kernel), stop_on_fail_(stop_on_fail) {
+        for (std::size_t k = 0; k < fleet.types.size(); ++k)
+            for (const FleetBlock& b : fleet.types[k].fleet->blocks())
+                if (fleet.replica < 0 || b.replica == fleet.replica) blocks_.push_back({k, &b});
+        start_ = fleet.types.front().fleet->cursor();
+        long heaters = 0;
+        for (const BlockRef& b : blocks_) heaters += b.block->households.active_heaters;
+        bins_ = Bins(heaters);
+        for (CandidateTrace& t : traces) {
+            work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
+            Working& w = work_.back();
+            for (std::size_t b = 0; b < blocks_.size(); ++b) {
+                w.state[b] = blocks_[b].block->state;
+                // Episodes from the start on, for the cold shares of the dispatch.
+                std::fill(std::begin(w.state[b].episodes), std::end(w.state[b].episodes), 0.0f);
+                std::fill(std::begin(w.state[b].cold_episodes), std::end(w.state[b].cold_episodes),
+                          0.0f);
+            }
+        }
+        counts_.resize(fleet.types.size());
+        flow_at_.resize(blocks_.size());
+        for (std::size_t b = 0; b < blocks_.size(); ++b)
+            flow_at_[b] = blocks_[b].block->first_at(start_);
+    }
+
+    std::vector<CandidateTrace> run() {
+        count_stats();
+        for (int t = 0; t < plan_.length; ++t) {
+            bool any = false;
+            for (Working& w : work_)
+                if (w.alive) {
+                    decide(w, t);
+                    any = any || w.alive;
+                }
+            if (!any) break;
+            gather();
+            step(t);
+        }
+        std::vector<CandidateTrace> out;
+        for (Working& w : work_) {
+            finish(w);
+            out.push_back(std::move(w.trace));
+        }
+        return out;
+    }
+
+  private:
+    using Scratch = std::vector<float, xsimd::aligned_allocator<float, 64>>;
+    struct ThreadScratch {
+        Scratch rows = Scratch(std::size_t(MINUTES_PER_DAY) * BLOCK_HEATERS, 0.0f);
+        std::vector<std::int32_t> on = std::vector<std::int32_t>(MINUTES_PER_DAY, 0);
+        std::vector<kernels::BlockCondition> conditions;
+        std::vector<Stats> stats;
+        std::vector<std::vector<Contender>> contenders;
+    };
+    ThreadScratch& scratch() {
+        ThreadScratch& s = scratch_.local();
+        if (s.stats.empty()) {
+            for (std::size_t c = 0; c < work_.size(); ++c)
+                s.stats.emplace_back(fleet_.types.size(), bins_);
+            s.contenders.resize(work_.size());
+        }
+        return s;
+    }
+
+    // Stats of every live candidate from its states, summed over the threads.
+    void count_stats() {
+        tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+            ThreadScratch& s = scratch();
+            for (std::size_t c = 0; c < work_.size(); ++c)
+                if (work_[c].alive) count_block(c, b, s);
+        });
+        reduce_stats();
+    }
+    void count_block(std::size_t c, std::size_t b, ThreadScratch& s) {
+        const BlockRef& ref = blocks_[b];
+        s.stats[c].count(ref.type, fleet_.types[ref.type], work_[c].state[b],
+                         ref.block->households.active_heaters);
+    }
+    void reduce_stats() {
+        for (Working& w : work_) w.stats.clear();
+        for (ThreadScratch& s : scratch_)
+            for (std::size_t c = 0; c < work_.size(); ++c)
+                if (!s.stats.empty()) work_[c].stats.take(s.stats[c]);
+    }
+
+    double gap(const Working& w, double power, int t) const {
+        return plan_.sign * (power - plan_.base_mw[std::size_t(t)]) - w.gap_threshold;
+    }
+    double power_with(const Working& w, int action) {
+        for (std::size_t k = 0; k < w.switched.size(); ++k)
+            counts_[k] = w.stats.on[k] + action * w.switched[k];
+        return fleet_power_mw(fleet_, counts_);
+    }
+
+    // The controller's decision for minute t (docs/model.md §20), up to the crossing bin.
+    void decide(Working& w, int t) {
+        std::fill(w.switched.begin(), w.switched.end(), 0);
+        w.action = 0;
+        w.gather = false;
+        const double base = plan_.base_mw[std::size_t(t)];
+        const double before_power = fleet_power_mw(fleet_, w.stats.on);
+        w.trace.limit_mw.push_back(limit(w, base));
+        const bool in_window = t < plan_.window;
+        const bool capped = !in_window && plan_.rebound_cap >= 0.0;
+        if (w.trace.controlled && (in_window || capped)) {
+            w.gap_threshold = in_window ? w.trace.bid : -plan_.rebound_cap * w.trace.bid;
+            const double g = gap(w, before_power, t);
+            // Short of the target: switch toward it until it is met. Past it (in the window
+            // only): switch back while the target stays met.
+            if (g < 0.0)
+                walk_bins(w, t, plan_.sign, true);
+            else if (g > 0.0 && in_window)
+                walk_bins(w, t, -plan_.sign, false);
+        }
+    }
+
+    // Whole bins in priority order while the target stays unmet (`deficit`) or met (excess).
+    void walk_bins(Working& w, int t, int action, bool deficit) {
+        w.action = action;
+        const std::vector<std::int32_t>& hist = action > 0 ? w.stats.hist_on : w.stats.hist_off;
+        const std::size_t types = fleet_.types.size();
+        const int count = bins_.count;
+        for (int i = 0; i < count; ++i) {
+            const int bin = action > 0 ? i : count - 1 - i;
+            bool empty = true;
+            for (std::size_t k = 0; k < types; ++k) {
+                w.switched[k] += hist[k * std::size_t(count) + std::size_t(bin)];
+                empty = empty && hist[k * std::size_t(count) + std::size_t(bin)] == 0;
+            }
+            if (empty) continue;
+            const double g = gap(w, power_with(w, action), t);
+            if (deficit ? g >= 0.0 : g < 0.0) {
+                for (std::size_t k = 0; k < types; ++k)
+                    w.switched[k] -= hist[k * std::size_t(count) + std::size_t(bin)];
+                w.crossing = bin;
+                w.gather = true;
+                return;
+            }
+        }
+        w.crossing = action > 0 ? count : -1;  // every switchable heater
+    }
+
+    // The crossing bins' heaters, sorted in priority order and switched one by one.
+    void gather() {
+        bool needed = false;
+        for (const Working& w : work_) needed = needed || (w.alive && w.gather);
+        if (needed) {
+            tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+                ThreadScratch& s = scratch();
+                const BlockRef& ref = blocks_[b];
+                const FleetType& type = fleet_.types[ref.type];
+                for (std::size_t c = 0; c < work_.size(); ++c) {
+                    const Working& w = work_[c];
+                    if (!w.alive || !w.gather) continue;
+                    const kernels::ThermalBlock& st = w.state[b];
+                    for (int i = 0; i < ref.block->households.active_heaters; ++i)
+                        if (bins_.of(st.theta_c[i]) == w.crossing &&
+                            switchable(w.action, st.theta_c[i], st.on[i] > 0.5f, type))
+                            s.contenders[c].push_back({st.theta_c[i], std::uint32_t(ref.type),
+                                                       ref.block->first_heater + i,
+                                                       std::uint32_t(b), i});
+                }
+            });
+        }
+        for (std::size_t c = 0; c < work_.size(); ++c) {
+            Working& w = work_[c];
+            if (!w.alive) continue;
+            if (w.gather) switch_crossing(w, c);
+            settle(w);
+        }
+    }
+
+    void switch_crossing(Working& w, std::size_t c) {
+        std::vector<Contender> all;
+        for (ThreadScratch& s : scratch_) {
+            if (s.contenders.empty()) continue;
+            all.insert(all.end(), s.contenders[c].begin(), s.contenders[c].end());
+            s.contenders[c].clear();
+        }
+        // Coldest first to switch on, hottest first to switch off; ties by type, then heater.
+        const int a = w.action;
+        std::sort(all.begin(), all.end(), [a](const Contender& x, const Contender& y) {
+            if (x.theta != y.theta) return a > 0 ? x.theta < y.theta : x.theta > y.theta;
+            if (x.type != y.type) return x.type < y.type;
+            return x.heater < y.heater;
+        });
+        const bool deficit = a == plan_.sign;
+        const int t = int(w.trace.power_mw.size());
+        for (const Contender& h : all) {
+            ++w.switched[h.type];
+            const double g = gap(w, power_with(w, a), t);
+            if (!deficit && g < 0.0) {
+                --w.switched[h.type];
+                break;
+            }
+            w.marks[h.block] |= std::uint64_t(1) << h.lane;
+            if (deficit && g >= 0.0) break;
+        }
+    }
+
+    // The minute's power after switching, and whether the bid held.
+    void settle(Working& w) {
+        const int t = int(w.trace.power_mw.size());
+        const double power = power_with(w, w.action);
+        w.trace.power_mw.push_back(power);
+        if (!w.trace.controlled || t >= plan_.window || w.trace.failed_at >= 0) return;
+        if (plan_.sign * (power - plan_.base_mw[std::size_t(t)]) < w.trace.bid) {
+            w.trace.failed_at = t;
+            if (stop_on_fail_) w.alive = false;
+        }
+    }
+
+    // The most the fleet can deviate in the direction at this minute: up, every heater below
+    // T_max on; down, every heater off but those on at or below T_lo.
+    double limit(const Working& w, double base) {
+        for (std::size_t k = 0; k < fleet_.types.size(); ++k)
+            counts_[k] = plan_.sign > 0 ? w.stats.on_below_max[k] + w.stats.can_on[k]
+                                        : w.stats.on[k] - w.stats.can_off[k];
+        const double extreme = fleet_power_mw(fleet_, counts_);
+        return plan_.sign > 0 ? extreme - base : base - extreme;
+    }
+
+    // Switches, steps minute t, and counts the next minute's stats, block by block.
+    void step(int t) {
+        const int m = start_ + t;
+        const int offset = m >= MINUTES_PER_DAY ? MINUTES_PER_DAY : 0;
+        const bool more = t + 1 < plan_.length;
+        if (plan_.cancel) throw_if_cancelled(plan_.cancel);
+        tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+            ThreadScratch& s = scratch();
+            const BlockRef& ref = blocks_[b];
+            const FleetType& type = fleet_.types[ref.type];
+            const int active = ref.block->households.active_heaters;
+            s.conditions.clear();
+            std::size_t at = flow_at_[b];
+            ref.block->fill_row(m, offset, s.rows.data(), at);
+            flow_at_[b] = at;
+            for (std::size_t c = 0; c < work_.size(); ++c) {
+                Working& w = work_[c];
+                if (!w.alive) continue;
+                kernels::ThermalBlock& st = w.state[b];
+                if (w.action != 0) apply(w, b, type, st, active);
+                s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
+            }
+            kernel_.step_block(ref.block->households, s.rows.data(), {m - offset, m - offset + 1},
+                               s.conditions.data(), int(s.conditions.size()));
+            if (more)
+                for (std::size_t c = 0; c < work_.size(); ++c)
+                    if (work_[c].alive) count_block(c, b, s);
+        });
+        if (more) reduce_stats();
+    }
+
+    void apply(Working& w, std::size_t b, const FleetType& type, kernels::ThermalBlock& st,
+               int active) {
+        const std::uint64_t marks = w.marks[b];
+        w.marks[b] = 0;
+        const float to = w.action > 0 ? 1.0f : 0.0f;
+        for (int i = 0; i < active; ++i) {
+            const float theta = st.theta_c[i];
+            if (!switchable(w.action, theta, st.on[i] > 0.5f, type)) continue;
+            if (before(w.action, bins_.of(theta), w.crossing) || ((marks >> i) & 1u)) st.on[i] = to;
+        }
+    }
+
+    // Episodes and stored heat of the fleet after the candidate's last minute.
+    void finish(Working& w) {
+        const std::size_t types = fleet_.types.size();
+        std::vector<double> episodes(types, 0.0), cold(types, 0.0), theta(types, 0.0);
+        for (std::size_t b = 0; b < blocks_.size(); ++b) {
+            const std::size_t k = blocks_[b].type;
+            const kernels::ThermalBlock& st = w.state[b];
+            for (int i = 0; i < blocks_[b].block->households.active_heaters; ++i) {
+                episodes[k] += double(st.episodes[i]);
+                cold[k] += double(st.cold_episodes[i]);
+                theta[k] += double(st.theta_c[i]);
+            }
+        }
+        for (std::size_t k = 0; k < types; ++k) {
+            const FleetType& type = fleet_.types[k];
+            const double heaters = type.weight_mw / type.heater_mw;
+            w.trace.episodes += heaters * episodes[k];
+            w.trace.cold_episodes += heaters * cold[k];
+            w.trace.heat_mwh += type.capacity_mwh_c * theta[k];
+        }
+    }
+
+    const ControlledFleet& fleet_;
+    const PassPlan& plan_;
+    const kernels::Kernel& kernel_;
+    bool stop_on_fail_;
+    int start_ = 0;
+    std::vector<BlockRef> blocks_;
+    Bins bins_{0};
+    std::vector<std::size_t> flow_at_;
+    std::vector<Working> work_;
+    std::vector<std::int64_t> counts_;
+    tbb::enumerable_thread_specific<ThreadScratch> scratch_;
+};
+
+}  // namespace
+
+std::vector<CandidateTrace> run_pass(const ControlledFleet& fleet, const PassPlan& plan,
+                                     std::vector<CandidateTrace> candidates, bool stop_on_fail,
+                                     const kernels::Kernel& kernel) {
+    return Pass(fleet, plan, std::move(candidates), stop_on_fail, kernel).run();
+}
+
+}  // namespace ewhflex

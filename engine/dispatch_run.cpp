@@ -1,0 +1,311 @@
+#include "dispatch_run.hpp"
+
+#include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+
+#include "condition_kinds.hpp"
+#include "dispatch_pass.hpp"
+#include "event_results.hpp"
+#include "simulation.hpp"
+#include "type_fleet.hpp"
+
+namespace ewhflex {
+namespace {
+
+// Bids tried side by side in one candidate pass: each pass narrows the bracket five-fold
+// where one bid would halve it, and the bids share the pass's flows and households.
+constexpr int BIDS_PER_PASS = 4;
+
+// Bisection ends when the bracket is narrower than this (docs/model.md §20).
+double bracket_tolerance(double hi) {
+    return std::max(0.1, 0.002 * hi);
+}
+
+// Heaters on per (replica, type, minute since the start) of a continuation from the cursor.
+using Counts = std::vector<std::vector<std::vector<std::int64_t>>>;  // [type][replica][minute]
+
+// The fleet's power per minute from counts per type (one replica's, or all summed).
+std::vector<double> fleet_power_series(const ControlledFleet& f, const DispatchContext& c,
+                                       std::size_t area, const Counts& counts, int replica,
+                                       int length) {
+    std::vector<double> out(std::size_t(length), 0.0);
+    std::vector<std::int64_t> on(f.types.size());
+    for (int t = 0; t < length; ++t) {
+        std::size_t k = 0;
+        for (std::size_t type = 0; type < c.types.size(); ++type) {
+            if (c.nominal_mw(Eigen::Index(area), Eigen::Index(type)) <= 0.0) continue;
+            std::int64_t n = 0;
+            for (std::size_t r = 0; r < counts[type].size(); ++r)
+                if (replica < 0 || int(r) == replica) n += counts[type][r][std::size_t(t)];
+            on[k++] = n;
+        }
+        out[std::size_t(t)] = fleet_power_mw(f, on);
+    }
+    return out;
+}
+
+struct Bracket {
+    double lo, hi;
+    int passes;
+};
+
+// The largest bid shown to hold through the window: bisection with BIDS_PER_PASS bids a
+// pass, from [0, hi) where hi is known not to hold; a `guess` (a sub-fleet's, from the whole
+// fleet's firm MW) places the first pass's bids around it. Holding is taken as monotone in
+// the bid: the first failing bid of a pass is the new upper end.
+Bracket firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
+                 const kernels::Kernel& kernel, double guess = 0.0) {
+    Bracket b{0.0, hi, 0};
+    while (b.hi - b.lo >= bracket_tolerance(b.hi)) {
+        std::vector<CandidateTrace> bids;
+        for (int i = 1; i <= BIDS_PER_PASS; ++i) {
+            const double spread = b.lo + (b.hi - b.lo) * i / (BIDS_PER_PASS + 1);
+            const double near = guess * (0.94 + 0.04 * i);  // 0.98, 1.02, 1.06, 1.10 of it
+            bids.push_back(CandidateTrace::at(
+                b.passes == 0 && guess > b.lo && guess * 1.1 < b.hi ? near : spread));
+        }
+        const std::vector<CandidateTrace> traces = run_pass(f, window_plan, bids, true, kernel);
+        ++b.passes;
+        for (const CandidateTrace& t : traces) {
+            if (t.failed_at >= 0) {
+                b.hi = t.bid;
+                break;
+            }
+            b.lo = t.bid;
+        }
+    }
+    return b;
+}
+
+// The bracket's upper end: just above the power limit at the start (no larger bid can be met
+// in the first minute), or a bid already known to fail over a shorter window.
+double first_upper_end(const ControlledFleet& f, const PassPlan& plan, double known_failing,
+                       const kernels::Kernel& kernel) {
+    PassPlan first = plan;
+    first.length = 1;
+    const std::vector<CandidateTrace> probe =
+        run_pass(f, first, {CandidateTrace::at(0.0)}, true, kernel);
+    return std::min(known_failing, std::max(0.0, probe.front().limit_mw.front()) + 1e-6);
+}
+
+// Everything the dispatches of one start need, computed once per (month, day, start).
+struct StartState {
+    int length = 0;              // the longest dispatch's window + horizon
+    Counts base;                 // base continuation
+    std::map<int, Counts> held;  // per direction: the open-loop step of its longest window
+};
+
+StartState start_state(const DispatchContext& c, MonthFleets& m,
+                       const std::vector<const DispatchSpec*>& at_start, int replicas) {
+    StartState st;
+    std::map<int, int> longest_window;
+    for (const DispatchSpec* d : at_start) {
+        st.length = std::max(st.length, d->length_min());
+        int& w = longest_window[int(d->direction)];
+        w = std::max(w, d->window_min);
+    }
+    for (std::size_t t = 0; t < m.fleets.size(); ++t)
+        st.base.push_back(m.fleets[t].on_counts(*m.base[t], 0, st.length, replicas, c.kernel));
+    for (const auto& [direction, window] : longest_window) {
+        Counts& held = st.held[direction];
+        for (std::size_t t = 0; t < m.fleets.size(); ++t) {
+            const kernels::StepParams& p =
+                Direction(direction) == Direction::Up ? *m.held_up[t] : *m.held_down[t];
+            held.push_back(m.fleets[t].on_counts(p, window, window, replicas, c.kernel));
+        }
+    }
+    return st;
+}
+
+// One dispatch of one area on one measured day.
+DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, const StartState& st,
+                            std::size_t area, std::size_t mi, const DispatchSpec& spec,
+                            double known_failing, double& failing_out) {
+    const Scenario& s = c.scenario;
+    const int replicas = replicas_used(s);
+    const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
+    const int sign = direction_kind(spec.direction).sign;
+    const ControlledFleet whole = area_fleet(c, m, area, mi, -1, s.heaters);
+    const std::vector<double> base = fleet_power_series(whole, c, area, st.base, -1, st.length);
+    PassPlan plan{sign, spec.window_min, spec.window_min, spec.rebound_cap, base, c.cancel};
+
+    DispatchResult r;
+    r.area = area;
+    r.month = s.months[mi];
+    r.spec = spec;
+    const Bracket firm =
+        firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel);
+    failing_out = firm.hi;
+    r.firm_mw = firm.lo;
+    r.candidate_passes = firm.passes;
+
+    // The firm bid through the window and the release, beside the base itself.
+    plan.length = spec.length_min();
+    const std::vector<CandidateTrace> final_pass = run_pass(
+        whole, plan, {CandidateTrace::base(), CandidateTrace::at(r.firm_mw)}, false, c.kernel);
+    const CandidateTrace& b = final_pass[0];
+    const CandidateTrace& d = final_pass[1];
+    r.base_mw.assign(base.begin(), base.begin() + spec.length_min());
+    r.dispatched_mw = d.power_mw;
+    std::vector<double> delta(r.base_mw.size());
+    for (std::size_t t = 0; t < delta.size(); ++t) delta[t] = r.dispatched_mw[t] - r.base_mw[t];
+    EventResult metrics;
+    event_metrics({spec.direction, spec.start_min, spec.window_min, spec.horizon_min}, delta,
+                  metrics);
+    r.rebound_peak_mw = metrics.rebound_peak_mw;
+    r.rebound_energy_mwh = metrics.rebound_energy_mwh;
+    r.recovery_min = metrics.recovery_min;
+    r.net_energy_mwh = metrics.net_energy_mwh;
+    r.stored_mwh_at_horizon = d.heat_mwh - b.heat_mwh;
+    r.cold_share_base = b.episodes > 0 ? b.cold_episodes / b.episodes : 0.0;
+    r.cold_share_dispatch = d.episodes > 0 ? d.cold_episodes / d.episodes : 0.0;
+
+    // The open-loop step of the same start and window: min over the window of s * delta.
+    // A shorter window's step is the longest's until its release.
+    const std::vector<double> stepped =
+        fleet_power_series(whole, c, area, st.held.at(int(spec.direction)), -1, spec.window_min);
+    r.open_loop_mw = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < spec.window_min; ++t)
+        r.open_loop_mw =
+            std::min(r.open_loop_mw, sign * (stepped[std::size_t(t)] - base[std::size_t(t)]));
+
+    // The replicas' sub-fleets, each dispatched alone: their firm MW for the interval, and
+    // their deviation at the whole fleet's firm bid for its standard error.
+    std::vector<std::vector<double>> replica_delta;
+    for (int rep = 0; rep < replicas; ++rep) {
+        const ControlledFleet part = area_fleet(c, m, area, mi, rep, replica_n[std::size_t(rep)]);
+        const std::vector<double> part_base =
+            fleet_power_series(part, c, area, st.base, rep, st.length);
+        PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
+                           part_base, c.cancel};
+        const Bracket g = firm_bid(
+            part, part_plan,
+            first_upper_end(part, part_plan, std::numeric_limits<double>::infinity(), c.kernel),
+            c.kernel, r.firm_mw);
+        r.replica_firm_mw.push_back(g.lo);
+        part_plan.length = spec.length_min();
+        const CandidateTrace at_firm =
+            run_pass(part, part_plan, {CandidateTrace::at(r.firm_mw)}, false, c.kernel)[0];
+        std::vector<double> dev(r.base_mw.size());
+        for (std::size_t t = 0; t < dev.size(); ++t) dev[t] = at_firm.power_mw[t] - part_base[t];
+        replica_delta.push_back(std::move(dev));
+    }
+    const Interval interval(replicas);
+    const double half = interval.half_width(r.replica_firm_mw);
+    r.firm_lo_mw = r.firm_mw - half;
+    r.firm_hi_mw = r.firm_mw + half;
+    r.replica_mean_mw = 0.0;
+    for (double g : r.replica_firm_mw) r.replica_mean_mw += g / double(replicas);
+    r.delta_se_mw.resize(r.base_mw.size());
+    std::vector<double> values(std::size_t(replicas), 0.0);
+    for (std::size_t t = 0; t < r.delta_se_mw.size(); ++t) {
+        for (std::size_t k = 0; k < values.size(); ++k) values[k] = replica_delta[k][t];
+        r.delta_se_mw[t] = interval.standard_error(values);
+    }
+    r.potential_mw = window_potential_mw(c.steady, area, mi, direction_kind(spec.direction),
+                                         spec.start_min, spec.window_min);
+    return r;
+}
+
+}  // namespace
+
+MonthFleets month_fleets(const DispatchContext& c, std::size_t mi, int day) {
+    const Scenario& s = c.scenario;
+    const int month = s.months[mi];
+    MonthFleets m;
+    for (const SubaggregateType& type : c.types) {
+        const EwhClass& cls = c.inputs.classes[type.ewh_class];
+        const SetPoints& sp = c.set_points.at(type.ewh_class, mi);
+        const HourlyProfile& ambient = c.inputs.ambient_c.at(c.inputs.zones[type.zone])[month - 1];
+        const double cold = c.inputs.cold_water_c[month - 1];
+        auto params = [&](double setpoint) {
+            m.params.push_back(make_step_params(s, cls, cold, ambient, setpoint));
+            return &m.params.back();
+        };
+        const kernels::StepParams* base = params(sp.base_c);
+        m.base.push_back(base);
+        m.held_up.push_back(sp.max_c == sp.base_c ? base : params(sp.max_c));
+        // A min-OC clamped to the base is the base (docs/model.md §8): its step deviates by 0.
+        m.held_down.push_back(sp.min_c == sp.base_c ? base : params(sp.min_c));
+        m.fleets.emplace_back(s, c.draws, type.type_id, *base, day, c.kernel, c.cancel);
+    }
+    return m;
+}
+
+// The controlled fleet of one area (every type it holds) or of one replica's sub-fleet.
+ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::size_t area,
+                           std::size_t mi, int replica, long heaters) {
+    const Scenario& s = c.scenario;
+    ControlledFleet f;
+    f.replica = replica;
+    for (std::size_t t = 0; t < c.types.size(); ++t) {
+        const double nominal = c.nominal_mw(Eigen::Index(area), Eigen::Index(t));
+        if (nominal <= 0.0) continue;
+        const EwhClass& cls = c.inputs.classes[c.types[t].ewh_class];
+        const SetPoints& sp = c.set_points.at(c.types[t].ewh_class, mi);
+        const double weight = nominal / double(heaters);
+        const double heater_mw = cls.power_w * 1e-6;
+        // rho V S_w in J/degC per real heater, as MWh/degC for the heaters one stands for.
+        const double capacity_j_c = s.water_density * cls.capacity_l * s.water_specific_heat;
+        f.types.push_back({&m.fleets[t], weight, heater_mw,
+                           weight / heater_mw * capacity_j_c / 3.6e9,
+                           float(s.max_temp_c - sp.base_c), float(sp.t0min_c - sp.base_c)});
+    }
+    return f;
+}
+
+std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
+                                           const std::vector<DispatchSpec>& specs) {
+    const Scenario& s = c.scenario;
+    const std::size_t areas = s.areas.size(), months = s.months.size();
+    std::vector<DispatchResult> out(areas * months * specs.size());
+    std::vector<bool> filled(out.size(), false);
+    std::map<int, std::vector<std::size_t>> by_start;  // start -> spec indices, in spec order
+    for (std::size_t i = 0; i < specs.size(); ++i) by_start[specs[i].start_min].push_back(i);
+    const int replicas = replicas_used(s);
+    for (std::size_t mi = 0; mi < months; ++mi)
+        for (int day = 0; day < s.measured_days; ++day) {
+            MonthFleets m = month_fleets(c, mi, day);
+            for (const auto& [start, indices] : by_start) {
+                for (TypeFleet& f : m.fleets) f.advance_to(start, c.kernel);
+                std::vector<const DispatchSpec*> at_start;
+                for (std::size_t i : indices) at_start.push_back(&specs[i]);
+                const StartState st = start_state(c, m, at_start, replicas);
+                for (std::size_t a = 0; a < areas; ++a) {
+                    // A longer window cannot hold a bid that a shorter one of the same
+                    // direction and start does not: its failing bid bounds the next bracket.
+                    std::map<int, double> failing;
+                    for (std::size_t i : indices) {
+                        const DispatchSpec& spec = specs[i];
+                        const int key = int(spec.direction);
+                        const auto known = failing.find(key);
+                        double hi = std::numeric_limits<double>::infinity();
+                        DispatchResult r = dispatch_one(
+                            c, m, st, a, mi, spec, known == failing.end() ? hi : known->second, hi);
+                        failing[key] = hi;
+                        r.measured_day = day;
+                        DispatchResult& slot = out[(a * months + mi) * specs.size() + i];
+                        const std::size_t index = (a * months + mi) * specs.size() + i;
+                        if (!filled[index] || r.firm_mw < slot.firm_mw) slot = std::move(r);
+                        filled[index] = true;
+                    }
+                }
+            }
+        }
+    return out;
+}
+
+double firm_lower_bound(const DispatchResult& d, double confidence) {
+    const std::size_t n = d.replica_firm_mw.size();
+    if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+    const double se = Interval(int(n)).standard_error(d.replica_firm_mw);
+    const double t =
+        boost::math::quantile(boost::math::students_t(double(n - 1)), 0.5 + confidence / 2.0);
+    return d.firm_mw - t * se;
+}
+
+}  // namespace ewhflex

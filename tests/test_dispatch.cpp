@@ -1,0 +1,298 @@
+// The priority controller and the dispatches of docs/model.md §20: against a brute-force
+// controller that sorts the whole fleet every minute and switches one heater at a time, a bid
+// of 0 against the base, holding monotone in the bid, the power limit, the rebound cap, and
+// the same bits for every kernel and thread count.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "condition_kinds.hpp"
+#include "dispatch_run.hpp"
+#include "model_run.hpp"
+#include "test_support.hpp"
+
+namespace ewhflex {
+namespace {
+
+using kernels::BLOCK_HEATERS;
+using kernels::MINUTES_PER_DAY;
+
+const kernels::Kernel& reference_kernel() {
+    for (const kernels::Kernel& k : kernels::kernel_table())
+        if (std::string_view(k.name) == "reference") return k;
+    throw std::logic_error("no reference kernel");
+}
+
+// A small Sicily in August (every zone and class of the area), its model run without
+// dispatches, and the fleets of its measured day at a start.
+struct SmallFleet {
+    explicit SmallFleet(long heaters, int start, const kernels::Kernel& kernel = reference_kernel())
+        : s(scenario(heaters)),
+          in(load_inputs(s)),
+          run(run_model(s, in, kernel)),
+          steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days),
+          draws(s, in.hot_water_share_percent),
+          context{s, in, run.types, run.nominal_mw, run.set_points, steady, draws, kernel},
+          month(month_fleets(context, 0, 0)) {
+        for (TypeFleet& f : month.fleets) f.advance_to(start, kernel);
+        fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
+    }
+    static Scenario scenario(long heaters) {
+        Scenario s = test::small_paper_scenario(heaters, 2000, {8});
+        s.areas = {"Sicily"};
+        s.replicas = 3;
+        return s;
+    }
+    // The base's power from the start on, by the controller's own expression.
+    std::vector<double> base(int length, const kernels::Kernel& kernel) const {
+        const std::vector<double> zero(std::size_t(length), 0.0);
+        const PassPlan plan{+1, 0, length, -1.0, zero};
+        return run_pass(fleet, plan, {CandidateTrace::base()}, false, kernel)[0].power_mw;
+    }
+
+    Scenario s;
+    Inputs in;
+    ModelRun run;
+    AreaProfiles steady;
+    DrawModel draws;
+    DispatchContext context;
+    MonthFleets month;
+    ControlledFleet fleet;
+};
+
+// docs/model.md §20 as written: every minute the whole fleet sorted by priority, heaters
+// switched one at a time while the rule says so, then every block stepped one minute.
+std::vector<double> brute_force(const ControlledFleet& f, const PassPlan& plan, double bid,
+                                double& heat_mwh) {
+    struct Heater {
+        std::size_t type, block;
+        int lane;
+        long index;
+    };
+    std::vector<const FleetBlock*> blocks;
+    std::vector<std::size_t> block_type;
+    std::vector<kernels::ThermalBlock> state;
+    for (std::size_t k = 0; k < f.types.size(); ++k)
+        for (const FleetBlock& b : f.types[k].fleet->blocks()) {
+            blocks.push_back(&b);
+            block_type.push_back(k);
+            state.push_back(b.state);
+        }
+    const int start = f.types.front().fleet->cursor();
+    std::vector<float> rows(std::size_t(MINUTES_PER_DAY) * BLOCK_HEATERS + 64, 0.0f);
+    float* aligned = reinterpret_cast<float*>((reinterpret_cast<std::uintptr_t>(rows.data()) + 63) &
+                                              ~std::uintptr_t(63));
+    std::vector<std::int32_t> on_scratch(MINUTES_PER_DAY, 0);
+    std::vector<double> power;
+    for (int t = 0; t < plan.length; ++t) {
+        std::vector<std::int64_t> on(f.types.size(), 0);
+        std::vector<Heater> all;
+        for (std::size_t b = 0; b < blocks.size(); ++b)
+            for (int i = 0; i < blocks[b]->households.active_heaters; ++i) {
+                on[block_type[b]] += state[b].on[i] > 0.5f;
+                all.push_back({block_type[b], b, i, blocks[b]->first_heater + i});
+            }
+        const double base = plan.base_mw[std::size_t(t)];
+        const bool window = t < plan.window;
+        const double threshold = window ? bid : -plan.rebound_cap * bid;
+        auto gap = [&] { return plan.sign * (fleet_power_mw(f, on) - base) - threshold; };
+        auto theta = [&](const Heater& h) { return state[h.block].theta_c[h.lane]; };
+        auto switch_in_order = [&](int action, bool deficit) {
+            std::vector<Heater> order;
+            for (const Heater& h : all) {
+                const bool is_on = state[h.block].on[h.lane] > 0.5f;
+                const FleetType& ft = f.types[h.type];
+                if (action > 0 ? !is_on && theta(h) < ft.theta_max
+                               : is_on && theta(h) > ft.theta_lo)
+                    order.push_back(h);
+            }
+            std::sort(order.begin(), order.end(), [&](const Heater& a, const Heater& b) {
+                if (theta(a) != theta(b))
+                    return action > 0 ? theta(a) < theta(b) : theta(a) > theta(b);
+                if (a.type != b.type) return a.type < b.type;
+                return a.index < b.index;
+            });
+            for (const Heater& h : order) {
+                if (deficit && gap() >= 0.0) break;
+                on[h.type] += action;
+                if (!deficit && gap() < 0.0) {
+                    on[h.type] -= action;
+                    break;
+                }
+                state[h.block].on[h.lane] = action > 0 ? 1.0f : 0.0f;
+            }
+        };
+        if (window || plan.rebound_cap >= 0.0) {
+            if (gap() < 0.0)
+                switch_in_order(plan.sign, true);
+            else if (gap() > 0.0 && window)
+                switch_in_order(-plan.sign, false);
+        }
+        power.push_back(fleet_power_mw(f, on));
+        const int m = start + t, offset = m >= MINUTES_PER_DAY ? MINUTES_PER_DAY : 0;
+        for (std::size_t b = 0; b < blocks.size(); ++b) {
+            std::size_t at = blocks[b]->first_at(m);
+            blocks[b]->fill_row(m, offset, aligned, at);
+            test::step_one(reference_kernel().step_block, f.types[block_type[b]].fleet->base(),
+                           blocks[b]->households, state[b], aligned, m - offset, m - offset + 1,
+                           on_scratch.data());
+        }
+    }
+    heat_mwh = 0.0;
+    std::vector<double> theta_sum(f.types.size(), 0.0);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+        for (int i = 0; i < blocks[b]->households.active_heaters; ++i)
+            theta_sum[block_type[b]] += double(state[b].theta_c[i]);
+    for (std::size_t k = 0; k < f.types.size(); ++k)
+        heat_mwh += f.types[k].capacity_mwh_c * theta_sum[k];
+    return power;
+}
+
+TEST(DispatchController, SwitchesTheHeatersABruteForceControllerSwitches) {
+    const int start = 18 * 60, window = 60, horizon = 90;
+    const SmallFleet fleet(150, start);  // 3 blocks per type, the last partial
+    ASSERT_GE(fleet.fleet.types.size(), 3u) << "several types, so that ties cross types";
+    const std::vector<double> base = fleet.base(window + horizon, reference_kernel());
+    for (int sign : {+1, -1})
+        for (double cap : {-1.0, 0.25})
+            for (double bid : {0.3, 2.0, 6.0}) {
+                const PassPlan plan{sign, window, window + horizon, cap, base};
+                double expected_heat = 0.0;
+                const std::vector<double> expected =
+                    brute_force(fleet.fleet, plan, bid, expected_heat);
+                const CandidateTrace got = run_pass(fleet.fleet, plan, {CandidateTrace::at(bid)},
+                                                    false, reference_kernel())[0];
+                ASSERT_EQ(got.power_mw.size(), expected.size());
+                for (std::size_t t = 0; t < expected.size(); ++t)
+                    ASSERT_EQ(got.power_mw[t], expected[t])
+                        << "sign " << sign << " cap " << cap << " bid " << bid << " minute " << t;
+                EXPECT_EQ(got.heat_mwh, expected_heat) << "the same heaters, the same heat";
+                // The controller did act: the dispatched power is not the base's.
+                EXPECT_NE(got.power_mw, base) << "sign " << sign << " bid " << bid;
+            }
+}
+
+TEST(DispatchController, ABidOfZeroIsTheBaseByTheBit) {
+    const int start = 7 * 60 + 30;
+    const SmallFleet fleet(200, start);
+    const std::vector<double> base = fleet.base(300, reference_kernel());
+    for (int sign : {+1, -1}) {
+        const PassPlan plan{sign, 120, 300, 0.0, base};
+        const std::vector<CandidateTrace> t =
+            run_pass(fleet.fleet, plan, {CandidateTrace::base(), CandidateTrace::at(0.0)}, false,
+                     reference_kernel());
+        EXPECT_EQ(t[1].power_mw, base);
+        EXPECT_EQ(t[1].power_mw, t[0].power_mw);
+        EXPECT_EQ(t[1].heat_mwh, t[0].heat_mwh);
+        EXPECT_EQ(t[1].cold_episodes, t[0].cold_episodes);
+        EXPECT_EQ(t[1].failed_at, -1);
+    }
+}
+
+TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
+    const int start = 3 * 60, window = 60;
+    const SmallFleet fleet(256, start);
+    const std::vector<double> base = fleet.base(window, reference_kernel());
+    for (int sign : {+1, -1}) {
+        const PassPlan plan{sign, window, window, -1.0, base};
+        const PassPlan first{sign, window, 1, -1.0, base};
+        const double limit =
+            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
+                .limit_mw[0];
+        ASSERT_GT(limit, 0.0);
+        std::vector<CandidateTrace> bids;  // from 0 to past the limit at the start
+        for (int i = 0; i <= 40; ++i) bids.push_back(CandidateTrace::at(limit * 1.2 * i / 40));
+        const std::vector<CandidateTrace> t =
+            run_pass(fleet.fleet, plan, bids, false, reference_kernel());
+        bool failed = false;
+        int holding = 0;
+        for (const CandidateTrace& c : t) {
+            if (c.failed_at < 0) {
+                EXPECT_FALSE(failed) << "bid " << c.bid << " holds above one that does not";
+                ++holding;
+                for (int m = 0; m < window; ++m)
+                    EXPECT_LE(c.bid, c.limit_mw[std::size_t(m)] + 1e-9)
+                        << "a held bid above the power limit at minute " << m;
+            }
+            failed = failed || c.failed_at >= 0;
+        }
+        EXPECT_GT(holding, 1) << "sign " << sign;
+        EXPECT_TRUE(failed) << "sign " << sign << ": the grid reaches past the fleet's limit";
+    }
+}
+
+// A tiny dispatch run: Sicily, August, one start, up and down.
+ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0) {
+    Scenario s = SmallFleet::scenario(192);
+    s.dispatch = true;
+    s.dispatch_directions = {"up", "down"};
+    s.dispatch_start_min = {19 * 60};
+    s.dispatch_windows_min = {30, 90};
+    s.dispatch_horizon_min = 120;
+    s.dispatch_rebound_cap = cap;
+    const Inputs in = load_inputs(s);
+    return run_model(s, in, kernel);
+}
+
+TEST(Dispatch, RespectsTheReboundCapAtEveryMinute) {
+    const double cap = 0.2;
+    const ModelRun r = dispatch_run(reference_kernel(), cap);
+    ASSERT_EQ(r.dispatches.size(), 4u);
+    for (const DispatchResult& d : r.dispatches) {
+        const int s = direction_kind(d.spec.direction).sign;
+        EXPECT_GT(d.firm_mw, 0.0);
+        for (int t = 0; t < d.spec.length_min(); ++t) {
+            const double dev = s * (d.dispatched_mw[std::size_t(t)] - d.base_mw[std::size_t(t)]);
+            if (t < d.spec.window_min)
+                EXPECT_GE(dev, d.firm_mw) << "the firm bid is held, minute " << t;
+            else
+                EXPECT_GE(dev, -cap * d.firm_mw - 1e-9) << "capped rebound, minute " << t;
+        }
+    }
+}
+
+TEST(Dispatch, FreeReleaseReboundsAndTheFirmBidLiesInItsInterval) {
+    const ModelRun r = dispatch_run(reference_kernel());
+    for (const DispatchResult& d : r.dispatches) {
+        EXPECT_LE(d.firm_lo_mw, d.firm_mw);
+        EXPECT_GE(d.firm_hi_mw, d.firm_mw);
+        EXPECT_EQ(d.replica_firm_mw.size(), 3u);
+        EXPECT_GT(d.rebound_energy_mwh, 0.0) << "a held bid is paid back after the window";
+        EXPECT_GE(d.firm_mw, d.open_loop_mw - 1e-9)
+            << "the controller holds at least what the step delivers";
+        EXPECT_EQ(d.dispatched_mw.size(), std::size_t(d.spec.length_min()));
+    }
+    // A longer window holds no more than a shorter one from the same start.
+    EXPECT_LE(r.dispatches[1].firm_mw, r.dispatches[0].firm_mw);
+    EXPECT_LE(r.dispatches[3].firm_mw, r.dispatches[2].firm_mw);
+}
+
+class DispatchKernel : public test::KernelTest {};
+
+TEST_P(DispatchKernel, EveryKernelAndThreadCountGivesTheReferenceBits) {
+    const ModelRun expected = dispatch_run(reference_kernel());
+    for (int threads : {1, 2}) {
+        tbb::task_arena arena(threads);
+        ModelRun got;
+        arena.execute([&] { got = dispatch_run(kernel()); });
+        ASSERT_EQ(got.dispatches.size(), expected.dispatches.size());
+        for (std::size_t i = 0; i < got.dispatches.size(); ++i) {
+            const DispatchResult &a = got.dispatches[i], &b = expected.dispatches[i];
+            EXPECT_EQ(a.firm_mw, b.firm_mw) << i << " threads " << threads;
+            EXPECT_EQ(a.replica_firm_mw, b.replica_firm_mw) << i;
+            EXPECT_EQ(a.dispatched_mw, b.dispatched_mw) << i;
+            EXPECT_EQ(a.base_mw, b.base_mw) << i;
+            EXPECT_EQ(a.open_loop_mw, b.open_loop_mw) << i;
+            EXPECT_EQ(a.stored_mwh_at_horizon, b.stored_mwh_at_horizon) << i;
+            EXPECT_EQ(a.cold_share_dispatch, b.cold_share_dispatch) << i;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, DispatchKernel, test::every_kernel(), test::kernel_name);
+
+}  // namespace
+}  // namespace ewhflex
