@@ -1,5 +1,7 @@
 #include "run_files.hpp"
 
+#include "output_dir.hpp"
+#include "output_guard.hpp"
 #include "output_tables.hpp"
 
 namespace ewhflex {
@@ -11,6 +13,27 @@ std::vector<RunFile> run_files(const Scenario& s, const Inputs& in, const ModelR
     for (const OutputTable* t : output_tables_for(s))
         files.push_back({std::string(t->name), table_text(*t, context)});
     return files;
+}
+
+std::vector<std::filesystem::path> run_input_paths(const Scenario& s, const Inputs& in) {
+    std::vector<std::filesystem::path> inputs;
+    if (!s.file.empty()) inputs.push_back(s.file);
+    for (const auto& c : in.checksums) inputs.emplace_back(c.path);
+    return inputs;
+}
+
+std::vector<std::string> write_run_files(OutputDir& out, const std::vector<RunFile>& files,
+                                         const std::vector<std::filesystem::path>& inputs,
+                                         const std::string& fingerprint) {
+    refuse_outputs_that_are_inputs(run_output_paths(out.path()), inputs);
+    std::vector<std::string> names;
+    for (const RunFile& f : files) {
+        out.stage(f.name, f.text);
+        names.push_back(f.name);
+    }
+    out.commit(fingerprint);
+    names.emplace_back(MANIFEST_FILE);
+    return names;
 }
 
 }  // namespace ewhflex

@@ -18,6 +18,7 @@
 #include "output_guard.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "run_files.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
@@ -243,8 +244,9 @@ std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
     return paths;
 }
 
-void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
-               const kernels::Kernel& kernel, int threads, const SweepProgress& progress) {
+std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
+                                   const kernels::Kernel& kernel, int threads,
+                                   const SweepProgress& progress) {
     refuse_outputs_that_are_inputs(sweep_output_paths(sweep, out_dir), sweep.inputs);
     // Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs.
     std::optional<OutputDir> owned;
@@ -301,18 +303,17 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         OutputDir out(out_dir / "cases" / case_folder(c.index));
-        const TableContext context{
-            c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}};
-        for (const OutputTable* t : output_tables_for(c.scenario))
-            out.stage(std::string(t->name), table_text(*t, context));
-        out.commit(c.fingerprint);
+        write_run_files(
+            out,
+            run_files(c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}),
+            sweep.inputs, c.fingerprint);
     };
     work.on_done = [&](int index, int) {
         if (progress.on_case_done)
             progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done, total);
     };
     run_cases(todo, work);
-    if (!owned) return;
+    if (!owned) return {};
     OutputDir& top = *owned;
 
     // The combined tables, assembled from the case folders in case order: the same bytes
@@ -339,10 +340,13 @@ void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
         for (std::size_t t = 0; t < tables.size(); ++t)
             append_rows(combined[t], read_file(folder / tables[t]->name), prefix + ",");
     }
-    top.stage("cases.csv", cases);
+    std::vector<RunFile> files{{"cases.csv", std::move(cases)}};
     for (std::size_t t = 0; t < tables.size(); ++t)
-        top.stage(std::string(tables[t]->name), combined[t]);
-    top.commit(sweep.definition_sha256);
+        files.push_back({std::string(tables[t]->name), std::move(combined[t])});
+    std::vector<std::string> written{"sweep.json"};  // committed before the cases ran
+    const auto names = write_run_files(top, files, sweep.inputs, sweep.definition_sha256);
+    written.insert(written.end(), names.begin(), names.end());
+    return written;
 }
 
 }  // namespace ewhflex

@@ -62,7 +62,10 @@ struct SweepProgress {
 // InputError if out_dir holds the results of a different sweep definition. Under mpirun every
 // rank calls it; rank 0 owns the folder, checks it and writes the combined tables, and every
 // rank writes the case folders it runs (so `out_dir` must be on a file system they share).
-void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
-               const kernels::Kernel& kernel, int threads, const SweepProgress& progress);
+// Returns the names of the files rank 0 wrote into `out_dir` itself (manifest.json last;
+// empty on the other ranks); each case's files are in cases/NNNN/.
+std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
+                                   const kernels::Kernel& kernel, int threads,
+                                   const SweepProgress& progress);
 
 }  // namespace ewhflex

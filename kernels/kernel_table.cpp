@@ -53,8 +53,8 @@ std::string available_kernel_names() {
     return fmt::format("{}", fmt::join(names, ", "));
 }
 
-const Kernel& select_kernel(std::string_view requested) {
-    std::string origin = "--arch";
+const Kernel& select_kernel(std::string_view requested, std::string_view option) {
+    std::string origin(option);
     if (requested.empty()) {
         const char* env = std::getenv("EWHFLEX_ARCH");
         if (env != nullptr && *env != '\0') {
@@ -69,15 +69,16 @@ const Kernel& select_kernel(std::string_view requested) {
     for (const Kernel& k : TABLE) {
         if (k.name != requested) continue;
         if (!k.available())
-            throw std::invalid_argument(origin + ": kernel '" + std::string(requested) +
-                                        "' is compiled in but this CPU or OS does not support "
-                                        "it; available here: " +
-                                        available_kernel_names());
+            throw KernelChoiceError(origin, "kernel '" + std::string(requested) +
+                                                "' is compiled in but this CPU or OS does not "
+                                                "support it; available here: " +
+                                                available_kernel_names());
         return k;
     }
     std::vector<std::string_view> known{"best"};
     for (const Kernel& k : TABLE) known.push_back(k.name);
-    throw std::invalid_argument(origin + ": unknown kernel '" + std::string(requested) +
+    throw KernelChoiceError(origin,
+                            "unknown kernel '" + std::string(requested) +
                                 "'; expected one of: " + fmt::format("{}", fmt::join(known, ", ")));
 }
 

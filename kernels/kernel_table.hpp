@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -22,10 +23,27 @@ struct Kernel {
 // Best first; the reference is last and always available.
 std::span<const Kernel> kernel_table();
 
+// A kernel request that is unknown or unavailable here. `origin` is what made the request
+// (the command line's --arch, Python's arch=, or EWHFLEX_ARCH), `reason` what is wrong and
+// which kernels there are; what() is "origin: reason".
+class KernelChoiceError : public std::invalid_argument {
+  public:
+    KernelChoiceError(std::string origin, std::string reason)
+        : std::invalid_argument(origin + ": " + reason),
+          origin_(std::move(origin)),
+          reason_(std::move(reason)) {}
+    const std::string& origin() const { return origin_; }
+    const std::string& reason() const { return reason_; }
+
+  private:
+    std::string origin_, reason_;
+};
+
 // The kernel named `requested`, or the best available one when it is empty. The environment
-// variable EWHFLEX_ARCH is the fallback request. Throws std::invalid_argument naming the
-// known and available kernels when the request is unknown or unavailable here.
-const Kernel& select_kernel(std::string_view requested);
+// variable EWHFLEX_ARCH is the fallback request. Throws KernelChoiceError naming `option`
+// (or EWHFLEX_ARCH) and the known and available kernels when the request is unknown or
+// unavailable here.
+const Kernel& select_kernel(std::string_view requested, std::string_view option = "--arch");
 
 std::string available_kernel_names();
 

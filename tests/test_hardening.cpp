@@ -16,6 +16,7 @@
 #include "model_run.hpp"
 #include "output_dir.hpp"
 #include "output_guard.hpp"
+#include "run_files.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
 #include "toml_nesting.hpp"
@@ -144,6 +145,27 @@ TEST(OutputGuard, RefusesOutputsThatAreInputsByNameHardLinkOrSymlink) {
     test::expect_input_error(
         [&] { refuse_outputs_that_are_inputs(run_output_paths(third), {input}); }, {"run.json"});
     refuse_outputs_that_are_inputs(run_output_paths(dir.path() / "empty"), {input});
+}
+
+// The one writer of a run's files (CLI, sweep cases, Python's Result.write): it refuses a
+// folder holding an input before writing anything, and lists exactly what it wrote.
+TEST(OutputGuard, TheRunWriterRefusesAnInputAndListsWhatItWrote) {
+    test::TempDir dir;
+    const auto input = dir.write("profiles.csv", "hour,share_percent\n");
+    const std::vector<RunFile> files{{"profiles.csv", "area\n"}, {"run.json", "{}\n"}};
+    {
+        OutputDir out(dir.path());
+        test::expect_input_error([&] { write_run_files(out, files, {input}, "fp"); },
+                                 {"profiles.csv", "is an input of this run"});
+    }
+    EXPECT_EQ(read_file(input), "hour,share_percent\n");
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / MANIFEST_FILE));
+    const auto other = dir.path() / "other";
+    OutputDir out(other);
+    EXPECT_EQ(write_run_files(out, files, {input}, "fp"),
+              (std::vector<std::string>{"profiles.csv", "run.json", MANIFEST_FILE}));
+    EXPECT_EQ(OutputDir::incomplete(other, "fp"), std::nullopt);
+    EXPECT_EQ(read_file(other / "profiles.csv"), "area\n");
 }
 
 std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& body) {

@@ -3,6 +3,7 @@
 // mix definitions, and reuse of simulations between cases that differ only in areas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "data_location.hpp"
@@ -75,7 +76,13 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     const kernels::Kernel& k = kernels::select_kernel("");
     const auto whole = dir.path() / "whole";
     const auto resumed = dir.path() / "resumed";
-    run_sweep(sw, whole, k, 2, {});
+    // The closing message lists what run_sweep returns: every file of the folder.
+    std::vector<std::string> written = run_sweep(sw, whole, k, 2, {}), on_disk;
+    for (const auto& entry : std::filesystem::directory_iterator(whole))
+        if (entry.is_regular_file()) on_disk.push_back(entry.path().filename().string());
+    std::sort(written.begin(), written.end());
+    std::sort(on_disk.begin(), on_disk.end());
+    EXPECT_EQ(written, on_disk);
     run_sweep(sw, resumed, k, 2, {});
     // An interruption during case 2: its folder has files but no completion marker, and the
     // combined tables were never written.

@@ -27,9 +27,11 @@
 #include "output_tables.hpp"
 #include "plotter.hpp"
 #include "result_tables.hpp"
+#include "run_files.hpp"
 #include "scenario.hpp"
 #include "scenario_params.hpp"
 #include "sweep.hpp"
+#include "thread_limits.hpp"
 
 namespace {
 
@@ -108,7 +110,8 @@ struct Threads {
 
 Threads thread_counts(const RunOptions& o) {
     const int machine = tbb::info::default_concurrency();
-    const int requested = int(whole_option("--threads", o.threads, 1, 1024).value_or(machine));
+    const int requested =
+        int(whole_option("--threads", o.threads, MIN_THREADS, MAX_THREADS).value_or(machine));
     return {requested, std::min(requested, machine)};
 }
 
@@ -167,8 +170,7 @@ int command_run(const RunOptions& o) {
                               std::size_t(threads.requested));
 
     // Every check of the output folder and of the machine comes before hours of simulation.
-    std::vector<std::filesystem::path> inputs{scenario_path};
-    for (const auto& c : in.checksums) inputs.emplace_back(c.path);
+    const std::vector<std::filesystem::path> inputs = run_input_paths(s, in);
     if (!o.out.empty()) refuse_outputs_that_are_inputs(run_output_paths(o.out), inputs);
     check_memory(estimated_run_bytes(s, in, threads.running), s.file.string(), "this run");
     // Under mpirun every rank simulates its part; rank 0 alone reports and writes.
@@ -193,14 +195,11 @@ int command_run(const RunOptions& o) {
     if (!written) return 0;
     OutputDir& out = *written;
 
-    const TableContext context{
-        s, in, r, {threads.running, threads.requested, std::string(kernel.name), wall, ranks}};
-    std::vector<std::string> names;
-    for (const OutputTable* t : output_tables_for(s)) {
-        out.stage(std::string(t->name), table_text(*t, context));
-        names.emplace_back(t->name);
-    }
-    out.commit(run_fingerprint(s, in));
+    const std::vector<std::string> names = write_run_files(
+        out,
+        run_files(s, in, r,
+                  {threads.running, threads.requested, std::string(kernel.name), wall, ranks}),
+        inputs, run_fingerprint(s, in));
     // The simulation's threads are free again: the figures are drawn on them.
     if (figures) figures->draw(threads.running);
     if (!o.quiet) {
@@ -283,8 +282,9 @@ int command_sweep(const RunOptions& o) {
     std::optional<FigureDrawer> figures = cluster::is_root()
                                               ? start_figures(o, o.out, {"--no-per-case"})
                                               : std::optional<FigureDrawer>();
+    std::vector<std::string> written;
     try {
-        run_sweep(sweep, o.out, kernel, threads.running, progress);
+        written = run_sweep(sweep, o.out, kernel, threads.running, progress);
     } catch (const Cancelled&) {
         if (cluster::is_root())
             std::fprintf(stderr,
@@ -298,8 +298,9 @@ int command_sweep(const RunOptions& o) {
     if (!cluster::is_root()) return 0;
     if (figures) figures->draw(threads.running);
     if (!o.quiet)
-        std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
-                  << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
+        std::cout << "wrote " << fmt::format("{}", fmt::join(written, ", "))
+                  << " and cases/NNNN/ into " << o.out << " in "
+                  << ProgressPrinter::seconds_since(start) << " s\n";
     return 0;
 }
 

@@ -3,16 +3,29 @@
 import io
 import json
 import os
+import warnings
 
 from . import _ewhflex
+from .plot._manifest import MANIFEST, listed_names, manifest_problem
 
 # Units of a column or variable, by the end of its name (the columns are defined in
 # docs/model.md §9 Aggregation, §10 Flexibility, §16 Monte Carlo uncertainty and the extra
-# outputs, and §19 Activation events).
+# outputs, and §19 Activation events). Duties and shares are fractions ("1") whatever their
+# suffix: duty_min is the duty cycle under the minimum condition, not minutes.
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
+_UNITS = {"minute": "min", "month": None, "case": None}
+# The columns a row is about (its dimensions), wherever a table has them in front.
+_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "direction",
+                "start_min", "window_min", "minute")
+# Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
+_LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "direction")
 # Dimension names for the key columns of the tables.
 _DIM_NAMES = {"window_min": "window", "start_min": "start"}
-_UNITS = {"minute": "min", "month": None}
+# The tables of a run in groups, one Dataset each. The activation events have their own: their
+# `minute` counts from the event's start τ (docs/model.md §19), not from midnight as in
+# profiles.csv, and activation.csv's base_mw is the baseline of each event, not the profile.
+_GROUP_OF_TABLE = {"events": "events", "activation": "events"}
+_MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start"}
 
 
 def _units(name):
@@ -23,29 +36,44 @@ def _units(name):
     return next((unit for suffix, unit in _UNIT_SUFFIXES if name.endswith(suffix)), None)
 
 
+def _input_error(where, message):
+    """Raises ewhflex.InputError (the engine's, with file, line, column and message)."""
+    _ewhflex.raise_input_error(os.fspath(where), message)
+
+
 def _parse_csv(text):
     import pandas as pd
+    header = text.split("\n", 1)[0].split(",")
+    values = [c for c in header if c not in _LABEL_COLUMNS and c != "case" and "." not in c]
     # round_trip: Python's own correctly rounded strtod, so every value is the double the
-    # CLI's decimal text denotes. Only nan (as the engine writes it) is missing; an area
-    # called "NA" stays a name.
+    # CLI's decimal text denotes. Only nan in a value column (as the engine writes it) is
+    # missing; names (areas, zones, a sweep's axis values) are never read as missing.
     return pd.read_csv(io.StringIO(text), float_precision="round_trip", keep_default_na=False,
-                       na_values=["nan", "-nan"])
+                       na_values={c: ["nan", "-nan"] for c in values},
+                       dtype={c: str for c in header if c in _LABEL_COLUMNS})
 
 
 def _key_columns(df):
-    """The leading columns that are not floating point: what a row is about."""
+    """The leading columns that say what a row is about."""
     keys = []
     for column in df.columns:
-        if df[column].dtype.kind == "f":
+        if column not in _KEY_COLUMNS:
             break
         keys.append(column)
     return keys
 
 
-def _table_dataset(df, keys):
+def _values(column, shape):
+    """A value column as an array: integers stay integers where no combination is missing."""
+    import numpy as np
+    if column.dtype.kind in "iu" and not column.isna().any():
+        return column.to_numpy(dtype=np.int64).reshape(shape)
+    return column.to_numpy(dtype=np.float64).reshape(shape)
+
+
+def _table_dataset(df, keys, group):
     """A table's value columns over its key columns as dimensions, coordinates in the order
     the engine writes them (absent combinations, e.g. an area without a zone, are NaN)."""
-    import numpy as np
     import pandas as pd
     import xarray as xr
     dims = [_DIM_NAMES.get(k, k) for k in keys]
@@ -53,13 +81,51 @@ def _table_dataset(df, keys):
     full = pd.MultiIndex.from_product(levels, names=dims)
     frame = df.rename(columns=_DIM_NAMES).set_index(dims).reindex(full)
     shape = tuple(len(level) for level in levels)
+
     def attrs(name):
-        unit = _units(next((k for k, v in _DIM_NAMES.items() if v == name), name))
-        return {"units": unit} if unit else {}
+        column = next((k for k, v in _DIM_NAMES.items() if v == name), name)
+        unit = _units(column)
+        out = {"units": unit} if unit else {}
+        if name == "minute":
+            out["long_name"] = _MINUTE_MEANING[group]
+        return out
     return xr.Dataset(
-        {c: (dims, frame[c].to_numpy(dtype=np.float64).reshape(shape), attrs(c))
-         for c in frame.columns},
+        {c: (dims, _values(frame[c], shape), attrs(c)) for c in frame.columns},
         coords={d: (d, level, attrs(d)) for d, level in zip(dims, levels)})
+
+
+def _check_path_argument(value, name):
+    if not isinstance(value, (str, os.PathLike)):
+        _input_error(name, f"value {value!r} of type {type(value).__name__} is not a path; "
+                           "expected a str or os.PathLike")
+
+
+def _read_folder(folder, incomplete, what):
+    """{name: text} of an output folder, checked against its manifest (see Result.read)."""
+    _check_path_argument(folder, "folder=")
+    folder = os.fspath(folder)
+    if not os.path.isdir(folder):
+        _input_error(folder, f"is not a folder; expected the output folder of {what}")
+    problem = manifest_problem(folder, require=True, strays=True)
+    if problem and not incomplete:
+        path, why = problem
+        _input_error(path, why + " (incomplete=True reads the folder anyway)")
+    if problem:
+        warnings.warn(f"reading an incomplete ewhflex output folder on purpose "
+                      f"(incomplete=True): {problem[0]}: {problem[1]}", stacklevel=3)
+        names = [n for n in sorted(os.listdir(folder))
+                 if n.endswith((".csv", ".json")) and n != MANIFEST
+                 and os.path.isfile(os.path.join(folder, n))]
+        fingerprint = ""
+    else:
+        names = listed_names(folder)
+        with open(os.path.join(folder, MANIFEST), encoding="utf-8") as f:
+            fingerprint = json.load(f).get("fingerprint", "")
+    files = {}
+    for name in names:
+        with open(os.path.join(folder, name), encoding="utf-8", newline="") as f:
+            files[name] = f.read()
+    return files, fingerprint
 
 
 class Result:
@@ -67,19 +133,24 @@ class Result:
     result.flexibility, result.subaggregates, result.energy, and any table a run adds),
     run_info (run.json) as a dict, and the exact text of each file for write()."""
 
-    def __init__(self, files):
+    def __init__(self, files, *, inputs=(), fingerprint=""):
         self._files = dict(files)  # name -> text, as the CLI writes them
+        self._inputs = list(inputs)  # the files the run read: write() never replaces them
+        self._fingerprint = fingerprint  # what the run's manifest.json records
         self._frames = {}
 
     @classmethod
-    def read(cls, folder):
-        """The result in an output folder written by `ewhflex run` or Result.write."""
-        files = {}
-        for name in sorted(os.listdir(folder)):
-            if name.endswith(".csv") or name.endswith(".json"):
-                with open(os.path.join(folder, name), encoding="utf-8") as f:
-                    files[name] = f.read()
-        return cls(files)
+    def read(cls, folder, *, incomplete=False):
+        """The result in an output folder written by `ewhflex run` or Result.write.
+
+        The folder must be one complete run: its manifest.json there, every file it lists
+        with its SHA-256, and no other *.csv or *.json file; otherwise ewhflex.InputError
+        names the file at fault. incomplete=True reads whatever *.csv and *.json files the
+        folder holds, with a warning that says what is wrong."""
+        files, fingerprint = _read_folder(folder, incomplete, "a run")
+        result = cls(files, fingerprint=fingerprint)
+        result._inputs = [entry["path"] for entry in result.run_info.get("inputs", [])]
+        return result
 
     @property
     def tables(self):
@@ -119,27 +190,62 @@ class Result:
         attrs["run_info"] = json.dumps(info)
         return attrs
 
-    def to_xarray(self):
-        """One Dataset: each table's values over its key columns as named dimensions (area,
-        month, minute; direction, window, start; zone, class; operating_condition ...), with
-        units in the attributes and run.json in attrs["run_info"]."""
+    def _data_tables(self):
+        return self.tables
+
+    @property
+    def groups(self):
+        """The Datasets the tables make, in order: "run" (profiles, flexibility,
+        subaggregates, energy) and, with [activation], "events" (events, activation)."""
+        out = []
+        for t in self._data_tables():
+            group = _GROUP_OF_TABLE.get(t, "run")
+            if group not in out:
+                out.append(group)
+        return out
+
+    def _frames_of(self, group):
+        if group not in self.groups:
+            raise KeyError(f"no group {group!r}; groups: {', '.join(self.groups)}")
+        return [self.table(t) for t in self._data_tables()
+                if _GROUP_OF_TABLE.get(t, "run") == group]
+
+    def to_xarray(self, group="run"):
+        """One Dataset per group of tables (see groups): each table's values over its key
+        columns as named dimensions (area, month, minute; direction, window, start; zone,
+        class; operating_condition ...), with units in the attributes and run.json in
+        attrs["run_info"]. group="events" gives events.csv and activation.csv, whose minute
+        counts from the event's start."""
         import xarray as xr
-        parts = [_table_dataset(self.table(t), _key_columns(self.table(t))) for t in self.tables]
+        parts = [_table_dataset(df, _key_columns(df), group) for df in self._frames_of(group)]
         ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
         ds.attrs.update(self._dataset_attrs())
+        ds.attrs["group"] = group
         return ds
 
     def to_netcdf(self, path, **kwargs):
-        """to_xarray() written with xarray (netCDF4)."""
-        self.to_xarray().to_netcdf(path, **kwargs)
+        """Every group written with xarray (netCDF4): "run" at the root of the file, the
+        others as netCDF groups of their name (xarray.open_dataset(path, group="events"))."""
+        for i, group in enumerate(self.groups):
+            self.to_xarray(group).to_netcdf(path, mode="w" if i == 0 else "a",
+                                            group=None if group == "run" else group, **kwargs)
 
     def write(self, folder, figures=True):
-        """Writes the files the CLI writes into `folder` (created; every file staged and
-        renamed together, as the CLI does) and, unless figures=False, figures/."""
-        _ewhflex.write_files(os.fspath(folder), list(self._files.items()))
+        """Writes the files the CLI writes into `folder` through the CLI's own run writer:
+        refused (ewhflex.InputError, nothing written) where the CLI refuses, e.g. when a file
+        of the folder is one of the run's inputs; every file staged and renamed together and
+        manifest.json written last. Unless figures=False, draws figures/. Returns the names
+        of the files written."""
+        _check_path_argument(folder, "folder=")
+        if not isinstance(figures, bool):
+            _input_error("figures=", f"value {figures!r} of type {type(figures).__name__} is "
+                                     "not a bool; expected True or False")
+        names = _ewhflex.write_run(os.fspath(folder), list(self._files.items()), self._inputs,
+                                   self._fingerprint)
         if figures:
             from . import plot
             plot.draw(folder)
+        return names
 
     def plot(self, out, **kwargs):
         """Draws the run's figures into `out` (see ewhflex.plot.draw)."""
@@ -154,20 +260,33 @@ class SweepResult(Result):
     """The combined tables of a sweep (a `case` column and one column per swept parameter in
     front of each run table) and `cases` (cases.csv)."""
 
+    @classmethod
+    def read(cls, folder, *, incomplete=False):
+        """The combined tables in a folder written by `ewhflex sweep` or ewhflex.sweep, checked
+        against its manifest.json as Result.read() checks a run's folder (the case folders
+        under cases/ are not read)."""
+        files, fingerprint = _read_folder(folder, incomplete, "a sweep")
+        if "cases.csv" not in files:
+            _input_error(os.path.join(os.fspath(folder), "cases.csv"),
+                         "not found; expected the output folder of a sweep")
+        return cls(files, fingerprint=fingerprint)
+
     @property
     def axes(self):
         return [c for c in self.cases.columns if c != "case"]
 
-    def to_xarray(self):
-        """One Dataset over `case` and each table's dimensions; the swept parameters are
-        coordinates along `case`."""
+    def _data_tables(self):
+        return [t for t in self.tables if t != "cases"]
+
+    def to_xarray(self, group="run"):
+        """One Dataset per group of tables (see Result.groups) over `case` and each table's
+        dimensions; the swept parameters are coordinates along `case`."""
         import xarray as xr
         cases = self.cases.set_index("case")
         parts = []
-        for t in self.tables:
-            if t == "cases":
-                continue
-            df = self.table(t).drop(columns=self.axes)
-            parts.append(_table_dataset(df, _key_columns(df)))
+        for df in self._frames_of(group):
+            df = df.drop(columns=self.axes)
+            parts.append(_table_dataset(df, _key_columns(df), group))
         ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
+        ds.attrs["group"] = group
         return ds.assign_coords({axis: ("case", cases[axis].to_numpy()) for axis in self.axes})

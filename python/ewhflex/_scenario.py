@@ -55,6 +55,9 @@ class Scenario:
 
     @classmethod
     def load(cls, path):
+        if not isinstance(path, (str, os.PathLike)):
+            _ewhflex.raise_input_error("path=", f"value {path!r} of type {type(path).__name__} "
+                                                "is not a path; expected a str or os.PathLike")
         return cls(_ewhflex._Scenario.load(os.fspath(path)))
 
     @classmethod
@@ -69,6 +72,10 @@ class Scenario:
 
     def set(self, key, value, *, _label=""):
         """Overrides "table.key" (e.g. "room.cooled_share") and validates; returns self."""
+        if not isinstance(key, str):
+            _ewhflex.raise_input_error(_label or "set()", f"key {key!r} of type "
+                                       f"{type(key).__name__} is not a string; expected "
+                                       "\"table.key\", e.g. \"room.cooled_share\"")
         self._handle.set(key, value, _label)
         return self
 

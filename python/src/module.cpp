@@ -60,6 +60,14 @@ PYBIND11_MODULE(_ewhflex, m) {
             PyErr_SetNone(PyExc_KeyboardInterrupt);
         }
     });
+    // The Python half of the package raises its InputErrors through here, so that they have
+    // the same text and attributes as the engine's.
+    m.def(
+        "raise_input_error",
+        [](const std::string& where, const std::string& message) {
+            throw ewhflex::InputError(where, 0, 0, message);
+        },
+        py::arg("where"), py::arg("message"));
     m.def("info", &info);
     m.def("set_data_dir", &ewhflex::set_data_dir_option, py::arg("path"),
           "The data folder the engine uses (its --data-dir); call before the first run.");

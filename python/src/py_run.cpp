@@ -15,7 +15,9 @@
 #include "kernel_table.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
+#include "py_arguments.hpp"
 #include "py_scenario.hpp"
+#include "result_tables.hpp"
 #include "run_files.hpp"
 #include "sweep.hpp"
 
@@ -24,19 +26,16 @@ namespace py = pybind11;
 
 namespace {
 
-int thread_count(int requested) {
-    return requested > 0 ? requested : tbb::info::default_concurrency();
-}
-
-// [(name, text)] of every file the CLI's `run` writes, in its order.
-std::vector<std::pair<std::string, py::bytes>> run(const PyScenario& scenario, int threads,
-                                                   const std::string& arch,
-                                                   const py::object& progress) {
+// What a run hands to Python: every file the CLI's `run` writes, in its order, as
+// [(name, text)], the files it read (which Result.write() must not overwrite) and its
+// fingerprint (what manifest.json records).
+py::tuple run(const PyScenario& scenario, const py::object& threads, const py::object& arch,
+              const py::object& progress) {
     const auto start = std::chrono::steady_clock::now();
+    const int n = threads_argument(threads);
+    const kernels::Kernel& kernel = kernel_argument(arch);
     const Scenario s = scenario.resolved();
-    const kernels::Kernel& kernel = kernels::select_kernel(arch);
     const Inputs in = load_inputs(s);
-    const int n = thread_count(threads);
     std::vector<RunFile> files;
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
@@ -49,25 +48,31 @@ std::vector<std::pair<std::string, py::bytes>> run(const PyScenario& scenario, i
             files = run_files(s, in, r, {running, n, std::string(kernel.name), wall});
         },
         progress);
-    std::vector<std::pair<std::string, py::bytes>> out;
-    for (const RunFile& f : files) out.emplace_back(f.name, py::bytes(f.text));
-    return out;
+    py::list out;
+    for (const RunFile& f : files) out.append(py::make_tuple(f.name, py::bytes(f.text)));
+    py::list inputs;
+    for (const auto& path : run_input_paths(s, in)) inputs.append(path.string());
+    return py::make_tuple(out, inputs, run_fingerprint(s, in));
 }
 
 // Runs a sweep file into `out_dir` (finished cases there are kept and skipped, as in the CLI).
+// heaters= and seed= override every case as --heaters and --seed do, in the same ranges.
 void sweep(const std::filesystem::path& file, const std::filesystem::path& out_dir,
-           std::optional<long> heaters, std::optional<long long> seed, int threads,
-           const std::string& arch, const py::object& progress) {
-    const kernels::Kernel& kernel = kernels::select_kernel(arch);
+           const py::object& heaters, const py::object& seed, const py::object& threads,
+           const py::object& arch, const py::object& progress) {
+    const int n = threads_argument(threads);
+    const kernels::Kernel& kernel = kernel_argument(arch);
+    std::optional<long long> heater_count, seed_value;
+    if (!heaters.is_none()) heater_count = key_argument(heaters, "heaters=", "run.heaters");
+    if (!seed.is_none()) seed_value = key_argument(seed, "seed=", "run.seed");
     const Sweep definition = load_sweep(file, [&](Scenario& s) {
-        if (heaters) {
-            s.heaters = *heaters;
+        if (heater_count) {
+            s.heaters = long(*heater_count);
             s.sources["run.heaters"] = {"heaters=", 0};
         }
-        if (seed) s.seed = std::uint32_t(*seed);
+        if (seed_value) s.seed = std::uint32_t(*seed_value);
         validate_scenario(s);
     });
-    const int n = thread_count(threads);
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
             tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(n));
@@ -81,11 +86,15 @@ void sweep(const std::filesystem::path& file, const std::filesystem::path& out_d
         progress);
 }
 
-void write_files(const std::filesystem::path& dir,
-                 const std::vector<std::pair<std::string, std::string>>& files) {
+// Result.write(): the files of a run into `dir` through the run writer the CLI uses.
+std::vector<std::string> write_run(const std::filesystem::path& dir,
+                                   const std::vector<std::pair<std::string, std::string>>& files,
+                                   const std::vector<std::filesystem::path>& inputs,
+                                   const std::string& fingerprint) {
+    std::vector<RunFile> run;
+    for (const auto& [name, text] : files) run.push_back({name, text});
     OutputDir out(dir);
-    for (const auto& [name, text] : files) out.stage(name, text);
-    out.commit();
+    return write_run_files(out, run, inputs, fingerprint);
 }
 
 }  // namespace
@@ -95,8 +104,10 @@ void bind_run(py::module_& m) {
           py::arg("progress"));
     m.def("sweep", &sweep, py::arg("file"), py::arg("out"), py::arg("heaters"), py::arg("seed"),
           py::arg("threads"), py::arg("arch"), py::arg("progress"));
-    m.def("write_files", &write_files, py::arg("dir"), py::arg("files"),
-          "Writes (name, text) files into dir as the CLI does: staged, then renamed together.");
+    m.def("write_run", &write_run, py::arg("dir"), py::arg("files"), py::arg("inputs"),
+          py::arg("fingerprint"),
+          "Writes a run's (name, text) files into dir as the CLI does: refused if one would "
+          "replace an input, staged, renamed together, manifest last; returns the names.");
 }
 
 }  // namespace ewhflex::python

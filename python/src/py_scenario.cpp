@@ -16,8 +16,18 @@ namespace {
 std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& label) {
     if (py::isinstance<py::bool_>(value))
         return std::make_unique<toml::value<bool>>(value.cast<bool>());
-    if (py::isinstance<py::int_>(value))
-        return std::make_unique<toml::value<std::int64_t>>(value.cast<std::int64_t>());
+    // Integers by __index__ (Python's and numpy's), floats including numpy's float64.
+    if (PyIndex_Check(value.ptr())) {
+        const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+        if (!number) throw py::error_already_set();
+        int overflow = 0;
+        const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
+        if (overflow != 0)
+            throw InputError(label, 0, 0,
+                             "value " + quote_value(py::str(number)) +
+                                 " is out of range; expected a whole number of at most 64 bits");
+        return std::make_unique<toml::value<std::int64_t>>(n);
+    }
     if (py::isinstance<py::float_>(value))
         return std::make_unique<toml::value<double>>(value.cast<double>());
     if (py::isinstance<py::str>(value))
@@ -25,7 +35,8 @@ std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& 
     if (py::hasattr(value, "__fspath__"))
         return std::make_unique<toml::value<std::string>>(
             py::str(value.attr("__fspath__")()).cast<std::string>());
-    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    // A list, a tuple or another sequence (a numpy array, a range), never a string or bytes.
+    if (py::isinstance<py::sequence>(value) && !py::isinstance<py::bytes>(value)) {
         auto array = std::make_unique<toml::array>();
         for (const py::handle item : value)
             to_node(item, label)->visit([&](const auto& v) { array->push_back(v); });
@@ -56,17 +67,23 @@ void PyScenario::set(const std::string& dotted, const py::handle& value, const s
     const auto [table, key] = split_override_key(dotted, here, where);
     toml::table root = root_;
     assign_override(root, table, key, *resolve_override(table, *to_node(value, where), "."));
+    std::map<std::string, std::string> labels = labels_;
+    labels[dotted] = where;
     try {
         Scenario resolved = scenario_from_table(root, file_);
-        resolved.sources[dotted] = {where, 0};
+        // Every value set so far keeps its label, so that a check made later (an unknown
+        // area when the inputs are read) names the call that set it, not the file.
+        for (const auto& [key, label_of_key] : labels) resolved.sources[key] = {label_of_key, 0};
         validate_scenario(resolved);
         resolved_ = std::move(resolved);
     } catch (const InputError& e) {
-        // A value set here has no line in the file; point at the call instead.
-        if (e.line() > 0) throw;
-        throw InputError(where, 0, 0, e.message());
+        // A value set here has no line in the file; point at the call instead. An error
+        // already located (at a line, or at the call that set its key) keeps its place.
+        if (e.line() > 0 || e.file() != file_.string()) throw;
+        throw InputError(where, 0, 0, e.message(), e.key());
     }
     root_ = std::move(root);
+    labels_ = std::move(labels);
 }
 
 std::vector<std::tuple<std::string, std::string, std::string, bool>> PyScenario::parameters()

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -33,6 +34,7 @@ class PyScenario {
     std::filesystem::path file_;
     toml::table root_;
     Scenario resolved_;
+    std::map<std::string, std::string> labels_;  // "table.key" -> the call that set it
 };
 
 void bind_scenario(pybind11::module_& m);

@@ -65,8 +65,11 @@ def test_unknown_override_key_suggests_the_right_one():
 def test_bad_override_value_names_the_call():
     with pytest.raises(ewhflex.InputError) as e:
         ewhflex.run(set={"room.cooled_share": 1.5})
-    assert e.value.file == 'set("room.cooled_share")'
+    assert e.value.file == 'set["room.cooled_share"]'
     assert "out of range" in e.value.message
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.Scenario.paper().set("room.cooled_share", 1.5)
+    assert e.value.file == 'set("room.cooled_share")'
     with pytest.raises(ewhflex.InputError) as e:
         ewhflex.run(months=[13])
     assert e.value.file == "months="

@@ -36,8 +36,6 @@ matplotlib is not available, 130 when interrupted while waiting (--wait).
 """
 
 import argparse
-import hashlib
-import json
 import importlib.util
 import os
 import sys
@@ -45,6 +43,7 @@ import sys
 from ._common import (FLEX_CSV, FLEX_OPTIONAL, FLEX_REQUIRED, KIND_CSV, KINDS, PROFILES_CSV,
                       PROFILES_OPTIONAL, PROFILES_REQUIRED, SUBAGG_CSV, SUBAGG_REQUIRED,
                       InputError, area_slugs, natural_key, use_agg, warm_up)
+from ._manifest import manifest_problem
 from ._run_figures import draw_run, load_run
 from ._save import Saver, write_sweep_index
 from ._sweep_layout import SensitivityData
@@ -124,20 +123,12 @@ EXIT_NO_MATPLOTLIB = 3  # tools/plotter.hpp PLOT_EXIT_NO_MATPLOTLIB: ewhflex rep
 
 def check_manifest(run_dir):
     """An ewhflex output folder is complete when manifest.json (written last) lists files
-    that are all there with their SHA-256; a folder without one is used as it is."""
-    path = os.path.join(run_dir, "manifest.json")
-    if not os.path.exists(path):
-        return
-    try:
-        with open(path, encoding="utf-8") as f:
-            files = json.load(f)["files"]
-        for entry in files:
-            with open(os.path.join(run_dir, entry["name"]), "rb") as f:
-                if hashlib.sha256(f.read()).hexdigest() != entry["sha256"]:
-                    raise InputError(f"{run_dir}: {entry['name']} does not match manifest.json "
-                                     "(a run is writing the folder, or it was interrupted)")
-    except (OSError, ValueError, KeyError, TypeError) as e:
-        raise InputError(f"{run_dir}: incomplete output folder ({e})") from e
+    that are all there with their SHA-256 (_manifest.py); a folder without one is used as it
+    is, and files it does not list are not read."""
+    problem = manifest_problem(run_dir, require=False, strays=False)
+    if problem:
+        path, why = problem
+        raise InputError(f"{path}: {why}")
 
 
 def import_matplotlib():

@@ -1,0 +1,61 @@
+#include "py_arguments.hpp"
+
+#include <tbb/info.h>
+
+#include "input_error.hpp"
+#include "scenario_params.hpp"
+#include "thread_limits.hpp"
+
+namespace ewhflex::python {
+namespace py = pybind11;
+
+namespace {
+
+std::string type_name(const py::handle& value) {
+    return py::str(py::type::handle_of(value).attr("__name__"));
+}
+
+}  // namespace
+
+long long whole_argument(const py::handle& value, const std::string& label, long long lo,
+                         long long hi) {
+    const std::string range = "expected " + std::to_string(lo) + " to " + std::to_string(hi);
+    if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
+        throw InputError(label, 0, 0,
+                         "value " + quote_value(py::str(py::repr(value))) + " of type " +
+                             type_name(value) + " is not a whole number; " + range);
+    const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+    if (!number) throw py::error_already_set();
+    int overflow = 0;
+    const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
+    if (overflow != 0 || n < lo || n > hi)
+        throw InputError(label, 0, 0,
+                         "value " + quote_value(py::str(number)) + " is out of range; " + range);
+    return n;
+}
+
+int threads_argument(const py::handle& value) {
+    if (value.is_none()) return tbb::info::default_concurrency();
+    return int(whole_argument(value, "threads=", MIN_THREADS, MAX_THREADS));
+}
+
+const kernels::Kernel& kernel_argument(const py::handle& value) {
+    if (!value.is_none() && !py::isinstance<py::str>(value))
+        throw InputError("arch=", 0, 0,
+                         "value " + quote_value(py::str(py::repr(value))) + " of type " +
+                             type_name(value) +
+                             " is not a kernel name; expected a string such as \"best\" or one "
+                             "that ewhflex.info() lists");
+    try {
+        return kernels::select_kernel(value.is_none() ? "" : value.cast<std::string>(), "arch=");
+    } catch (const kernels::KernelChoiceError& e) {
+        throw InputError(e.origin(), 0, 0, e.reason());
+    }
+}
+
+long long key_argument(const py::handle& value, const std::string& label, const std::string& key) {
+    const ScenarioParam& p = *find_scenario_param(key);
+    return whole_argument(value, label, (long long)p.lo, (long long)p.hi);
+}
+
+}  // namespace ewhflex::python
