@@ -12,7 +12,15 @@ namespace py = pybind11;
 namespace {
 
 std::string type_name(const py::handle& value) {
-    return py::str(py::type::handle_of(value).attr("__name__"));
+    return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
+// The value as Python writes it (repr: a string keeps its quotes), escaped and bounded as
+// messages quote values.
+std::string python_text(const py::handle& value) {
+    const std::string text = py::repr(value).cast<std::string>();
+    return printable(std::string_view(text).substr(0, MAX_QUOTED_BYTES)) +
+           (text.size() > MAX_QUOTED_BYTES ? "..." : "");
 }
 
 }  // namespace
@@ -22,15 +30,16 @@ long long whole_argument(const py::handle& value, const std::string& label, long
     const std::string range = "expected " + std::to_string(lo) + " to " + std::to_string(hi);
     if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
         throw InputError(label, 0, 0,
-                         "value " + quote_value(py::str(py::repr(value))) + " of type " +
-                             type_name(value) + " is not a whole number; " + range);
+                         "value " + python_text(value) + " of type " + type_name(value) +
+                             " is not a whole number; " + range);
     const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
     if (!number) throw py::error_already_set();
     int overflow = 0;
     const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
     if (overflow != 0 || n < lo || n > hi)
         throw InputError(label, 0, 0,
-                         "value " + quote_value(py::str(number)) + " is out of range; " + range);
+                         "value " + quote_value(py::repr(number).cast<std::string>()) +
+                             " is out of range; " + range);
     return n;
 }
 
@@ -42,8 +51,7 @@ int threads_argument(const py::handle& value) {
 const kernels::Kernel& kernel_argument(const py::handle& value) {
     if (!value.is_none() && !py::isinstance<py::str>(value))
         throw InputError("arch=", 0, 0,
-                         "value " + quote_value(py::str(py::repr(value))) + " of type " +
-                             type_name(value) +
+                         "value " + python_text(value) + " of type " + type_name(value) +
                              " is not a kernel name; expected a string such as \"best\" or one "
                              "that ewhflex.info() lists");
     try {

@@ -13,35 +13,38 @@ namespace py = pybind11;
 
 namespace {
 
+// An integer by __index__ (Python's int and numpy's integers), within TOML's 64 bits.
+std::unique_ptr<toml::node> integer_node(const py::handle& value, const std::string& label) {
+    const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+    if (!number) throw py::error_already_set();
+    int overflow = 0;
+    const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
+    if (overflow != 0)
+        throw InputError(label, 0, 0,
+                         "value " + quote_value(py::repr(number).cast<std::string>()) +
+                             " is out of range; expected a whole number of at most 64 bits");
+    return std::make_unique<toml::value<std::int64_t>>(n);
+}
+
 std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& label) {
     if (py::isinstance<py::bool_>(value))
         return std::make_unique<toml::value<bool>>(value.cast<bool>());
-    // Integers by __index__ (Python's and numpy's), floats including numpy's float64.
-    if (PyIndex_Check(value.ptr())) {
-        const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
-        if (!number) throw py::error_already_set();
-        int overflow = 0;
-        const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
-        if (overflow != 0)
-            throw InputError(label, 0, 0,
-                             "value " + quote_value(py::str(number)) +
-                                 " is out of range; expected a whole number of at most 64 bits");
-        return std::make_unique<toml::value<std::int64_t>>(n);
-    }
-    if (py::isinstance<py::float_>(value))
-        return std::make_unique<toml::value<double>>(value.cast<double>());
     if (py::isinstance<py::str>(value))
         return std::make_unique<toml::value<std::string>>(value.cast<std::string>());
     if (py::hasattr(value, "__fspath__"))
         return std::make_unique<toml::value<std::string>>(
             py::str(value.attr("__fspath__")()).cast<std::string>());
-    // A list, a tuple or another sequence (a numpy array, a range), never a string or bytes.
+    // A list, a tuple or another sequence (a range, a numpy array: before __index__, which a
+    // one-element array also has), never bytes.
     if (py::isinstance<py::sequence>(value) && !py::isinstance<py::bytes>(value)) {
         auto array = std::make_unique<toml::array>();
         for (const py::handle item : value)
             to_node(item, label)->visit([&](const auto& v) { array->push_back(v); });
         return array;
     }
+    if (PyIndex_Check(value.ptr())) return integer_node(value, label);
+    if (py::isinstance<py::float_>(value))  // numpy's float64 too
+        return std::make_unique<toml::value<double>>(value.cast<double>());
     throw InputError(label, 0, 0,
                      "cannot use a value of type " +
                          std::string(py::str(value.get_type().attr("__name__"))) +
