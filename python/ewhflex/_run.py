@@ -74,10 +74,13 @@ def _scenario_with(scenario, areas, months, heaters, seed, overrides):
                 _input_error("set=", f"key {key!r} of type {type(key).__name__} is not a "
                                      "string; expected \"table.key\", e.g. \"room.cooled_share\"")
             s.set(key, value, _label=f"set[{json.dumps(key)}]")
-    # The CLI's options, as overrides of the same keys.
+    # The CLI's options, as overrides of the same keys; whole numbers checked as --heaters
+    # and --seed are (their keys' ranges), lists by the scenario's reader.
+    for key, value, label in (("run.heaters", heaters, "heaters="), ("run.seed", seed, "seed=")):
+        if value is not None:
+            s.set(key, _ewhflex.key_argument(value, label, key), _label=label)
     for key, value, label in (("run.areas", _as_list(areas), "areas="),
-                              ("run.months", _as_list(months), "months="),
-                              ("run.heaters", heaters, "heaters="), ("run.seed", seed, "seed=")):
+                              ("run.months", _as_list(months), "months=")):
         if value is not None:
             s.set(key, value, _label=label)
     return s

@@ -104,6 +104,9 @@ void bind_run(py::module_& m) {
           py::arg("progress"));
     m.def("sweep", &sweep, py::arg("file"), py::arg("out"), py::arg("heaters"), py::arg("seed"),
           py::arg("threads"), py::arg("arch"), py::arg("progress"));
+    m.def("key_argument", &key_argument, py::arg("value"), py::arg("label"), py::arg("key"),
+          "A whole-number argument for a scenario key (heaters=, seed=), checked in the key's "
+          "range as the CLI checks --heaters and --seed.");
     m.def("write_run", &write_run, py::arg("dir"), py::arg("files"), py::arg("inputs"),
           py::arg("fingerprint"),
           "Writes a run's (name, text) files into dir as the CLI does: refused if one would "

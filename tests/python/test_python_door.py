@@ -225,12 +225,20 @@ def test_a_bad_run_argument_is_an_input_error_naming_it(name, value):
     assert "--" not in e.value.message and "scenario file" not in e.value.message
 
 
-def test_the_thread_range_is_the_cli_range():
-    for threads in (0, 1025):
-        with pytest.raises(ewhflex.InputError) as e:
-            ewhflex.run(tiny(), threads=threads)
-        cli = cli_error("run", ACTIVATION, "--threads", threads, "--out", "unused")
-        assert e.value.message == cli[len("--threads: "):]
+@pytest.mark.parametrize("name,value", [("threads", 0), ("threads", 1025), ("heaters", 0),
+                                        ("heaters", 10**8 + 1), ("seed", -1), ("seed", 2**32)])
+def test_whole_number_arguments_say_what_the_cli_says(name, value, activation_toml, tmp_path):
+    cli = cli_error("run", activation_toml, f"--{name}", value, "--out", tmp_path / "out")
+    assert cli.startswith(f"--{name}: ")
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.run(activation_toml, **{name: value})
+    assert e.value.message == cli[len(f"--{name}: "):]
+    sweep = tmp_path / "sweep.toml"
+    sweep.write_text(f'scenario = "{activation_toml}"\n[axes]\n"run.seed" = [1, 2]\n')
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.sweep(sweep, out=tmp_path / "sweep", **{name: value})
+    assert e.value.message == cli[len(f"--{name}: "):]
+    assert not (tmp_path / "out").exists() and not (tmp_path / "sweep").exists()
 
 
 def test_an_unknown_kernel_names_arch_and_the_kernels():
