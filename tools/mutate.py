@@ -2,7 +2,8 @@
 """Mutation testing: plant each bug of tools/mutants.txt, one at a time, in a scratch clone
 of the repository's committed HEAD, build the test suite there and run it. A mutant is
 killed when the suite fails (or times out), survives when it passes, and is invalid when it
-does not build. Not part of CI: run it before resolving an issue that touches the model
+does not build. The suite is the GoogleTest binary, and for a mutant of the Python package
+(python/) the pytest suite (ctest python_module). Not part of CI: run it before resolving an issue that touches the model
 (docs/testing.md keeps the last score and the survivors).
 
     nice -n 10 tools/mutate.py                 # every mutant
@@ -28,6 +29,14 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TEST_TARGET = "ewhflex_tests"
+# A mutant of the Python package (python/) cannot be seen by the GoogleTest binary: it is
+# judged by the package's pytest suite (ctest python_module), built with what it imports.
+PYTHON_TARGETS = ("ewhflex", "ewhflex_python")
+PYTHON_TEST = "python_module"
+
+
+def is_python(m):
+    return m.file.startswith("python/")
 
 
 class Mutant:
@@ -129,22 +138,27 @@ def prepare_clone(work, log):
     return src, build, head, env
 
 
-def build_and_test(src, build, env, jobs, timeout, gtest_filter, log):
-    """Returns ("invalid" | "killed" | "survived", detail, seconds)."""
-    code, build_s, out = run(["cmake", "--build", build, "-j", str(jobs), "--target", TEST_TARGET],
+def build_and_test(src, build, env, jobs, timeout, gtest_filter, log, python=False):
+    """Returns ("invalid" | "killed" | "survived", detail, seconds): the GoogleTest suite, or
+    with `python` the pytest suite."""
+    targets = PYTHON_TARGETS if python else (TEST_TARGET,)
+    code, build_s, out = run(["cmake", "--build", build, "-j", str(jobs), "--target", *targets],
                              src, log, env=env)
     if code != 0:
         return "invalid", "does not build", build_s
-    cmd = [os.path.join(build, "bin", TEST_TARGET), "--gtest_fail_fast", "--gtest_brief=1"]
-    if gtest_filter:
-        cmd.append(f"--gtest_filter={gtest_filter}")
+    if python:
+        cmd = ["ctest", "--test-dir", build, "-R", f"^{PYTHON_TEST}$", "--output-on-failure"]
+    else:
+        cmd = [os.path.join(build, "bin", TEST_TARGET), "--gtest_fail_fast", "--gtest_brief=1"]
+        if gtest_filter:
+            cmd.append(f"--gtest_filter={gtest_filter}")
     code, test_s, out = run(cmd, src, log, timeout=timeout, env=env)
     if code == 0:
         return "survived", "", build_s + test_s
     if code == "timeout":
         return "killed", "timeout", build_s + test_s
-    failed = re.findall(r"^\[  FAILED  \] (\S+)", out, re.MULTILINE)
-    detail = failed[0] if failed else f"exit {code}"
+    failed = re.findall(r"^(?:\[  FAILED  \] (\S+)|FAILED (\S+))", out, re.MULTILINE)
+    detail = next((g for pair in failed for g in pair if g), f"exit {code}")
     return "killed", detail, build_s + test_s
 
 
@@ -204,11 +218,14 @@ def main():
             stale[m.number] = problem
             print(f"{m.number:3d} {problem}  {m.file}: {m.why}", flush=True)
 
-    status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
-                                             args.gtest_filter, log)
-    if status != "survived":
-        raise SystemExit(f"the unmutated suite does not pass ({detail}); see {log}")
-    print(f"baseline passes ({seconds:.0f} s)", flush=True)
+    suites = {is_python(m) for m in mutants if m.number not in stale}
+    for python in sorted(suites):
+        status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
+                                                 args.gtest_filter, log, python)
+        if status != "survived":
+            raise SystemExit(f"the unmutated suite does not pass ({detail}); see {log}")
+        print(f"baseline passes ({'pytest' if python else 'GoogleTest'}, {seconds:.0f} s)",
+              flush=True)
 
     results = [(m, "stale", stale[m.number][len("stale: "):]) for m in mutants
                if m.number in stale]
@@ -224,7 +241,7 @@ def main():
             with open(path, "w", encoding="utf-8") as f:
                 f.write(original.replace(m.find, m.repl, 1))
             status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
-                                                     args.gtest_filter, log)
+                                                     args.gtest_filter, log, is_python(m))
         finally:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(original)

@@ -156,6 +156,14 @@ def test_an_edited_table_is_refused(written):
     assert e.file == str(written / "flexibility.csv") and "does not match" in e.message
 
 
+def test_a_manifest_whose_sha256_differs_in_its_last_digit_is_refused(written):
+    manifest = json.loads((written / "manifest.json").read_text())
+    entry = manifest["files"][1]
+    entry["sha256"] = entry["sha256"][:-1] + ("0" if entry["sha256"][-1] != "0" else "1")
+    (written / "manifest.json").write_text(json.dumps(manifest))
+    assert read_error(written).file == str(written / entry["name"])
+
+
 def test_a_folder_mixing_two_runs_is_refused(written, tmp_path):
     other = tmp_path / "other"
     ewhflex.run(tiny(), seed=7).write(other, figures=False)
@@ -173,6 +181,16 @@ def test_a_stray_table_is_refused(written):
 def test_a_table_the_manifest_lists_but_is_gone_is_refused(written):
     (written / "activation.csv").unlink()
     assert read_error(written).file == str(written / "activation.csv")
+
+
+def test_a_manifest_naming_a_file_outside_the_folder_is_refused(written, tmp_path):
+    manifest = json.loads((written / "manifest.json").read_text())
+    shutil.copy(written / "energy.csv", tmp_path / "outside.csv")
+    manifest["files"].append({"name": "../outside.csv",
+                              "sha256": manifest["files"][3]["sha256"]})
+    (written / "manifest.json").write_text(json.dumps(manifest))
+    e = read_error(written)
+    assert e.file == str(written / "manifest.json") and "outside the folder" in e.message
 
 
 def test_a_sweep_folder_is_checked_the_same_way(activation_toml, tmp_path):
@@ -275,13 +293,16 @@ def test_a_bad_sweep_argument_is_an_input_error_naming_it(name, value, activatio
     assert not (tmp_path / "out").exists()
 
 
-@pytest.mark.parametrize("call", [lambda: ewhflex.Scenario.load(5),
-                                  lambda: ewhflex.Scenario.paper().set(5, 1),
-                                  lambda: ewhflex.run(scenario=5),
-                                  lambda: ewhflex.Result.read(5)])
-def test_other_wrong_types_are_input_errors(call):
-    with pytest.raises(ewhflex.InputError):
+@pytest.mark.parametrize("call,name", [(lambda: ewhflex.Scenario.load(5), "path="),
+                                       (lambda: ewhflex.Scenario.paper().set(5, 1), "set()"),
+                                       (lambda: ewhflex.run(scenario=5), "scenario="),
+                                       (lambda: ewhflex.run(scenario=[ACTIVATION]), "scenario="),
+                                       (lambda: ewhflex.Result.read(5), "folder="),
+                                       (lambda: ewhflex.SweepResult.read(None), "folder=")])
+def test_other_wrong_types_are_input_errors_naming_the_argument(call, name):
+    with pytest.raises(ewhflex.InputError) as e:
         call()
+    assert e.value.file == name
 
 
 def test_one_month_or_area_is_a_list_of_one(activation_result):
