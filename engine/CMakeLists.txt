@@ -35,6 +35,7 @@ add_library(ewhflex_engine STATIC
   simulation.cpp
   simulation_cache.cpp
   subaggregate_types.cpp
+  run_errors.cpp
   suggest.cpp
   toml_nesting.cpp
   sweep.cpp

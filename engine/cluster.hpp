@@ -34,6 +34,9 @@ inline bool is_root() {
 // Every rank must call it with the same length.
 void sum_to_root(std::span<std::int64_t> values);
 
+// The largest of every rank's `value`, on every rank (a collective: every rank calls it).
+int max_over_ranks(int value);
+
 // One integer to one rank, and the next integer from any rank (sweep scheduling).
 void send(int to, std::int64_t value);
 struct Message {

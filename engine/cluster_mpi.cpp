@@ -75,6 +75,13 @@ void sum_to_root(std::span<std::int64_t> values) {
     }
 }
 
+int max_over_ranks(int value) {
+    if (size() == 1) return value;
+    int largest = value;
+    check(MPI_Allreduce(&value, &largest, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+    return largest;
+}
+
 void send(int to, std::int64_t value) {
     check(MPI_Send(&value, 1, MPI_INT64_T, to, 0, MPI_COMM_WORLD), "MPI_Send");
 }

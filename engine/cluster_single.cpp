@@ -18,6 +18,9 @@ int size() {
     return 1;
 }
 void sum_to_root(std::span<std::int64_t>) {}
+int max_over_ranks(int value) {
+    return value;
+}
 
 // With one rank there is nobody to talk to: a call is a logic error of the caller.
 void send(int, std::int64_t) {

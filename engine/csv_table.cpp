@@ -45,6 +45,22 @@ std::string join(std::span<const std::string> names) {
     return s;
 }
 
+// A carriage return not followed by a line feed: a file with CR-only (classic Mac OS) line
+// ends reads as one long line, so name it rather than report a header without rows.
+void refuse_bare_carriage_returns(const std::string& text, const std::string& path) {
+    for (std::size_t cr = text.find('\r'); cr != std::string::npos; cr = text.find('\r', cr + 1)) {
+        if (cr + 1 < text.size() && text[cr + 1] == '\n') continue;
+        if (cr + 1 == text.size()) continue;  // a final CR after the last row is harmless
+        const auto line = std::count(text.begin(), text.begin() + std::ptrdiff_t(cr), '\n') + 1;
+        const bool no_lf = text.find('\n') == std::string::npos;
+        throw InputError(path, int(line), 0,
+                         no_lf ? "has CR-only line ends (carriage returns without line feeds, as "
+                                 "classic Mac OS wrote them); expected LF or CRLF line ends"
+                               : "has a carriage return without a line feed (CR-only line end); "
+                                 "expected LF or CRLF line ends");
+    }
+}
+
 }  // namespace
 
 CsvTable CsvTable::read(const std::filesystem::path& path) {
@@ -67,6 +83,7 @@ CsvTable CsvTable::read(const std::filesystem::path& path) {
                         static_cast<unsigned char>(text[valid])));
     }
 
+    refuse_bare_carriage_returns(text, t.path_);
     std::istringstream lines(text);
     std::string line;
     int number = 0;
@@ -130,6 +147,11 @@ double CsvTable::number(const CsvRow& row, std::size_t column) const {
     double value = 0.0;
     const char* end = cell.data() + cell.size();
     const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+    if (ec == std::errc::result_out_of_range && ptr == end)
+        fail(row, column,
+             "value " + quote_value(cell) +
+                 " is out of range of a double (magnitude 1e-308 to 1.8e308, or 0); expected a "
+                 "finite number");
     if (ec != std::errc{} || ptr != end)
         fail(row, column, "value " + quote_value(cell) + " is not a number");
     if (!std::isfinite(value))
@@ -151,6 +173,10 @@ int CsvTable::integer_in(const CsvRow& row, std::size_t column, int lo, int hi) 
     int value = 0;
     const char* end = cell.data() + cell.size();
     const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
+    if (ec == std::errc::result_out_of_range && ptr == end)
+        fail(row, column,
+             "value " + quote_value(cell) + " is out of range, expected " + std::to_string(lo) +
+                 " to " + std::to_string(hi));
     if (ec != std::errc{} || ptr != end)
         fail(row, column, "value " + quote_value(cell) + " is not a whole number");
     if (value < lo || value > hi)

@@ -160,6 +160,17 @@ void load_hot_water(const CsvTable& t, Inputs& in) {
     for (double& s : in.hot_water_share_percent) s *= 100.0 / sum;
 }
 
+// The few areas closest to an unknown name (all of them when the table is short): a bounded
+// hint, never the whole table.
+std::string known_areas_hint(const std::string& name, const std::vector<std::string>& areas) {
+    constexpr std::size_t SHOWN = 5;
+    std::vector<std::string> quoted;
+    for (const std::string& a : closest_names(name, areas, SHOWN)) quoted.push_back(quote_value(a));
+    const std::string list = fmt::format("{}", fmt::join(quoted, ", "));
+    if (areas.size() <= SHOWN) return " (it has " + list + ")";
+    return fmt::format(" (it has {} areas; the closest: {})", areas.size(), list);
+}
+
 }  // namespace
 
 const Area& Inputs::area(const std::string& name) const {
@@ -188,8 +199,8 @@ Inputs load_inputs(const Scenario& s) {
         if (it == area_names.end())
             throw InputError(s.source_of("run.areas").where, s.source_of("run.areas").line, 0,
                              "unknown area " + quote_value(name) + did_you_mean(name, area_names) +
-                                 "; the areas table " + printable(s.areas_csv.string()) + " has: " +
-                                 printable(fmt::format("{}", fmt::join(area_names, ", "))),
+                                 "; expected an area of " + printable(s.areas_csv.string()) +
+                                 known_areas_hint(name, area_names),
                              "run.areas");
         const Area& a = in.area(name);
         for (std::size_t z = 0; z < in.zones.size(); ++z)

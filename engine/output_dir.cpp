@@ -1,6 +1,7 @@
 #include "output_dir.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -86,6 +87,13 @@ OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
                          quote_value(name) + " is not UTF-8; expected a UTF-8 folder name");
     std::error_code ec;
     const auto status = std::filesystem::status(dir_, ec);
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(dir_, ec)) &&
+        !std::filesystem::exists(status))
+        throw InputError(name, 0, 0,
+                         "is a dangling symbolic link (to " +
+                             quote_value(std::filesystem::read_symlink(dir_, ec).string()) +
+                             ", which does not exist); expected an output folder (--out): "
+                             "create the link's target or name another folder");
     if (std::filesystem::exists(status) && !std::filesystem::is_directory(status))
         throw InputError(name, 0, 0,
                          "exists and is not a directory; expected an output folder (--out)");
@@ -173,6 +181,14 @@ void OutputDir::stage(const std::string& name, const std::string& content) {
     staged_.emplace_back(name, sha256_hex(content));
 }
 
+std::string OutputDir::written_so_far() const {
+    if (committed_.empty()) return "nothing was written";
+    std::vector<std::string> names;
+    for (const auto& [name, sha] : committed_) names.push_back(name);
+    return fmt::format("only {} {} written", fmt::join(names, ", "),
+                       names.size() == 1 ? "was" : "were");
+}
+
 void OutputDir::commit(const std::string& fingerprint) {
     // Check every destination first, so that a destination that cannot be replaced (a folder
     // of that name) fails the run before any earlier result has been overwritten.
@@ -180,10 +196,9 @@ void OutputDir::commit(const std::string& fingerprint) {
         std::error_code ec;
         const auto status = std::filesystem::symlink_status(dir_ / name, ec);
         if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-            throw InputError(
-                (dir_ / name).string(), 0, 0,
-                "is a folder or another non-regular file; the engine will not replace it "
-                "(nothing was written)");
+            throw InputError((dir_ / name).string(), 0, 0,
+                             "is a folder or another non-regular file; the engine will not "
+                             "replace it (" + written_so_far() + ")");
     }
     if (::unlink((dir_ / MANIFEST_FILE).c_str()) != 0 && errno != ENOENT)
         io_failure(dir_ / MANIFEST_FILE, "remove");

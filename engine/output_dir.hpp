@@ -49,6 +49,7 @@ class OutputDir {
   private:
     void lock();
     void clean_leftovers() const;
+    std::string written_so_far() const;  // for messages: what earlier commits put in place
 
     std::filesystem::path dir_;
     std::filesystem::path staging_;

@@ -28,6 +28,20 @@ void refuse_outputs_that_are_inputs(const std::vector<std::filesystem::path>& ou
     }
 }
 
+void refuse_outputs_that_cannot_be_replaced(const std::vector<std::filesystem::path>& outputs) {
+    for (const auto& out : outputs) {
+        std::error_code ec;
+        const auto status = std::filesystem::symlink_status(out, ec);
+        if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+            throw InputError(out.string(), 0, 0,
+                             std::string(std::filesystem::is_directory(status)
+                                             ? "is a folder"
+                                             : "is not a regular file") +
+                                 " where an output goes; the engine will not replace it: "
+                                 "expected it removed or another --out (nothing was written)");
+    }
+}
+
 std::vector<std::filesystem::path> run_output_paths(const std::filesystem::path& dir) {
     std::vector<std::filesystem::path> paths;
     for (const OutputTable& t : output_tables()) paths.push_back(dir / t.name);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
@@ -107,8 +106,8 @@ class Reader {
         if (!n) return;
         out = ints(*n, name(table, key), lo, hi);
         if (out.empty()) fail(*n, name(table, key) + " must not be empty", name(table, key));
-        if (std::set<int>(out.begin(), out.end()).size() != out.size())
-            fail(*n, name(table, key) + " lists a value twice", name(table, key));
+        refuse_repeats(*n, out, name(table, key),
+                       [](int v) { return std::to_string(v); });
     }
 
     void string_list(const char* table, const char* key, std::vector<std::string>& out) const {
@@ -123,8 +122,28 @@ class Reader {
             out.push_back(*e.value<std::string>());
         }
         if (out.empty()) fail(*n, name(table, key) + " must not be empty", name(table, key));
-        if (std::set<std::string>(out.begin(), out.end()).size() != out.size())
-            fail(*n, name(table, key) + " lists a value twice", name(table, key));
+        refuse_repeats(*n, out, name(table, key),
+                       [](const std::string& v) { return quote_value(v); });
+    }
+
+    // The first value of the array `n` that repeats an earlier one, at its own position and
+    // named with the line of its first occurrence.
+    template <class T, class Show>
+    void refuse_repeats(const toml::node& n, const std::vector<T>& values, const std::string& what,
+                        const Show& show) const {
+        std::map<T, std::size_t> first;
+        const toml::array& elements = *n.as_array();
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            const auto [it, fresh] = first.emplace(values[i], i);
+            if (fresh) continue;
+            const auto& at = elements[it->second].source().begin;
+            fail(elements[i],
+                 what + " lists " + show(values[i]) + " twice" +
+                     (at.line > 0 ? fmt::format(" (first at {}:{})", at.line, at.column)
+                                  : std::string()) +
+                     "; expected each value once",
+                 what);
+        }
     }
 
     void path(const char* table, const char* key, std::filesystem::path& out,
@@ -235,11 +254,15 @@ class Reader {
 template <class Fail>
 void validate_activation(const Scenario& s, const Fail& fail_at) {
     if (!s.activation) return;
-    if (s.sources.contains("activation.start_min") &&
+    // start_step_min = 0 means "the start_min list" (docs/parameters.md), so only a positive
+    // step beside a list is ambiguous.
+    if (s.activation_start_step_min > 0 && s.sources.contains("activation.start_min") &&
         s.sources.contains("activation.start_step_min"))
         fail_at("activation.start_step_min",
-                "give either activation.start_min (a list) or activation.start_step_min (every "
-                "k minutes), not both");
+                "activation.start_step_min = " + std::to_string(s.activation_start_step_min) +
+                    " beside activation.start_min: give either activation.start_min (a list) or "
+                    "a positive activation.start_step_min (every k minutes), not both; "
+                    "start_step_min = 0 uses the start_min list");
     for (const std::string& d : s.activation_directions)
         if (!find_direction(d)) {
             std::vector<std::string> names;
@@ -297,7 +320,10 @@ Scenario load_scenario(const std::filesystem::path& file) {
 }
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
-    const std::string text = read_file(file);
+    return parse_toml_text(read_file(file), file);
+}
+
+toml::table parse_toml_text(const std::string& text, const std::filesystem::path& file) {
     check_toml_nesting(text, file.string());
     try {
         return toml::parse(text, file.string());

@@ -14,6 +14,9 @@ namespace ewhflex {
 
 // Parses a TOML file; syntax errors become InputError with line and column.
 toml::table parse_toml_file(const std::filesystem::path& file);
+// The same for the text of `file` already read: every call gives a table with its source
+// positions (toml++ does not copy them with a table, so a copy loses its lines and columns).
+toml::table parse_toml_text(const std::string& text, const std::filesystem::path& file);
 
 // Reads and validates a scenario held in `root`; data paths are resolved against the folder
 // of `file`, which also names the scenario in messages.

@@ -35,4 +35,18 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
     return best ? " (did you mean '" + *best + "'?)" : std::string{};
 }
 
+std::vector<std::string> closest_names(const std::string& word,
+                                       const std::vector<std::string>& candidates,
+                                       std::size_t count) {
+    std::vector<std::pair<std::size_t, std::size_t>> ranked;  // distance, index
+    ranked.reserve(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+        ranked.emplace_back(edit_distance(word, candidates[i]), i);
+    const std::size_t n = std::min(count, ranked.size());
+    std::partial_sort(ranked.begin(), ranked.begin() + std::ptrdiff_t(n), ranked.end());
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < n; ++i) names.push_back(candidates[ranked[i].second]);
+    return names;
+}
+
 }  // namespace ewhflex

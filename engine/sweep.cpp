@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "cluster.hpp"
 #include "csv_write.hpp"
@@ -18,6 +19,7 @@
 #include "output_guard.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "run_errors.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
@@ -106,6 +108,32 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
     return std::size_t(total);
 }
 
+// Locks the sweep's folder for the life of `owned`, refuses results of another definition
+// and writes sweep.json.
+void own_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
+                      std::optional<OutputDir>& owned) {
+    owned.emplace(out_dir);  // locked until the sweep ends
+    const std::filesystem::path definition_file = out_dir / "sweep.json";
+    nlohmann::ordered_json definition;
+    definition["sweep"] = sweep.file.string();
+    definition["definition_sha256"] = sweep.definition_sha256;
+    definition["axes"] = sweep.axes;
+    definition["cases"] = sweep.cases.size();
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
+        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
+        if (previous.is_discarded() ||
+            previous.value("definition_sha256", "") != sweep.definition_sha256)
+            throw InputError(out_dir.string(), 0, 0,
+                             "holds results of a different sweep definition (sweep.json "
+                             "differs: parameters, data or overrides changed); refusing to mix "
+                             "old and new results: use another --out folder or remove this one");
+    }
+    owned->stage("sweep.json",
+                 definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    owned->commit(sweep.definition_sha256);
+}
+
 }  // namespace
 
 std::string case_values(const Sweep& sweep, const SweepCase& c) {
@@ -139,13 +167,17 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
                          "scenario = " + quote_value(*base_name) + ": " +
                              (*problem == "not found" ? "file not found" : *problem) +
                              " (resolved to " + printable(base_path.string()) + ")");
-    toml::table base = parse_toml_file(base_path);
+    // Each case parses the base's text again rather than copying one table: a copy has no
+    // source positions, and an error in the base must name its line and column.
+    const std::string base_text = read_file(base_path);
+    parse_toml_text(base_text, base_path);  // a syntax error stops the sweep here, once
 
     std::map<std::string, SweepSource> set_at;
+    std::vector<std::tuple<std::string, std::string, NodePtr>> set_values;
     if (const toml::table* set = root["set"].as_table())
         for (const auto& [key, value] : *set) {
             const auto [table, k] = split_override_key(std::string(key.str()), value, name);
-            assign_override(base, table, k, *resolve_override(table, value, dir));
+            set_values.emplace_back(table, k, resolve_override(table, value, dir));
             set_at[table + "." + k] = {int(value.source().begin.line),
                                        int(value.source().begin.column)};
         }
@@ -187,7 +219,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
 
     std::string definition = fmt::format("axes={}\n", fmt::join(sweep.axes, ";"));
     for (std::size_t index = 0; index < total; ++index) {
-        toml::table table = base;
+        toml::table table = parse_toml_text(base_text, base_path);
+        for (const auto& [t, k, value] : set_values) assign_override(table, t, k, *value);
         SweepCase c{int(index), {}, {}, {}, {}};
         std::size_t rest = index;
         std::vector<std::size_t> pick(axis_values.size());
@@ -245,32 +278,15 @@ std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
 
 void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
                const kernels::Kernel& kernel, int threads, const SweepProgress& progress) {
-    refuse_outputs_that_are_inputs(sweep_output_paths(sweep, out_dir), sweep.inputs);
     // Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs.
+    // The checks of the folder are agreed by every rank: a refused folder is one message.
     std::optional<OutputDir> owned;
-    if (cluster::is_root()) owned.emplace(out_dir);  // locked until the sweep ends
-    const std::filesystem::path definition_file = out_dir / "sweep.json";
-    nlohmann::ordered_json definition;
-    definition["sweep"] = sweep.file.string();
-    definition["definition_sha256"] = sweep.definition_sha256;
-    definition["axes"] = sweep.axes;
-    definition["cases"] = sweep.cases.size();
-    std::error_code ec;
-    if (owned && std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
-        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
-        if (previous.is_discarded() ||
-            previous.value("definition_sha256", "") != sweep.definition_sha256)
-            throw InputError(out_dir.string(), 0, 0,
-                             "holds results of a different sweep definition (sweep.json "
-                             "differs: parameters, data or overrides changed); refusing to mix "
-                             "old and new results: use another --out folder or remove this one");
-    }
-    if (owned) {
-        owned->stage(
-            "sweep.json",
-            definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-        owned->commit(sweep.definition_sha256);
-    }
+    run_checked_on_every_rank([&] {
+        const std::vector<std::filesystem::path> outputs = sweep_output_paths(sweep, out_dir);
+        refuse_outputs_that_are_inputs(outputs, sweep.inputs);
+        refuse_outputs_that_cannot_be_replaced(outputs);
+        if (cluster::is_root()) own_sweep_folder(sweep, out_dir, owned);
+    });
 
     // The cases whose folder does not hold their finished, matching results run; each rank
     // keeps its own cache of simulations shared between the cases it runs.

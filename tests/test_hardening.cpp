@@ -12,10 +12,13 @@
 
 #include "data_location.hpp"
 #include "file_access.hpp"
+#include "csv_table.hpp"
 #include "memory_estimate.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
 #include "output_guard.hpp"
+#include "run_errors.hpp"
+#include "suggest.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
 #include "toml_nesting.hpp"
@@ -251,9 +254,10 @@ TEST(Memory, TheEstimateGrowsWithReplicasMonthsAndTypesAndRefusesWhatCannotFit) 
     const double total = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
     EXPECT_LE(double(*available_memory_bytes()), total);
     EXPECT_GT(double(*available_memory_bytes()), total / 1000);
-    check_memory(estimated_run_bytes(small, in, 2), "x.toml", "this run");
-    test::expect_input_error([] { check_memory(UINT64_MAX, "x.toml", "this run"); },
-                             {"x.toml", "GiB of memory", "MemAvailable"});
+    check_memory(run_memory_estimate(small, in, 2), "x.toml", "this run");
+    test::expect_input_error(
+        [] { check_memory({{{"everything", "less", 1.9e19}}}, "x.toml", "this run"); },
+        {"x.toml", "GiB of memory", "everything", "expected less"});
 }
 
 // Events add their tallies to the estimate (types in flight and area sums) and to what a
@@ -277,6 +281,153 @@ TEST(Memory, EventsCountTheirTalliesAndBoundTheTypesInFlight) {
     huge.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
     huge.activation_start_step_min = 1;
     EXPECT_EQ(event_types_in_flight(huge, in, 64), 1);
+}
+
+// Issue 20 class 4: the estimate names its largest part, the process's limits bound it, and a
+// bad_alloc anywhere is reported as memory running out, with what to reduce, exit 2.
+TEST(Memory, TheLargestPartIsNamedAndProcessLimitsCount) {
+    const Inputs& in = test::paper_inputs();
+    Scenario replicas = test::small_paper_scenario(64000, 200, {2, 8});
+    replicas.replicas = 1000;
+    EXPECT_NE(run_memory_estimate(replicas, in, 2).largest().what.find("replica sets"),
+              std::string::npos);
+    Scenario events = test::small_paper_scenario(640, 200, {2, 8});
+    events.activation = true;
+    events.activation_start_step_min = 1;
+    events.activation_windows_min = {60, 120, 180, 240};
+    const MemoryEstimate e = run_memory_estimate(events, in, 2);
+    EXPECT_NE(e.largest().what.find("event tallies of"), std::string::npos)
+        << e.largest().what;
+    EXPECT_NE(e.largest().reduce.find("activation.start_step_min"), std::string::npos);
+    double sum = 0;
+    for (const MemoryPart& part : e.parts) sum += part.bytes;
+    EXPECT_EQ(e.total(), std::uint64_t(sum));
+    EXPECT_EQ(e.total(), estimated_run_bytes(events, in, 2));
+
+    // No tighter limit than MemAvailable can be reported as larger than it.
+    const auto limit = memory_limit();
+    ASSERT_TRUE(limit.has_value());
+    EXPECT_LE(limit->bytes, *available_memory_bytes());
+    check_memory(e, "x.toml", "this run");
+    const ErrorReport report = report_of(std::make_exception_ptr(std::bad_alloc()));
+    EXPECT_EQ(report.exit_code, EXIT_BAD_INPUT);
+    EXPECT_NE(report.message.find("memory ran out"), std::string::npos) << report.message;
+    EXPECT_NE(report.message.find("event tallies"), std::string::npos) << report.message;
+    EXPECT_EQ(report_of(std::make_exception_ptr(std::runtime_error("x"))).exit_code,
+              EXIT_INTERNAL);
+    EXPECT_EQ(report_of(std::make_exception_ptr(InputError("f", 1, 2, "m"))).message,
+              "error: f:1:2: m");
+}
+
+// cgroup limits, v2 and v1, from the process's cgroup up to the root; "max" is no limit.
+TEST(Memory, CgroupLimitsOfEveryAncestorBound) {
+    test::TempDir dir;
+    const auto put = [&](const std::string& path, const std::string& text) {
+        std::filesystem::create_directories((dir.path() / path).parent_path());
+        std::ofstream(dir.path() / path) << text;
+    };
+    put("proc_v2", "0::/jobs/one\n");
+    put("sys/jobs/one/memory.max", "max\n");
+    put("sys/jobs/one/memory.current", "100\n");
+    put("sys/jobs/memory.max", "1000\n");
+    put("sys/jobs/memory.current", "400\n");
+    const auto v2 = cgroup_memory_room(dir.path() / "proc_v2", dir.path() / "sys");
+    ASSERT_TRUE(v2.has_value());
+    EXPECT_EQ(v2->bytes, 600u);
+    EXPECT_NE(v2->name.find("memory.max of /jobs"), std::string::npos) << v2->name;
+    put("proc_v1", "9:cpu:/\n4:memory:/box\n0::/\n");
+    put("sys/memory/box/memory.limit_in_bytes", "9223372036854771712\n");  // no limit
+    put("sys/memory/memory.limit_in_bytes", "5000\n");
+    put("sys/memory/memory.usage_in_bytes", "6000\n");  // over the limit: no room
+    const auto v1 = cgroup_memory_room(dir.path() / "proc_v1", dir.path() / "sys");
+    ASSERT_TRUE(v1.has_value());
+    EXPECT_EQ(v1->bytes, 0u);
+    put("proc_none", "0::/free\n");
+    EXPECT_FALSE(cgroup_memory_room(dir.path() / "proc_none", dir.path() / "sys").has_value());
+}
+
+// Issue 20 class 7: start_step_min = 0 means "the start_min list", beside it and as an axis.
+TEST(Activation, StartStepZeroBesideStartMinUsesTheList) {
+    test::TempDir dir;
+    const std::string data = data_dir().path.string();
+    const std::string head = "[run]\nheaters = 64\n[activation]\nstart_min = [60, 1020]\n";
+    EXPECT_EQ(load_scenario(dir.write("a.toml", head + "start_step_min = 0\n")).activation_starts(),
+              (std::vector<int>{60, 1020}));
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("b.toml", head + "start_step_min = 720\n")); },
+        {"b.toml:5", "start_step_min = 720", "not both"});
+    const Sweep sweep = load_sweep(
+        dir.write("s.toml", "scenario = \"" + data +
+                                "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 64\n"
+                                "\"activation.start_min\" = [1020]\n[axes]\n"
+                                "\"activation.start_step_min\" = [0]\n\"run.seed\" = [1, 2]\n"),
+        [](Scenario&) {});
+    ASSERT_EQ(sweep.cases.size(), 2u);
+    EXPECT_EQ(sweep.cases[1].scenario.activation_starts(), (std::vector<int>{1020}));
+}
+
+// Issue 20 class 11: messages name what is at fault, and stay bounded.
+TEST(Messages, NameTheValueTheLineEndsAndTheRange) {
+    test::TempDir dir;
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("t.toml", "[run]\nareas = [\"Sicily\",\n  \"Sicily\"]\n")); },
+        {"t.toml:3:3", "run.areas lists 'Sicily' twice", "first at 2:10"});
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("m.toml", "[run]\nmonths = [2, 8, 2]\n")); },
+        {"m.toml:2:17", "run.months lists 2 twice"});
+    test::expect_input_error([&] { CsvTable::read(dir.write("cr.csv", "a,b\r1,2\r3,4\r")); },
+                             {"cr.csv:1", "CR-only line ends"});
+    const CsvTable big = CsvTable::read(dir.write("big.csv", "a,b\n1e400,99999999999\n"));
+    test::expect_input_error([&] { big.number(big.rows()[0], 0); },
+                             {"big.csv:2:1", "'1e400' is out of range"});
+    test::expect_input_error([&] { big.integer_in(big.rows()[0], 1, 0, 23); },
+                             {"big.csv:2:2", "out of range, expected 0 to 23"});
+    std::vector<std::string> names;
+    for (int i = 0; i < 1000000; ++i) names.push_back("Area" + std::to_string(i));
+    const std::vector<std::string> close = closest_names("Area17x", names, 5);
+    ASSERT_EQ(close.size(), 5u);
+    EXPECT_EQ(close[0], "Area17");
+    // A dangling symbolic link as --out is named as one.
+    std::filesystem::create_symlink(dir.path() / "nowhere", dir.path() / "out");
+    test::expect_input_error([&] { OutputDir out(dir.path() / "out"); },
+                             {"dangling symbolic link", "nowhere"});
+}
+
+// An output name taken by a folder is refused before anything is written.
+TEST(OutputGuard, RefusesOutputNamesTakenByFolders) {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir.path() / "out" / "energy.csv");
+    test::expect_input_error(
+        [&] { refuse_outputs_that_cannot_be_replaced(run_output_paths(dir.path() / "out")); },
+        {"energy.csv", "is a folder", "nothing was written"});
+    refuse_outputs_that_cannot_be_replaced(run_output_paths(dir.path() / "empty"));
+}
+
+// An error in a sweep's base scenario keeps its line and column there (a copied TOML table
+// has no source positions: every case parses the base).
+TEST(SweepHardening, AnErrorInTheBaseScenarioKeepsItsLineAndColumn) {
+    test::TempDir dir;
+    const std::string data = data_dir().path.string();
+    std::string base = read_file(data + "/scenarios/paper.toml");
+    const auto at = base.find("cooled_share");
+    ASSERT_NE(at, std::string::npos);
+    const auto end = base.find('\n', at);
+    base.replace(at, end - at, "cooled_share = 7");
+    const auto line = std::count(base.begin(), base.begin() + std::ptrdiff_t(at), '\n') + 1;
+    std::filesystem::create_directories(dir.path() / "scenarios");
+    std::ofstream(dir.path() / "scenarios" / "base.toml") << base;
+    for (const char* f : {"ewh_classes.csv", "areas.csv", "ambient_zone_month_hour.csv",
+                          "cold_water_monthly.csv"})
+        std::filesystem::copy(data + "/" + f, dir.path() / f);
+    std::filesystem::copy(data + "/hot_water", dir.path() / "hot_water",
+                          std::filesystem::copy_options::recursive);
+    test::expect_input_error(
+        [&] {
+            load_sweep(dir.write("s.toml", "scenario = \"scenarios/base.toml\"\n[axes]\n"
+                                           "\"run.seed\" = [1, 2]\n"),
+                       [](Scenario&) {});
+        },
+        {"base.toml:" + std::to_string(line) + ":16:", "cooled_share = 7", "case 0"});
 }
 
 }  // namespace

@@ -5,6 +5,6 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
-add_executable(ewhflex ewhflex_main.cpp cli_support.cpp plotter.cpp)
+add_executable(ewhflex ewhflex_main.cpp cli_support.cpp plotter.cpp stop_signals.cpp)
 target_link_libraries(ewhflex PRIVATE ewhflex_engine CLI11::CLI11 TBB::tbb fmt::fmt)
 target_compile_definitions(ewhflex PRIVATE EWHFLEX_PYTHON="${Python3_EXECUTABLE}")

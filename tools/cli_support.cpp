@@ -1,8 +1,10 @@
 #include "cli_support.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "input_error.hpp"
+#include "suggest.hpp"
 
 namespace ewhflex {
 
@@ -41,6 +43,31 @@ std::string cli_error_message(const CLI::ParseError& e) {
     }
     // CLI11 already names the option in front ("--out: ...") when there is one.
     return "command line: " + what + ": expected the form of ewhflex COMMAND --help";
+}
+
+std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+    const std::string word = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; }))
+        names.push_back(command->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+    return "command line: unknown command " + quote_value(word) + did_you_mean(word, names) +
+           "; expected run, sweep or info (ewhflex --help)";
+}
+
+void refuse_empty_values(const CLI::App& command) {
+    for (const CLI::Option* option : command.get_options()) {
+        if (option->get_type_size() == 0) continue;  // a flag takes no value
+        for (const std::string& value : option->results())
+            if (value.empty())
+                throw InputError(option->get_name(), 0, 0,
+                                 "empty value; expected " + option->get_description() +
+                                     (option->get_required()
+                                          ? std::string()
+                                          : " (leave the option out for the default)"));
+    }
+    for (const CLI::App* sub : command.get_subcommands()) refuse_empty_values(*sub);
 }
 
 }  // namespace ewhflex

@@ -17,4 +17,13 @@ std::optional<long long> whole_option(const std::string& option, const std::stri
 // One line: where (the option, or "command line") and what was expected.
 std::string cli_error_message(const CLI::ParseError& e);
 
+// The message for a first argument that names no command of `app` ("ewhflex runn"), with the
+// closest command; nothing when argv[1] is a command or an option. Checked before parsing,
+// since CLI11 would take the word for a stray argument and report only "no command given".
+std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv);
+
+// Throws InputError naming the first option of `command` (and of the subcommand that ran)
+// given an empty value (`--heaters ''`): an empty value is never the same as no option.
+void refuse_empty_values(const CLI::App& command);
+
 }  // namespace ewhflex

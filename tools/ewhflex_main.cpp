@@ -27,16 +27,15 @@
 #include "output_tables.hpp"
 #include "plotter.hpp"
 #include "result_tables.hpp"
+#include "run_errors.hpp"
 #include "scenario.hpp"
 #include "scenario_params.hpp"
+#include "stop_signals.hpp"
 #include "sweep.hpp"
 
 namespace {
 
 using namespace ewhflex;
-
-constexpr int EXIT_BAD_INPUT = 2;
-constexpr int EXIT_INTERNAL = 1;
 
 struct RunOptions {
     std::string scenario;
@@ -144,57 +143,98 @@ class ProgressPrinter {
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Started before the simulation (see FigureDrawer); `std::nullopt` with --no-plots.
-std::optional<FigureDrawer> start_figures(const RunOptions& o, const std::filesystem::path& dir,
-                                          std::vector<std::string> options = {}) {
-    if (o.no_plots) return std::nullopt;
+// Started before the simulation (see FigureDrawer); left empty with --no-plots.
+void start_figures(const RunOptions& o, const std::filesystem::path& dir,
+                   std::optional<FigureDrawer>& figures, std::vector<std::string> options = {}) {
+    if (o.no_plots) return;
     const Location plotter = plotter_script();
-    return std::make_optional<FigureDrawer>(plotter.path, plotter.found_by, dir, o.quiet,
-                                            std::move(options));
+    figures.emplace(plotter.path, plotter.found_by, dir, o.quiet, std::move(options));
 }
 
-int command_run(const RunOptions& o) {
-    const auto start = std::chrono::steady_clock::now();
-    set_data_dir_option(o.data_dir);
-    const std::filesystem::path scenario_path =
-        o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
-    Scenario s = load_scenario(scenario_path);
-    apply_overrides(o, s);
-    const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
-    const Inputs in = load_inputs(s);
-    const Threads threads = thread_counts(o);
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                              std::size_t(threads.requested));
+// One case runs at a time, and the sweep's cache keeps every case's simulations.
+MemoryEstimate sweep_memory_estimate(const Sweep& sweep, int threads) {
+    MemoryEstimate largest;
+    double cached = 0.0;
+    for (const SweepCase& c : sweep.cases) {
+        MemoryEstimate e = run_memory_estimate(c.scenario, c.inputs, threads);
+        if (largest.parts.empty() || e.total() > largest.total()) largest = std::move(e);
+        cached += double(estimated_cached_bytes(c.scenario, c.inputs));
+    }
+    largest.parts.push_back({fmt::format("the cached simulations of {} cases", sweep.cases.size()),
+                             "fewer cases (shorter axes)", cached});
+    return largest;
+}
 
-    // Every check of the output folder and of the machine comes before hours of simulation.
-    std::vector<std::filesystem::path> inputs{scenario_path};
-    for (const auto& c : in.checksums) inputs.emplace_back(c.path);
-    if (!o.out.empty()) refuse_outputs_that_are_inputs(run_output_paths(o.out), inputs);
-    check_memory(estimated_run_bytes(s, in, threads.running), s.file.string(), "this run");
+// Figures that could not be drawn are the run's error (exit 2 when the user can fix it, e.g.
+// no matplotlib, else 1); the tables are complete and say so.
+int figures_failed(const FigureFailure& failure, const std::filesystem::path& dir) {
+    std::fprintf(stderr,
+                 "ewhflex: error: figures not drawn into %s: %s; the tables are complete "
+                 "(--no-plots skips the figures)\n",
+                 (dir / "figures").c_str(), failure.problem.c_str());
+    return failure.environment ? EXIT_BAD_INPUT : EXIT_INTERNAL;
+}
+
+// What figures need of --out, checked before the simulation: a figures folder it can write.
+void check_figures_folder(const RunOptions& o) {
+    if (!o.no_plots) refuse_unwritable_figures_folder(o.out);
+}
+
+int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
+    const auto start = std::chrono::steady_clock::now();
+    Scenario s;
+    Inputs in;
+    const kernels::Kernel* kernel = nullptr;
+    Threads threads{1, 1};
+    std::optional<tbb::global_control> limit;
+    std::optional<OutputDir> written;  // rank 0 alone writes
+    std::optional<FigureDrawer> figures;
+    // Every check of the inputs, the output folder and the machine comes before hours of
+    // simulation; under mpirun every rank makes them and the ranks agree on the outcome.
+    run_checked_on_every_rank([&] {
+        set_data_dir_option(o.data_dir);
+        const std::filesystem::path scenario_path =
+            o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
+        s = load_scenario(scenario_path);
+        apply_overrides(o, s);
+        kernel = &kernels::select_kernel(o.arch);
+        in = load_inputs(s);
+        threads = thread_counts(o);
+        limit.emplace(tbb::global_control::max_allowed_parallelism,
+                      std::size_t(threads.requested));
+        std::vector<std::filesystem::path> inputs{scenario_path};
+        for (const auto& c : in.checksums) inputs.emplace_back(c.path);
+        const auto outputs = run_output_paths(o.out);
+        refuse_outputs_that_are_inputs(outputs, inputs);
+        refuse_outputs_that_cannot_be_replaced(outputs);
+        check_figures_folder(o);
+        check_memory(run_memory_estimate(s, in, threads.running), s.file.string(), "this run");
+        if (cluster::is_root()) {
+            written.emplace(o.out);
+            start_figures(o, written->path(), figures);
+        }
+    });
     // Under mpirun every rank simulates its part; rank 0 alone reports and writes.
     const int ranks = cluster::size();
     const bool quiet = o.quiet || !cluster::is_root();
-    std::optional<OutputDir> written;
-    if (cluster::is_root()) written.emplace(o.out);
     if (!quiet)
         std::fprintf(stderr,
                      "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads%s, "
                      "%s of output\n",
-                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel.name).c_str(),
+                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel->name).c_str(),
                      threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "",
                      megabytes(estimated_output_bytes(s, in)).c_str());
-    std::optional<FigureDrawer> figures =
-        written ? start_figures(o, written->path()) : std::optional<FigureDrawer>();
     ProgressPrinter printer(quiet);
-    Progress progress{[&printer](int done, int total) { printer(done, total); }};
-    const ModelRun r = run_model(s, in, kernel, progress, nullptr, Spread::all_ranks);
+    Progress progress{[&printer](int done, int total) { printer(done, total); }, stop};
+    const ModelRun r = run_model(s, in, *kernel, progress, nullptr, Spread::all_ranks);
+    throw_if_cancelled(stop);  // a stop during the last block: nothing is written
     const double wall = ProgressPrinter::seconds_since(start);
     if (!written) return 0;
     OutputDir& out = *written;
 
     const TableContext context{
-        s, in, r, {threads.running, threads.requested, std::string(kernel.name), wall, ranks}};
+        s, in, r, {threads.running, threads.requested, std::string(kernel->name), wall, ranks}};
     std::vector<std::string> names;
     for (const OutputTable* t : output_tables_for(s)) {
         out.stage(std::string(t->name), table_text(*t, context));
@@ -202,39 +242,37 @@ int command_run(const RunOptions& o) {
     }
     out.commit(run_fingerprint(s, in));
     // The simulation's threads are free again: the figures are drawn on them.
-    if (figures) figures->draw(threads.running);
+    const auto failure = figures ? figures->draw(threads.running) : std::nullopt;
     if (!o.quiet) {
         std::cout << run_summary(s, r);
         std::cout << "wrote " << fmt::format("{}", fmt::join(names, ", ")) << " into "
                   << out.path().string() << " in " << wall << " s\n";
     }
-    return 0;
+    return failure ? figures_failed(*failure, out.path()) : 0;
 }
 
-// Under mpirun a rank that dies ends the job: Open MPI sends SIGTERM to the other ranks. They
-// stop their case between heater blocks (nothing of it is written) and rank 0 says how to go on.
-std::atomic<bool> job_ending{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
-extern "C" void on_job_ending(int) {
-    job_ending.store(true, std::memory_order_relaxed);
-}
-
-int command_sweep(const RunOptions& o) {
+int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
     const auto start = std::chrono::steady_clock::now();
-    set_data_dir_option(o.data_dir);
-    const kernels::Kernel& kernel = kernels::select_kernel(o.arch);
-    const Sweep sweep = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
-    const Threads threads = thread_counts(o);
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                              std::size_t(threads.requested));
-    // The cache keeps every case's simulations; one case runs at a time.
-    std::uint64_t largest_run = 0, cached = 0;
-    for (const SweepCase& c : sweep.cases) {
-        largest_run =
-            std::max(largest_run, estimated_run_bytes(c.scenario, c.inputs, threads.running));
-        cached += estimated_cached_bytes(c.scenario, c.inputs);
-    }
-    check_memory(largest_run + cached, sweep.file.string(), "this sweep");
+    const kernels::Kernel* kernel = nullptr;
+    std::optional<Sweep> loaded;
+    Threads threads{1, 1};
+    std::optional<tbb::global_control> limit;
+    std::optional<FigureDrawer> figures;
+    run_checked_on_every_rank([&] {
+        set_data_dir_option(o.data_dir);
+        kernel = &kernels::select_kernel(o.arch);
+        loaded = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
+        threads = thread_counts(o);
+        limit.emplace(tbb::global_control::max_allowed_parallelism,
+                      std::size_t(threads.requested));
+        check_memory(sweep_memory_estimate(*loaded, threads.running), loaded->file.string(),
+                     "this sweep");
+        check_figures_folder(o);
+        // Sweep-level figures only (per-case figures on demand: tools/plot.py OUT --per-case),
+        // drawn by rank 0.
+        if (cluster::is_root()) start_figures(o, o.out, figures, {"--no-per-case"});
+    });
+    const Sweep& sweep = *loaded;
     // Under mpirun the cases are handed out over the ranks (sweep_schedule.hpp); rank 0 alone
     // reports.
     const int ranks = cluster::size();
@@ -245,7 +283,7 @@ int command_sweep(const RunOptions& o) {
                      "threads%s\n",
                      sweep.cases.size(), sweep.axes.size(),
                      megabytes(sweep.estimated_output_bytes).c_str(),
-                     std::string(kernel.name).c_str(), threads.running,
+                     std::string(kernel->name).c_str(), threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "");
     const bool tty = ::isatty(STDERR_FILENO);
     // On a terminal one updating line (cases, and simulations within the running case);
@@ -272,35 +310,30 @@ int command_sweep(const RunOptions& o) {
                          c.index + 1, sweep.cases.size(), done, total,
                          ProgressPrinter::seconds_since(start));
         };
-    if (o.out.empty()) throw InputError("--out", 0, 0, "empty path; expected an output folder");
-    if (ranks > 1) {
-        std::signal(SIGTERM, on_job_ending);
-        std::signal(SIGINT, on_job_ending);
-        progress.cancel = &job_ending;
-    }
-    // Sweep-level figures only (per-case figures on demand: tools/plot.py OUT --per-case),
-    // drawn by rank 0.
-    std::optional<FigureDrawer> figures = cluster::is_root()
-                                              ? start_figures(o, o.out, {"--no-per-case"})
-                                              : std::optional<FigureDrawer>();
+    // Under mpirun a rank that dies ends the job: Open MPI sends SIGTERM to the other ranks.
+    // They stop their case between heater blocks (nothing of it is written), as on a signal
+    // to a single process, and rank 0 says how to go on.
+    progress.cancel = stop;
     try {
-        run_sweep(sweep, o.out, kernel, threads.running, progress);
+        run_sweep(sweep, o.out, *kernel, threads.running, progress);
     } catch (const Cancelled&) {
         if (cluster::is_root())
             std::fprintf(stderr,
-                         "ewhflex sweep: stopped: a rank of the job ended or the job was "
-                         "stopped; %d of %zu cases are finished in %s, each checked by its "
-                         "manifest. Run the same command again to resume: it skips the finished "
-                         "cases and reruns the others.\n",
+                         "ewhflex sweep: stopped%s%s: %d of %zu cases are finished in %s, each "
+                         "checked by its manifest. Run the same command again to resume: it "
+                         "skips the finished cases and reruns the others.\n",
+                         ranks > 1 ? ": a rank of the job ended or the job was stopped" : "",
+                         ranks == 1 && stop_signal() ? (" by " + signal_name(stop_signal())).c_str()
+                                                     : "",
                          finished, sweep.cases.size(), o.out.c_str());
         return EXIT_INTERNAL;
     }
     if (!cluster::is_root()) return 0;
-    if (figures) figures->draw(threads.running);
+    const auto failure = figures ? figures->draw(threads.running) : std::nullopt;
     if (!o.quiet)
         std::cout << "wrote " << o.out << "/{cases,profiles,flexibility,subaggregates,energy}.csv"
                   << " and cases/NNNN/ in " << ProgressPrinter::seconds_since(start) << " s\n";
-    return 0;
+    return failure ? figures_failed(*failure, o.out) : 0;
 }
 
 int command_info(const RunOptions& o) {
@@ -319,7 +352,7 @@ int command_info(const RunOptions& o) {
                   << (std::getenv("EWHFLEX_ARCH") ? " (from EWHFLEX_ARCH)" : " (best available)")
                   << "\n";
     } catch (const std::invalid_argument& e) {
-        std::cout << "selected: none: EWHFLEX_ARCH: " << e.what() << "\n";
+        std::cout << "selected: none: " << e.what() << "\n";  // the message names its origin
     }
     std::cout << "threads: " << tbb::info::default_concurrency() << " (default; --threads N)\n";
     const std::string mpi = cluster::mpi_library();
@@ -405,8 +438,15 @@ int main(int argc, char** argv) {
                                         "threads, version, and the data folder in use");
     add_data_dir_option(*info, o);
 
+    // Under mpirun every rank parses the same command line: rank 0 alone reports its errors.
+    const bool reports = ewhflex::cluster::is_root();
+    if (const auto unknown = unknown_command(app, argc, argv)) {
+        if (reports) std::cerr << "ewhflex: error: " << *unknown << "\n";
+        return EXIT_BAD_INPUT;
+    }
     try {
         app.parse(argc, argv);
+        refuse_empty_values(app);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
@@ -414,25 +454,36 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "ewhflex: error: " << cli_error_message(e) << "\n";
+        if (reports) std::cerr << "ewhflex: error: " << cli_error_message(e) << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const InputError& e) {
+        if (reports) std::cerr << "ewhflex: error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;
     }
-    // Under mpirun an error on one rank ends the whole job: the others would wait for it.
-    const auto fail = [](const char* kind, const std::exception& e, int code) {
-        std::cerr << "ewhflex: " << kind << e.what() << "\n";
-        ewhflex::cluster::abort_job(code);
-        return code;
-    };
+    const std::atomic<bool>* stop = stop_on_signals();
+    int code = EXIT_INTERNAL;
     try {
-        if (*run) return command_run(o);
-        if (*sweep) return command_sweep(o);
-        if (*info) return command_info(o);
-    } catch (const InputError& e) {
-        return fail("error: ", e, EXIT_BAD_INPUT);
-    } catch (const std::invalid_argument& e) {  // e.g. an unknown or unavailable --arch
-        return fail("error: ", e, EXIT_BAD_INPUT);
-    } catch (const std::exception& e) {
-        return fail("internal error: ", e, EXIT_INTERNAL);
+        if (*run) code = command_run(o, stop);
+        if (*sweep) code = command_sweep(o, stop);
+        if (*info) code = command_info(o);
+    } catch (const Cancelled&) {
+        if (cluster::is_root())
+            std::fprintf(stderr, "ewhflex: stopped%s before the outputs were written: nothing "
+                                 "was written and --out is as it was\n",
+                         stop_signal() ? (" by " + signal_name(stop_signal())).c_str() : "");
+        code = EXIT_INTERNAL;
+    } catch (const RankFailure& e) {  // agreed by every rank: one message, no abort
+        if (!e.message().empty()) std::cerr << "ewhflex: " << e.message() << "\n";
+        code = e.exit_code();
+    } catch (...) {
+        const ErrorReport report = report_of(std::current_exception());
+        std::cerr << "ewhflex: " << report.message << "\n";
+        // Under mpirun an error on one rank during the simulation ends the whole job: the
+        // others would wait for it.
+        cluster::abort_job(report.exit_code);
+        code = report.exit_code;
     }
-    return EXIT_INTERNAL;
+    // Every object that cleans up (the output folder's lock and staging) is gone by now.
+    if (stop_signal()) return end_by_stop_signal(cluster::size() > 1);
+    return code;
 }

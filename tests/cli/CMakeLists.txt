@@ -21,9 +21,18 @@ add_test(NAME cli_installed
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_installed PROPERTIES TIMEOUT 300 LABELS cli)
 
-# The plotter waits during the simulation and draws after it; its failures are warnings.
+# The plotter waits during the simulation and draws after it; its failures fail the run.
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh $<TARGET_FILE:ewhflex>)
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 300 LABELS cli)
+
+# SIGTERM, SIGINT and SIGHUP during a run or a sweep leave no lock or staging folder.
+add_test(NAME cli_signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals.sh $<TARGET_FILE:ewhflex>)
+set_tests_properties(cli_signals PROPERTIES TIMEOUT 300 LABELS cli)
+
+# Under ulimit -v the memory check refuses, before simulating, what cannot fit.
+add_test(NAME cli_memory_limits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_limits.sh $<TARGET_FILE:ewhflex>)
+set_tests_properties(cli_memory_limits PROPERTIES TIMEOUT 300 LABELS cli)
 
 # Under mpirun, any rank count writes the standalone run's bytes (docs/scale-out.md).
 if(EWHFLEX_WITH_MPI)
@@ -36,4 +45,9 @@ if(EWHFLEX_WITH_MPI)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:ewhflex>
                    ${MPIEXEC_EXECUTABLE})
   set_tests_properties(cli_mpi_sweep PROPERTIES TIMEOUT 600 LABELS "cli;mpi")
+  # Bad input under mpirun: one message, every rank exits 2, no MPI_Abort.
+  add_test(NAME cli_mpi_errors
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_errors.sh $<TARGET_FILE:ewhflex>
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli_mpi_errors PROPERTIES TIMEOUT 300 LABELS "cli;mpi")
 endif()

@@ -429,6 +429,13 @@ C = [  # noqa: E501 - a table reads better with long lines
     # ---------------------------------------------------------------- accepted CSV variants
     *[Case(f"{key}: UTF-8 BOM (must pass)", "accepted", [transform_bytes([key], bom)], rc=0)
       for key in FILES],
+    *[Case(f"{key}: CR-only line endings", "line ends",
+           [transform_bytes([key], lambda b: b.replace(b"\n", b"\r"))],
+           [FILES[key].split("/")[-1], "CR-only line ends", "LF or CRLF"]) for key in FILES],
+    Case("areas: 1e400 installed power", "areas", [set_cell("areas", 8, 2, "1e400", "Sicily")],
+         ["areas.csv:8:2", "'1e400'", "out of range"]),
+    Case("ambient: hour 10^30", "ambient", [set_cell("ambient", 13, 3, "1" + "0" * 30)],
+         ["ambient_zone_month_hour.csv:13:3", "out of range", "0 to 23"]),
     *[Case(f"{key}: CRLF line endings (must pass)", "accepted", [transform_bytes([key], crlf)], rc=0)
       for key in FILES],
     Case("all CSVs: BOM + CRLF + trailing blank lines (must pass)", "accepted",
@@ -543,6 +550,17 @@ C = [  # noqa: E501 - a table reads better with long lines
          note="should be rejected before the simulation, as bad input"),
     Case("cli: --out holds a folder named flexibility.csv", "command line", [], ["flexibility.csv", "folder|directory"],
          out="dir-in-way", note="no file may be replaced unless all can be"),
+    # An empty value is refused for every option that takes one (issue 20 class 7).
+    *[Case(f"cli: {opt} ''", "command line", [], [f"{opt}:", "empty value"], args=[opt, ""])
+      for opt in ("--heaters", "--seed", "--months", "--areas", "--threads", "--arch",
+                  "--data-dir")],
+    Case("cli: --areas lists a value twice in the scenario", "command line",
+         [toml_set("run", "areas", '["Sicily", "Italy", "Sicily"]')],
+         [f"{SC}:{T('run', 'areas')}:", "'Sicily' twice", "first at"]),
+    Case("cli: dangling symbolic link as --out", "command line",
+         [lambda w: os.symlink("missing-target", w.root / "out")],
+         ["out", "dangling symbolic link", "missing-target"], out="none",
+         args=["--out", "out"]),
     Case("cli: nonexistent scenario file", "command line", [lambda w: setattr(w, "scenario_text", "")],
          ["nope.toml", "not found"], scenario_arg=False, args=["nope.toml"]),
 ]
@@ -1035,7 +1053,64 @@ def special_memory(binary, w):
     return problems
 
 
-SPECIAL = [
+def special_commands_and_activation(binary, w):
+    problems = []
+    rc, text = _run(binary, w, ["runn", str(w.scenario), "--out", "o"])
+    _expect(rc, text, 2, ["unknown command 'runn'", "did you mean 'run'"], problems, "[runn] ")
+    rc, text = _run(binary, w, ["info"], env={"EWHFLEX_ARCH": "avx9"})
+    _expect(rc, text, 0, [], problems, "[info] ")
+    if text.count("EWHFLEX_ARCH:") != 1:
+        problems.append(f"[info] EWHFLEX_ARCH: not named exactly once: {text.strip()[-300:]}")
+    # activation.start_step_min = 0 beside start_min: "0 = use the start_min list".
+    w.scenario_text += ("\n[activation]\nstart_min = [1020]\nstart_step_min = 0\n"
+                        "windows_min = [60]\nhorizon_min = 60\n")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "act"))
+    _expect(rc, text, 0, [], problems, "[start_step_min = 0] ")
+    sw = _sweep(w, '[axes]\n"activation.start_step_min" = [0]\n"run.seed" = [1, 2]\n')
+    rc, text = _run(binary, w, ["sweep", str(sw), "--out", "act-sweep", "-q", *EXTRA_ARGS])
+    _expect(rc, text, 0, [], problems, "[sweep axis start_step_min = [0]] ")
+    w.scenario_text = w.scenario_text.replace("start_step_min = 0", "start_step_min = 60")
+    w.write_scenario()
+    rc, text = _run(binary, w, _run_args(w, w.root / "act2"))
+    _expect(rc, text, 2, ["start_step_min = 60", "not both"], problems, "[start_step_min = 60] ")
+    return problems
+
+
+def special_figures_and_sweep_outputs(binary, w):
+    problems = []
+    out = w.root / "out"
+    out.mkdir()
+    (out / "figures").write_text("a file, not the figures folder\n")
+    for args, label in ((["run", str(w.scenario)], "run"), (["run", str(w.scenario), "-q"], "run -q"),
+                        (["sweep", str(_sweep(w, '[axes]\n"run.seed" = [1, 2]\n'))], "sweep")):
+        start = time.monotonic()
+        rc, text = _run(binary, w, [*args, "--out", str(out), "--threads", "2"])
+        _expect(rc, text, 2, ["figures", "not a folder", "--no-plots"], problems, f"[{label}] ")
+        if sorted(os.listdir(out)) != ["figures"]:
+            problems.append(f"[{label}] wrote {sorted(os.listdir(out))} before refusing")
+    # A sweep's --out holding a folder where a combined table goes: refused before anything,
+    # sweep.json included, is written, and the message says so.
+    sw_out = w.root / "sweep-out"
+    (sw_out / "profiles.csv").mkdir(parents=True)
+    rc, text = _run(binary, w, ["sweep", str(_sweep(w, '[axes]\n"run.seed" = [1, 2]\n')),
+                                "--out", str(sw_out), *EXTRA_ARGS])
+    _expect(rc, text, 2, ["profiles.csv", "is a folder", "nothing was written"], problems,
+            "[sweep, folder profiles.csv] ")
+    if sorted(os.listdir(sw_out)) != ["profiles.csv"]:
+        problems.append(f"[sweep] wrote {sorted(os.listdir(sw_out))} although refused")
+    # An error in the sweep's base scenario is reported at its line and column there.
+    w.scenario_text = w.scenario_text.replace("cooled_share = 0.30", "cooled_share = 2.5")
+    w.write_scenario()
+    rc, text = _run(binary, w, ["sweep", str(_sweep(w, '[axes]\n"run.seed" = [1, 2]\n')),
+                                "--out", "o", *EXTRA_ARGS])
+    line = T("room", "cooled_share")
+    _expect(rc, text, 2, [f"{SC}:{line}:16:", "cooled_share = 2.5", "case 0"], problems,
+            "[base scenario] ")
+    return problems
+
+
+SPECIAL = [SPECIAL = [
     ("shell: quotes and injection in --out (run and sweep), figures drawn", special_shell),
     ("output is an input: same name, hard link, symlink, sweep", special_output_is_input),
     ("output folder: lock, leftovers of a dead run, two runs at once", special_lock_and_leftovers),
@@ -1048,6 +1123,10 @@ SPECIAL = [
     ("messages: --version, exact numbers, escaped option values, threads in run.json",
      special_messages),
     ("memory: 300 classes x 12 months x 1000 replicas refused up front", special_memory),
+    ("commands: unknown command, info's EWHFLEX_ARCH, activation.start_step_min = 0",
+     special_commands_and_activation),
+    ("figures and sweep outputs: a file named figures, a folder profiles.csv, base line",
+     special_figures_and_sweep_outputs),
 ]
 
 

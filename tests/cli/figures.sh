@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The plotter is started before the simulation and told to draw once the tables are written
 # (tools/plotter.hpp): a small run draws its figures; the plotter is told to draw only after
-# the tables are complete; a plotter that dies at once is a warning, not a crash (no SIGPIPE)
-# and not a failed run; a run killed during its simulation leaves no plotter drawing.
+# the tables are complete; a plotter that dies at once is the run's error with its message
+# (no SIGPIPE crash), also under -q; a run killed during its simulation leaves no plotter
+# drawing.
 set -euo pipefail
 bin=$1
 tmp=$(mktemp -d)
@@ -33,15 +34,24 @@ PLOT_LOG=$tmp/log2 EWHFLEX_PLOTTER=$tmp/record.py "$bin" run -q "${small[@]}" --
 grep -q -- "--wait" "$tmp/log2" || fail "plotter not started with --wait: $(cat "$tmp/log2")"
 grep -qx "told: draw 2" "$tmp/log2" || fail "plotter not told to draw: $(cat "$tmp/log2")"
 
-# 3. A plotter that exits before reading: a warning naming its exit status, the run succeeds.
+# 3. A plotter that fails: the run's error (exit 1) naming its exit status and showing its own
+#    message, with and without -q; the tables are complete.
 cat > "$tmp/dies.py" <<'PY'
 import sys
+print("dies.py: cannot draw today", file=sys.stderr)
 sys.exit(5)
 PY
-EWHFLEX_PLOTTER=$tmp/dies.py "$bin" run "${small[@]}" --out "$tmp/dies" 2> "$tmp/err3" \
-    > /dev/null || fail "a dying plotter failed the run: $(cat "$tmp/err3")"
-grep -q "figures not drawn: .*exit status 5" "$tmp/err3" || fail "no warning: $(cat "$tmp/err3")"
-[[ -s $tmp/dies/profiles.csv ]] || fail "tables missing after a dying plotter"
+for quiet in "" -q; do
+    status=0
+    EWHFLEX_PLOTTER=$tmp/dies.py "$bin" run $quiet "${small[@]}" --out "$tmp/dies$quiet" \
+        2> "$tmp/err3" > /dev/null || status=$?
+    [[ $status -eq 1 ]] || fail "a failing plotter gave exit status $status ($quiet): $(cat "$tmp/err3")"
+    grep -q "error: figures not drawn .*exit status 5" "$tmp/err3" ||
+        fail "no error ($quiet): $(cat "$tmp/err3")"
+    grep -q "dies.py: cannot draw today" "$tmp/err3" ||
+        fail "the plotter's message is not shown ($quiet): $(cat "$tmp/err3")"
+    [[ -s $tmp/dies$quiet/profiles.csv ]] || fail "tables missing after a failing plotter"
+done
 
 # 4. A run killed during its simulation ends the waiting plotter: it sees the end of its
 #    input and draws nothing.
