@@ -557,10 +557,6 @@ C = [  # noqa: E501 - a table reads better with long lines
     Case("cli: --areas lists a value twice in the scenario", "command line",
          [toml_set("run", "areas", '["Sicily", "Italy", "Sicily"]')],
          [f"{SC}:{T('run', 'areas')}:", "'Sicily' twice", "first at"]),
-    Case("cli: dangling symbolic link as --out", "command line",
-         [lambda w: os.symlink("missing-target", w.root / "out")],
-         ["out", "dangling symbolic link", "missing-target"], out="none",
-         args=["--out", "out"]),
     Case("cli: nonexistent scenario file", "command line", [lambda w: setattr(w, "scenario_text", "")],
          ["nope.toml", "not found"], scenario_arg=False, args=["nope.toml"]),
 ]
@@ -1057,6 +1053,12 @@ def special_commands_and_activation(binary, w):
     problems = []
     rc, text = _run(binary, w, ["runn", str(w.scenario), "--out", "o"])
     _expect(rc, text, 2, ["unknown command 'runn'", "did you mean 'run'"], problems, "[runn] ")
+    os.symlink("missing-target", w.root / "dangling")
+    rc, text = _run(binary, w, _run_args(w, w.root / "dangling"))
+    _expect(rc, text, 2, ["dangling", "dangling symbolic link", "missing-target"], problems,
+            "[--out a dangling link] ")
+    if os.path.lexists(w.root / "missing-target"):
+        problems.append("[--out a dangling link] the link's target was created")
     rc, text = _run(binary, w, ["info"], env={"EWHFLEX_ARCH": "avx9"})
     _expect(rc, text, 0, [], problems, "[info] ")
     if text.count("EWHFLEX_ARCH:") != 1:
@@ -1110,7 +1112,7 @@ def special_figures_and_sweep_outputs(binary, w):
     return problems
 
 
-SPECIAL = [SPECIAL = [
+SPECIAL = [
     ("shell: quotes and injection in --out (run and sweep), figures drawn", special_shell),
     ("output is an input: same name, hard link, symlink, sweep", special_output_is_input),
     ("output folder: lock, leftovers of a dead run, two runs at once", special_lock_and_leftovers),
@@ -1123,7 +1125,7 @@ SPECIAL = [SPECIAL = [
     ("messages: --version, exact numbers, escaped option values, threads in run.json",
      special_messages),
     ("memory: 300 classes x 12 months x 1000 replicas refused up front", special_memory),
-    ("commands: unknown command, info's EWHFLEX_ARCH, activation.start_step_min = 0",
+    ("commands: unknown command, dangling --out, info's EWHFLEX_ARCH, start_step_min = 0",
      special_commands_and_activation),
     ("figures and sweep outputs: a file named figures, a folder profiles.csv, base line",
      special_figures_and_sweep_outputs),

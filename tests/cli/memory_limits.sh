@@ -11,13 +11,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 common=(--threads 2 --no-plots -q)
 data=$(cd "$(dirname "$bin")/../data" && pwd)
 base=$(dirname "$0")/cases/base.toml
-sed "s#@DATA@#$data#; s/^heaters = 64\$/heaters = 640\nreplicas = 1000/" "$base" \
+sed "s#@DATA@#$data#; s/^heaters = 64\$/heaters = 6400\nreplicas = 1000/" "$base" \
     > "$tmp/replicas.toml"
 grep -q '^replicas = 1000' "$tmp/replicas.toml" || fail "test setup: no heaters key to follow"
 
-# 1. Refused under a 300 MB address-space limit, naming it and the replicas.
+# 1. Refused under a 200 MB address-space limit, naming it and the replicas.
 status=0
-(ulimit -v 300000; "$bin" run "$tmp/replicas.toml" "${common[@]}" --out "$tmp/limited") \
+(ulimit -v 200000; "$bin" run "$tmp/replicas.toml" "${common[@]}" --out "$tmp/limited") \
     2> "$tmp/err" || status=$?
 [[ $status -eq 2 ]] || fail "exit status $status under ulimit -v: $(cat "$tmp/err")"
 for word in "GiB of memory" "RLIMIT_AS (ulimit -v)" "replica sets" "run.replicas"; do

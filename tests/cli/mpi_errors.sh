@@ -15,6 +15,7 @@ launch=("$mpiexec" --oversubscribe --allow-run-as-root)
 sed "s#@DATA@#$data#" "$(dirname "$0")/cases/base.toml" > "$tmp/base.toml"
 sed 's/^cooled_share = .*/cooled_share = 2/' "$tmp/base.toml" > "$tmp/bad.toml"
 printf 'scenario = "base.toml"\n[axes]\n"room.cooled_share" = [0.3, 2]\n' > "$tmp/sweep.toml"
+printf 'scenario = "base.toml"\n[axes]\n"run.seed" = [1, 2]\n' > "$tmp/good.toml"
 touch "$tmp/a-file"
 
 # LABEL WORD RANKS ARGS...: exit 2, WORD in exactly one line, no MPI_Abort banner.
@@ -35,5 +36,5 @@ once "bad scenario" "cooled_share = 2 is out of range" 2 run "$tmp/bad.toml" --o
 once "bad sweep case" "case 1 (room.cooled_share = 2)" 4 sweep "$tmp/sweep.toml" --out "$tmp/o3" -q
 once "bad option" "--heaters: value 'abc'" 4 run "$tmp/base.toml" --heaters abc --out "$tmp/o4"
 once "--out a file (rank 0's check)" "not a directory" 4 run "$tmp/base.toml" --out "$tmp/a-file" -q
-once "sweep --out a file (rank 0's check)" "not a directory" 3 sweep "$tmp/sweep.toml" --out "$tmp/a-file" -q
+once "sweep --out a file (rank 0's check)" "not a directory" 3 sweep "$tmp/good.toml" --out "$tmp/a-file" -q
 [[ ! -e $tmp/o1 && ! -e $tmp/o3 ]] || fail "an output folder was created"
