@@ -73,8 +73,9 @@ std::uint64_t MemoryEstimate::total() const {
 }
 
 const MemoryPart& MemoryEstimate::largest() const {
-    return *std::max_element(parts.begin(), parts.end(),
-                             [](const MemoryPart& a, const MemoryPart& b) { return a.bytes < b.bytes; });
+    return *std::max_element(
+        parts.begin(), parts.end(),
+        [](const MemoryPart& a, const MemoryPart& b) { return a.bytes < b.bytes; });
 }
 
 int event_types_in_flight(const Scenario& s, const Inputs& in, int threads) {
@@ -101,11 +102,10 @@ MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int thre
                        (replicas + 1) * conditions(s) * tally * (2 * types(in) + 2 * p)});
     // The area profiles of the full sample and the replicas, 1440 doubles per (area, month,
     // condition).
-    e.parts.push_back(
-        {fmt::format("the profiles of {} areas x {} months x {} replica sets", s.areas.size(),
-                     s.months.size(), replicas + 1),
-         "fewer run.areas, months or run.replicas",
-         (replicas + 1) * double(s.areas.size()) * conditions(s) * 1440 * 8 * 2});
+    e.parts.push_back({fmt::format("the profiles of {} areas x {} months x {} replica sets",
+                                   s.areas.size(), s.months.size(), replicas + 1),
+                       "fewer run.areas, months or run.replicas",
+                       (replicas + 1) * double(s.areas.size()) * conditions(s) * 1440 * 8 * 2});
     // Events: the tallies of the types in flight, and the area sums in double (full sample,
     // base and event, and a deviation per replica).
     if (s.activation)
@@ -147,8 +147,8 @@ std::optional<MemoryLimit> cgroup_memory_room(const std::filesystem::path& proc_
             if (limit && *limit < (1ull << 62)) {  // v1 writes "no limit" as ~2^63
                 const std::uint64_t room = usage && *usage < *limit ? *limit - *usage : 0;
                 if (!tightest || room < tightest->bytes)
-                    tightest = MemoryLimit{room, fmt::format("the cgroup limit {} of {}",
-                                                             limit_file, d.string())};
+                    tightest = MemoryLimit{
+                        room, fmt::format("the cgroup limit {} of {}", limit_file, d.string())};
             }
             if (d == d.parent_path() || d.empty()) break;
         }
@@ -163,8 +163,8 @@ std::optional<MemoryLimit> cgroup_memory_room(const std::filesystem::path& proc_
         if (controllers.empty())
             consider(path, "memory.max", "memory.current");  // v2: the unified hierarchy
         else if (("," + controllers + ",").find(",memory,") != std::string::npos)
-            consider(std::filesystem::path("/memory") / path.relative_path(), "memory.limit_in_bytes",
-                     "memory.usage_in_bytes");
+            consider(std::filesystem::path("/memory") / path.relative_path(),
+                     "memory.limit_in_bytes", "memory.usage_in_bytes");
     }
     return tightest;
 }
@@ -199,13 +199,13 @@ namespace {
 std::string last_advice;  // set by check_memory on the main thread, read on bad_alloc
 }
 
-void check_memory(const MemoryEstimate& needed, const std::string& where,
-                  const std::string& what) {
+void check_memory(const MemoryEstimate& needed, const std::string& where, const std::string& what) {
     const MemoryPart& largest = needed.largest();
     const auto gib = [](double bytes) { return bytes / double(1ull << 30); };
-    last_advice = fmt::format("the largest part of the estimate is {} (about {:.2f} GiB): "
-                              "expected {}",
-                              largest.what, gib(largest.bytes), largest.reduce);
+    last_advice = fmt::format(
+        "the largest part of the estimate is {} (about {:.2f} GiB): "
+        "expected {}",
+        largest.what, gib(largest.bytes), largest.reduce);
     const auto limit = memory_limit();
     if (limit && needed.total() > limit->bytes)
         throw InputError(where, 0, 0,

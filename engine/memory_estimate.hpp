@@ -60,8 +60,7 @@ std::optional<MemoryLimit> cgroup_memory_room(const std::filesystem::path& proc_
 // Throws InputError(where, ...) when `needed` exceeds memory_limit(): the estimate, the limit
 // by name, and the largest part with what to reduce. Remembers that advice for
 // out_of_memory_message().
-void check_memory(const MemoryEstimate& needed, const std::string& where,
-                  const std::string& what);
+void check_memory(const MemoryEstimate& needed, const std::string& where, const std::string& what);
 
 // For a std::bad_alloc: memory ran out, and what to reduce (the largest part of the last
 // estimate checked, or the usual suspects).

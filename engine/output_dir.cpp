@@ -198,7 +198,8 @@ void OutputDir::commit(const std::string& fingerprint) {
         if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
             throw InputError((dir_ / name).string(), 0, 0,
                              "is a folder or another non-regular file; the engine will not "
-                             "replace it (" + written_so_far() + ")");
+                             "replace it (" +
+                                 written_so_far() + ")");
     }
     if (::unlink((dir_ / MANIFEST_FILE).c_str()) != 0 && errno != ENOENT)
         io_failure(dir_ / MANIFEST_FILE, "remove");

@@ -33,12 +33,12 @@ void refuse_outputs_that_cannot_be_replaced(const std::vector<std::filesystem::p
         std::error_code ec;
         const auto status = std::filesystem::symlink_status(out, ec);
         if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-            throw InputError(out.string(), 0, 0,
-                             std::string(std::filesystem::is_directory(status)
-                                             ? "is a folder"
-                                             : "is not a regular file") +
-                                 " where an output goes; the engine will not replace it: "
-                                 "expected it removed or another --out (nothing was written)");
+            throw InputError(
+                out.string(), 0, 0,
+                std::string(std::filesystem::is_directory(status) ? "is a folder"
+                                                                  : "is not a regular file") +
+                    " where an output goes; the engine will not replace it: "
+                    "expected it removed or another --out (nothing was written)");
     }
 }
 

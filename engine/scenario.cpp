@@ -106,8 +106,7 @@ class Reader {
         if (!n) return;
         out = ints(*n, name(table, key), lo, hi);
         if (out.empty()) fail(*n, name(table, key) + " must not be empty", name(table, key));
-        refuse_repeats(*n, out, name(table, key),
-                       [](int v) { return std::to_string(v); });
+        refuse_repeats(*n, out, name(table, key), [](int v) { return std::to_string(v); });
     }
 
     void string_list(const char* table, const char* key, std::vector<std::string>& out) const {

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "csv_table.hpp"
 #include "data_location.hpp"
 #include "file_access.hpp"
-#include "csv_table.hpp"
 #include "memory_estimate.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
@@ -256,7 +256,9 @@ TEST(Memory, TheEstimateGrowsWithReplicasMonthsAndTypesAndRefusesWhatCannotFit) 
     EXPECT_GT(double(*available_memory_bytes()), total / 1000);
     check_memory(run_memory_estimate(small, in, 2), "x.toml", "this run");
     test::expect_input_error(
-        [] { check_memory({{{"everything", "less", 1.9e19}}}, "x.toml", "this run"); },
+        [] {
+            check_memory({{{"everything", "less", 1.9e19}}}, "x.toml", "this run");
+        },
         {"x.toml", "GiB of memory", "everything", "expected less"});
 }
 
@@ -296,8 +298,7 @@ TEST(Memory, TheLargestPartIsNamedAndProcessLimitsCount) {
     events.activation_start_step_min = 1;
     events.activation_windows_min = {60, 120, 180, 240};
     const MemoryEstimate e = run_memory_estimate(events, in, 2);
-    EXPECT_NE(e.largest().what.find("event tallies of"), std::string::npos)
-        << e.largest().what;
+    EXPECT_NE(e.largest().what.find("event tallies of"), std::string::npos) << e.largest().what;
     EXPECT_NE(e.largest().reduce.find("activation.start_step_min"), std::string::npos);
     double sum = 0;
     for (const MemoryPart& part : e.parts) sum += part.bytes;
@@ -313,8 +314,7 @@ TEST(Memory, TheLargestPartIsNamedAndProcessLimitsCount) {
     EXPECT_EQ(report.exit_code, EXIT_BAD_INPUT);
     EXPECT_NE(report.message.find("memory ran out"), std::string::npos) << report.message;
     EXPECT_NE(report.message.find("event tallies"), std::string::npos) << report.message;
-    EXPECT_EQ(report_of(std::make_exception_ptr(std::runtime_error("x"))).exit_code,
-              EXIT_INTERNAL);
+    EXPECT_EQ(report_of(std::make_exception_ptr(std::runtime_error("x"))).exit_code, EXIT_INTERNAL);
     EXPECT_EQ(report_of(std::make_exception_ptr(InputError("f", 1, 2, "m"))).message,
               "error: f:1:2: m");
 }
@@ -416,15 +416,16 @@ TEST(SweepHardening, AnErrorInTheBaseScenarioKeepsItsLineAndColumn) {
     const auto line = std::count(base.begin(), base.begin() + std::ptrdiff_t(at), '\n') + 1;
     std::filesystem::create_directories(dir.path() / "scenarios");
     std::ofstream(dir.path() / "scenarios" / "base.toml") << base;
-    for (const char* f : {"ewh_classes.csv", "areas.csv", "ambient_zone_month_hour.csv",
-                          "cold_water_monthly.csv"})
+    for (const char* f :
+         {"ewh_classes.csv", "areas.csv", "ambient_zone_month_hour.csv", "cold_water_monthly.csv"})
         std::filesystem::copy(data + "/" + f, dir.path() / f);
     std::filesystem::copy(data + "/hot_water", dir.path() / "hot_water",
                           std::filesystem::copy_options::recursive);
     test::expect_input_error(
         [&] {
-            load_sweep(dir.write("s.toml", "scenario = \"scenarios/base.toml\"\n[axes]\n"
-                                           "\"run.seed\" = [1, 2]\n"),
+            load_sweep(dir.write("s.toml",
+                                 "scenario = \"scenarios/base.toml\"\n[axes]\n"
+                                 "\"run.seed\" = [1, 2]\n"),
                        [](Scenario&) {});
         },
         {"base.toml:" + std::to_string(line) + ":16:", "cooled_share = 7", "case 0"});

@@ -61,11 +61,11 @@ void refuse_empty_values(const CLI::App& command) {
         if (option->get_type_size() == 0) continue;  // a flag takes no value
         for (const std::string& value : option->results())
             if (value.empty())
-                throw InputError(option->get_name(), 0, 0,
-                                 "empty value; expected " + option->get_description() +
-                                     (option->get_required()
-                                          ? std::string()
-                                          : " (leave the option out for the default)"));
+                throw InputError(
+                    option->get_name(), 0, 0,
+                    "empty value; expected " + option->get_description() +
+                        (option->get_required() ? std::string()
+                                                : " (leave the option out for the default)"));
     }
     for (const CLI::App* sub : command.get_subcommands()) refuse_empty_values(*sub);
 }

@@ -200,8 +200,7 @@ int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
         kernel = &kernels::select_kernel(o.arch);
         in = load_inputs(s);
         threads = thread_counts(o);
-        limit.emplace(tbb::global_control::max_allowed_parallelism,
-                      std::size_t(threads.requested));
+        limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads.requested));
         std::vector<std::filesystem::path> inputs{scenario_path};
         for (const auto& c : in.checksums) inputs.emplace_back(c.path);
         const auto outputs = run_output_paths(o.out);
@@ -263,8 +262,7 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
         kernel = &kernels::select_kernel(o.arch);
         loaded = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
         threads = thread_counts(o);
-        limit.emplace(tbb::global_control::max_allowed_parallelism,
-                      std::size_t(threads.requested));
+        limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads.requested));
         check_memory(sweep_memory_estimate(*loaded, threads.running), loaded->file.string(),
                      "this sweep");
         check_figures_folder(o);
@@ -318,14 +316,14 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
         run_sweep(sweep, o.out, *kernel, threads.running, progress);
     } catch (const Cancelled&) {
         if (cluster::is_root())
-            std::fprintf(stderr,
-                         "ewhflex sweep: stopped%s%s: %d of %zu cases are finished in %s, each "
-                         "checked by its manifest. Run the same command again to resume: it "
-                         "skips the finished cases and reruns the others.\n",
-                         ranks > 1 ? ": a rank of the job ended or the job was stopped" : "",
-                         ranks == 1 && stop_signal() ? (" by " + signal_name(stop_signal())).c_str()
-                                                     : "",
-                         finished, sweep.cases.size(), o.out.c_str());
+            std::fprintf(
+                stderr,
+                "ewhflex sweep: stopped%s%s: %d of %zu cases are finished in %s, each "
+                "checked by its manifest. Run the same command again to resume: it "
+                "skips the finished cases and reruns the others.\n",
+                ranks > 1 ? ": a rank of the job ended or the job was stopped" : "",
+                ranks == 1 && stop_signal() ? (" by " + signal_name(stop_signal())).c_str() : "",
+                finished, sweep.cases.size(), o.out.c_str());
         return EXIT_INTERNAL;
     }
     if (!cluster::is_root()) return 0;
@@ -468,8 +466,9 @@ int main(int argc, char** argv) {
         if (*info) code = command_info(o);
     } catch (const Cancelled&) {
         if (cluster::is_root())
-            std::fprintf(stderr, "ewhflex: stopped%s before the outputs were written: nothing "
-                                 "was written and --out is as it was\n",
+            std::fprintf(stderr,
+                         "ewhflex: stopped%s before the outputs were written: nothing "
+                         "was written and --out is as it was\n",
                          stop_signal() ? (" by " + signal_name(stop_signal())).c_str() : "");
         code = EXIT_INTERNAL;
     } catch (const RankFailure& e) {  // agreed by every rank: one message, no abort
