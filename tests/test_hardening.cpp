@@ -401,6 +401,15 @@ TEST(OutputGuard, RefusesOutputNamesTakenByFolders) {
         [&] { refuse_outputs_that_cannot_be_replaced(run_output_paths(dir.path() / "out")); },
         {"energy.csv", "is a folder", "nothing was written"});
     refuse_outputs_that_cannot_be_replaced(run_output_paths(dir.path() / "empty"));
+    // A commit refused after an earlier one says what the earlier one wrote.
+    OutputDir out(dir.path() / "late");
+    out.stage("sweep.json", "{}\n");
+    out.commit();
+    std::filesystem::create_directories(dir.path() / "late" / "cases.csv");
+    out.stage("cases.csv", "case\n");
+    const std::string message =
+        test::expect_input_error([&] { out.commit(); }, {"only sweep.json was written"});
+    EXPECT_EQ(message.find("nothing was written"), std::string::npos) << message;
 }
 
 // An error in a sweep's base scenario keeps its line and column there (a copied TOML table
