@@ -1091,6 +1091,26 @@ def special_figures_and_sweep_outputs(binary, w):
         _expect(rc, text, 2, ["figures", "not a folder", "--no-plots"], problems, f"[{label}] ")
         if sorted(os.listdir(out)) != ["figures"]:
             problems.append(f"[{label}] wrote {sorted(os.listdir(out))} before refusing")
+    # A figures folder without write permission (as root, the run is made as nobody, for whom
+    # the permission bits count).
+    ro = w.root / "ro-out"
+    (ro / "figures").mkdir(parents=True)
+    os.chmod(ro, 0o777)
+    os.chmod(ro / "figures", 0o555)
+    as_user = []
+    if os.geteuid() == 0:
+        as_user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+        for folder in (w.root, *w.root.parents):
+            if folder == Path("/tmp") or folder == Path("/"):
+                break
+            os.chmod(folder, os.stat(folder).st_mode | 0o055)
+    if not as_user or shutil.which(as_user[0]):
+        p = subprocess.run([*as_user, binary, "run", str(w.scenario), "--out", str(ro), "-q"],
+                           cwd=w.root, capture_output=True, timeout=TIMEOUT_S)
+        _expect(p.returncode, (p.stdout + p.stderr).decode(errors="replace"), 2,
+                ["figures", "cannot be written", "--no-plots"], problems, "[read-only figures] ")
+        if sorted(os.listdir(ro)) != ["figures"]:
+            problems.append(f"[read-only figures] wrote {sorted(os.listdir(ro))} before refusing")
     # A sweep's --out holding a folder where a combined table goes: refused before anything,
     # sweep.json included, is written, and the message says so.
     sw_out = w.root / "sweep-out"
