@@ -217,8 +217,9 @@ void check_memory(const MemoryEstimate& needed, const std::string& where, const 
 
 std::string out_of_memory_message() {
     return "memory ran out (std::bad_alloc); " +
-           (last_advice.empty() ? std::string("expected a smaller run: fewer heaters, "
-                                              "replicas, months, areas or events")
+           (last_advice.empty() ? std::string("expected smaller data tables or a smaller "
+                                              "run: fewer heaters, replicas, months, areas "
+                                              "or events")
                                 : last_advice) +
            ", or more memory for the process (ulimit -v, the cgroup's memory.max)";
 }

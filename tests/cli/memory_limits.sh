@@ -2,7 +2,8 @@
 # The memory check counts the process's own limits (engine/memory_estimate.hpp): under
 # `ulimit -v` a run that cannot fit is refused before its simulation (exit 2, nothing in
 # --out), with the limit by name and the largest part of the estimate; the same run fits
-# without the limit. Usage: memory_limits.sh EWHFLEX
+# without the limit; a std::bad_alloc that happens anyway is exit 2, "memory ran out".
+# Usage: memory_limits.sh EWHFLEX
 set -euo pipefail
 bin=$1
 tmp=$(mktemp -d)
@@ -45,3 +46,20 @@ status=0
 [[ $status -eq 2 ]] || fail "events: exit status $status: $(cat "$tmp/err3")"
 grep -qF "event tallies" "$tmp/err3" || fail "events not named: $(cat "$tmp/err3")"
 echo "memory: events named: $(cut -c1-160 "$tmp/err3")"
+
+# 4. Memory that runs out anyway (here reading a 2-million-row areas table, before any estimate
+#    can be made) is exit 2 with "memory ran out" and what to reduce, not an internal error.
+mkdir "$tmp/data"
+cp -r "$data"/. "$tmp/data"
+awk 'BEGIN { for (i = 0; i < 2000000; ++i) printf "Area%d,1,100,0,0,0,0\n", i }' \
+    >> "$tmp/data/areas.csv"
+sed "s#@DATA@#$tmp/data#" "$base" > "$tmp/huge.toml"
+status=0
+(ulimit -v 200000; "$bin" run "$tmp/huge.toml" "${common[@]}" --out "$tmp/huge") \
+    2> "$tmp/err4" || status=$?
+[[ $status -eq 2 ]] || fail "bad_alloc: exit status $status: $(cat "$tmp/err4")"
+grep -qF "memory ran out (std::bad_alloc); expected smaller data tables" "$tmp/err4" ||
+    fail "bad_alloc: $(cat "$tmp/err4")"
+! grep -q "internal error" "$tmp/err4" || fail "bad_alloc reported as internal: $(cat "$tmp/err4")"
+[[ ! -e $tmp/huge ]] || fail "bad_alloc: --out created"
+echo "memory: bad_alloc reported: $(cut -c1-120 "$tmp/err4")"
