@@ -56,6 +56,18 @@ std::optional<std::string> unknown_command(const CLI::App& app, int argc, char**
            "; expected run, sweep or info (ewhflex --help)";
 }
 
+std::optional<std::string> empty_equals_value(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg == "--") break;  // what follows is positional
+        if (arg.starts_with("--") && arg.size() > 3 && arg.back() == '=' &&
+            arg.find('=') == arg.size() - 1)
+            return printable(std::string(arg.substr(0, arg.size() - 1))) +
+                   ": empty value; expected a value after '=' (ewhflex COMMAND --help)";
+    }
+    return std::nullopt;
+}
+
 void refuse_empty_values(const CLI::App& command) {
     for (const CLI::Option* option : command.get_options()) {
         if (option->get_type_size() == 0) continue;  // a flag takes no value

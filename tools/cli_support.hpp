@@ -22,6 +22,10 @@ std::string cli_error_message(const CLI::ParseError& e);
 // since CLI11 would take the word for a stray argument and report only "no command given".
 std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv);
 
+// The message for an argument `--name=` with nothing after the '=' (CLI11 would take the next
+// argument for its value), or nothing.
+std::optional<std::string> empty_equals_value(int argc, char** argv);
+
 // Throws InputError naming the first option of `command` (and of the subcommand that ran)
 // given an empty value (`--heaters ''`): an empty value is never the same as no option.
 void refuse_empty_values(const CLI::App& command);

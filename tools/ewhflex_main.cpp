@@ -437,10 +437,11 @@ int main(int argc, char** argv) {
 
     // Under mpirun every rank parses the same command line: rank 0 alone reports its errors.
     const bool reports = ewhflex::cluster::is_root();
-    if (const auto unknown = unknown_command(app, argc, argv)) {
-        if (reports) std::cerr << "ewhflex: error: " << *unknown << "\n";
-        return EXIT_BAD_INPUT;
-    }
+    for (const auto& problem : {unknown_command(app, argc, argv), empty_equals_value(argc, argv)})
+        if (problem) {
+            if (reports) std::cerr << "ewhflex: error: " << *problem << "\n";
+            return EXIT_BAD_INPUT;
+        }
     try {
         app.parse(argc, argv);
         refuse_empty_values(app);

@@ -554,6 +554,8 @@ C = [  # noqa: E501 - a table reads better with long lines
     *[Case(f"cli: {opt} ''", "command line", [], [f"{opt}:", "empty value"], args=[opt, ""])
       for opt in ("--heaters", "--seed", "--months", "--areas", "--threads", "--arch",
                   "--data-dir")],
+    *[Case(f"cli: {opt}= (nothing after the =)", "command line", [], [f"{opt}:", "empty value"],
+           args=[f"{opt}="]) for opt in ("--seed", "--months")],
     Case("cli: --areas lists a value twice in the scenario", "command line",
          [toml_set("run", "areas", '["Sicily", "Italy", "Sicily"]')],
          [f"{SC}:{T('run', 'areas')}:", "'Sicily' twice", "first at"]),
