@@ -93,8 +93,11 @@ std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r) 
 std::string resolved_parameters_json(const Scenario& s) {
     nlohmann::ordered_json sc;
     sc["file"] = s.file.string();
+    // What the scenario holds, so that run.json's "scenario" reads back as this scenario
+    // ([activation] only when the run has events).
     for (const ScenarioParam& p : scenario_params())
-        sc[p.table][p.key] = nlohmann::ordered_json::parse(param_value_json(p, s));
+        if (scenario_holds(p, s))
+            sc[p.table][p.key] = nlohmann::ordered_json::parse(param_value_json(p, s));
     sc["constants"] = {{"step_s", s.step_s},
                        {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
                        {"water_density_kg_per_l", s.water_density}};
@@ -103,9 +106,9 @@ std::string resolved_parameters_json(const Scenario& s) {
 }
 
 std::string run_fingerprint(const Scenario& s, const Inputs& in) {
-    std::string text = std::string("ewhflex ") + EWHFLEX_VERSION + "\n" +
-                       resolved_parameters_json(s) + "\n" +
-                       (s.activation ? "with [activation]\n" : "");
+    // [activation] is in the resolved parameters exactly when the run has events.
+    std::string text =
+        std::string("ewhflex ") + EWHFLEX_VERSION + "\n" + resolved_parameters_json(s) + "\n";
     for (const auto& c : in.checksums) text += c.role + " " + c.sha256 + "\n";
     return sha256_hex(text);
 }

@@ -167,6 +167,13 @@ std::string param_value_json(const ScenarioParam& p, const Scenario& s) {
     return value.dump();
 }
 
+bool scenario_holds(const ScenarioParam& p, const Scenario& s) {
+    if (p.table != std::string_view("activation")) return true;
+    if (!s.activation) return false;
+    const bool stepped = s.activation_start_step_min > 0;
+    return p.key != std::string_view(stepped ? "start_min" : "start_step_min");
+}
+
 void check_param_range(const ScenarioParam& p, const Scenario& s) {
     for (double v : numbers(p, s))
         if (!(v >= p.lo && v <= p.hi)) {

@@ -72,6 +72,12 @@ const ScenarioParam* find_scenario_param(const std::string& dotted);
 // The value of a parameter, as a JSON text (numbers, pairs and lists as JSON arrays).
 std::string param_value_json(const ScenarioParam& p, const Scenario& s);
 
+// Whether `s` holds parameter `p`: every parameter but those of [activation] when the
+// scenario has no such table, and of its starts the list or the step, whichever it gives.
+// The parameters a scenario holds, written as TOML, read back as the same scenario
+// (run.json, Python's to_toml()).
+bool scenario_holds(const ScenarioParam& p, const Scenario& s);
+
 // Throws InputError (at the parameter's source) if its value is outside [lo, hi]: the check
 // of values set after reading, e.g. by command-line overrides.
 void check_param_range(const ScenarioParam& p, const Scenario& s);

@@ -238,18 +238,37 @@ TEST(ScenarioParams, DocumentedInDocsParametersMd) {
                              }();
 }
 
+// run.json's "scenario" holds every parameter the scenario holds (scenario_holds: no
+// [activation] without events, one of its two start keys with them) and nothing else;
+// "parameters" describes every parameter.
 TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
-    const Scenario& s = test::paper_scenario();
-    const auto j =
-        nlohmann::json::parse(run_json(s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
-    for (const ScenarioParam& p : scenario_params()) {
-        ASSERT_TRUE(j["scenario"][p.table].contains(p.key)) << p.name();
-        EXPECT_EQ(j["scenario"][p.table][p.key].dump(), param_value_json(p, s)) << p.name();
-        const auto& d = j["parameters"][p.name()];
-        EXPECT_EQ(d["label"], p.label) << p.name();
-        EXPECT_EQ(d["unit"], p.unit) << p.name();
-        EXPECT_EQ(d["simulation"], p.simulation) << p.name();
+    const Scenario plain = test::paper_scenario(), events = test::with_events(plain, 60, 30, 90);
+    Scenario stepped = events;
+    stepped.activation_start_step_min = 240;
+    for (const Scenario* s : std::initializer_list<const Scenario*>{&plain, &events, &stepped}) {
+        const auto j =
+            nlohmann::json::parse(run_json(*s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
+        EXPECT_EQ(j["scenario"].contains("activation"), s->activation);
+        for (const ScenarioParam& p : scenario_params()) {
+            SCOPED_TRACE(p.name());
+            const bool held =
+                j["scenario"].contains(p.table) && j["scenario"][p.table].contains(p.key);
+            ASSERT_EQ(held, scenario_holds(p, *s));
+            if (held) {
+                EXPECT_EQ(j["scenario"][p.table][p.key].dump(), param_value_json(p, *s));
+            }
+            const auto& d = j["parameters"][p.name()];
+            EXPECT_EQ(d["label"], p.label);
+            EXPECT_EQ(d["unit"], p.unit);
+            EXPECT_EQ(d["simulation"], p.simulation);
+        }
     }
+    EXPECT_TRUE(scenario_holds(*find_scenario_param("activation.start_min"), events));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.start_step_min"), events));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.start_min"), stepped));
+    EXPECT_TRUE(scenario_holds(*find_scenario_param("activation.start_step_min"), stepped));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.horizon_min"), plain));
+    EXPECT_TRUE(scenario_holds(*find_scenario_param("run.heaters"), plain));
 }
 
 // Every data file is keyed by the checksum of its content, and each checksum role names

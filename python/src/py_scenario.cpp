@@ -72,15 +72,9 @@ void PyScenario::set(const std::string& dotted, const py::handle& value, const s
 std::vector<std::tuple<std::string, std::string, std::string, bool>> PyScenario::parameters()
     const {
     std::vector<std::tuple<std::string, std::string, std::string, bool>> out;
-    const std::string_view activation = "activation";
     for (const ScenarioParam& p : scenario_params()) {
-        // [activation] is optional, and its starts are a list or a step, never both: list
-        // only what the scenario holds, so that to_toml() reads back as the same scenario.
-        if (p.table == activation) {
-            if (!resolved_.activation) continue;
-            const bool stepped = resolved_.activation_start_step_min > 0;
-            if (p.key == std::string_view(stepped ? "start_min" : "start_step_min")) continue;
-        }
+        // Only what the scenario holds, so that to_toml() reads back as the same scenario.
+        if (!scenario_holds(p, resolved_)) continue;
         out.emplace_back(p.table, p.key, param_value_json(p, resolved_),
                          std::holds_alternative<Field<std::filesystem::path>>(p.member));
     }
