@@ -90,8 +90,8 @@ void append_rows(std::string& out, const std::string& table_text, const std::str
     while (std::getline(lines, line)) out += prefix + line + "\n";
 }
 
-// Product of the axis lengths, or an InputError when it exceeds MAX_SWEEP_CASES (checked at
-// every step, so it cannot wrap around).
+}  // namespace
+
 std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::string& file) {
     std::uint64_t total = 1;
     for (const std::size_t n : lengths) {
@@ -105,8 +105,6 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
     }
     return std::size_t(total);
 }
-
-}  // namespace
 
 std::string case_values(const Sweep& sweep, const SweepCase& c) {
     std::vector<std::string> pairs;

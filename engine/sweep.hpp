@@ -42,6 +42,11 @@ struct Sweep {
     std::uint64_t estimated_output_bytes = 0;   // the case folders and the combined tables
 };
 
+// The number of cases of axes of these lengths (their product), or an InputError naming
+// `file` when it exceeds MAX_SWEEP_CASES, checked at every step so that it cannot wrap
+// around; exposed for the tests of the limit.
+std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::string& file);
+
 // The case's axis values for messages: "run.months = 2, room.cooled_share = 0.5".
 std::string case_values(const Sweep& sweep, const SweepCase& c);
 
