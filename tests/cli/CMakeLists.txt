@@ -36,4 +36,9 @@ if(EWHFLEX_WITH_MPI)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:ewhflex>
                    ${MPIEXEC_EXECUTABLE})
   set_tests_properties(cli_mpi_sweep PROPERTIES TIMEOUT 600 LABELS "cli;mpi")
+  # With cold episodes everywhere: every reduced count non-zero, every output compared.
+  add_test(NAME cli_mpi_reduced
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_reduced.sh $<TARGET_FILE:ewhflex>
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli_mpi_reduced PROPERTIES TIMEOUT 600 LABELS "cli;mpi")
 endif()
