@@ -29,7 +29,7 @@ std::uint32_t bits(float x) {
 }
 
 // Blocks of two types: the first block, a later one, and a partial one.
-const std::vector<BlockId> blocks(std::uint32_t seed) {
+std::vector<BlockId> blocks(std::uint32_t seed) {
     const std::uint32_t b = subaggregate_type_id("B", "80l"), d = subaggregate_type_id("D", "100l");
     return {{seed, b, 0, 64}, {seed, b, 64, 64}, {seed, b, 448, 30}, {seed, d, 64, 64}};
 }
