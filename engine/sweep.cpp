@@ -93,8 +93,8 @@ void append_rows(std::string& out, const std::string& table_text, const std::str
     while (std::getline(lines, line)) out += prefix + line + "\n";
 }
 
-// Product of the axis lengths, or an InputError when it exceeds MAX_SWEEP_CASES (checked at
-// every step, so it cannot wrap around).
+}  // namespace
+
 std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::string& file) {
     std::uint64_t total = 1;
     for (const std::size_t n : lengths) {
@@ -108,6 +108,8 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
     }
     return std::size_t(total);
 }
+
+namespace {
 
 // Locks the sweep's folder for the life of `owned`, refuses results of another definition
 // and writes sweep.json.
