@@ -131,16 +131,15 @@ const std::vector<ScenarioParam>& scenario_params() {
 
         // Dispatches run after the types' simulations, from their base states (docs/model.md
         // §20): they do not change the tallies the simulation cache keeps.
-        {"dispatch", "directions", &S::dispatch_directions, 0, 0, "", "dispatch directions",
-         false},
+        {"dispatch", "directions", &S::dispatch_directions, 0, 0, "", "dispatch directions", false},
         {"dispatch", "start_min", &S::dispatch_start_min, 0, 1439, "min", "τ, dispatch starts",
          false},
         {"dispatch", "start_step_min", &S::dispatch_start_step_min, 0, 1440, "min",
          "dispatch start step (0: the start_min list)", false},
-        {"dispatch", "windows_min", &S::dispatch_windows_min, 1, 1440, "min",
-         "D, dispatch windows", false},
-        {"dispatch", "horizon_min", &S::dispatch_horizon_min, 0, 1440, "min",
-         "H, dispatch horizon", false},
+        {"dispatch", "windows_min", &S::dispatch_windows_min, 1, 1440, "min", "D, dispatch windows",
+         false},
+        {"dispatch", "horizon_min", &S::dispatch_horizon_min, 0, 1440, "min", "H, dispatch horizon",
+         false},
         {"dispatch", "rebound_cap", &S::dispatch_rebound_cap, -1, 10, "–",
          "c, rebound cap (share of the bid; -1: free release)", false},
         {"dispatch", "products", &S::dispatch_products, 0, 0, "", "products checked", false},
@@ -184,10 +183,19 @@ std::string param_value_json(const ScenarioParam& p, const Scenario& s) {
 }
 
 bool scenario_holds(const ScenarioParam& p, const Scenario& s) {
-    if (p.table != std::string_view("activation")) return true;
-    if (!s.activation) return false;
-    const bool stepped = s.activation_start_step_min > 0;
-    return p.key != std::string_view(stepped ? "start_min" : "start_step_min");
+    // The optional tables of windowed schedules, each with its starts as a list or a step.
+    const std::string_view table = p.table;
+    int step = 0;
+    if (table == "activation") {
+        if (!s.activation) return false;
+        step = s.activation_start_step_min;
+    } else if (table == "dispatch") {
+        if (!s.dispatch) return false;
+        step = s.dispatch_start_step_min;
+    } else {
+        return true;
+    }
+    return p.key != std::string_view(step > 0 ? "start_min" : "start_step_min");
 }
 
 void check_param_range(const ScenarioParam& p, const Scenario& s) {
