@@ -1,10 +1,12 @@
 #include "dispatch_pass.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
@@ -23,20 +25,25 @@ double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t
 
 namespace {
 
-// The controller's temperature bins over theta in [-64, 32) degC, about 16 heaters a bin on
-// average (from 64 bins to 16384): the bins before the one where the target is crossed are
-// switched whole and only that bin's heaters are sorted, so a minute costs a pass over the
-// heaters, not a sort. A bin follows theta's order (a monotone rounding, scaled).
+// The controller's temperature bins of theta = T - T_sp: fine over [-16, 16) degC, where the
+// tanks of a fleet mostly are (about 16 heaters of each type a bin on average there, from 64
+// to 16384 bins), 1 degC wide below (from -64) and above (to 32). The bins before the one where
+// the target is crossed are switched whole and only that bin's heaters are ranked, so a minute
+// costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part is
+// a monotone rounding, scaled, and the parts follow each other.
 struct Bins {
-    explicit Bins(long heaters)
-        : count(int(std::clamp<unsigned long>(std::bit_ceil((unsigned long)(heaters) / 16 + 1), 64,
-                                              16384))),
-          scale(float(count) / 96.0f) {}
-    int count;
+    static constexpr int BELOW = 48, ABOVE = 16;  // 1 degC each over [-64, -16) and [16, 32)
+    Bins(long heaters, std::size_t types)
+        : fine(int(std::clamp<unsigned long>(
+              std::bit_ceil((unsigned long)(heaters) / (16 * types) + 1), 64, 16384))),
+          count(BELOW + fine + ABOVE),
+          scale(float(fine) / 32.0f) {}
+    int fine, count;
     float scale;
     int of(float theta) const {
-        const float x = (theta + 64.0f) * scale;
-        return x <= 0.0f ? 0 : x >= float(count - 1) ? count - 1 : int(x);
+        if (theta < -16.0f) return theta < -64.0f ? 0 : int(theta + 64.0f);
+        if (theta >= 16.0f) return theta >= 32.0f ? count - 1 : BELOW + fine + int(theta - 16.0f);
+        return BELOW + std::min(fine - 1, int((theta + 16.0f) * scale));
     }
 };
 
@@ -67,23 +74,29 @@ struct Stats {
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
     std::vector<std::int32_t> hist_on, hist_off;  // [type * bins + bin]
 
+    // Branch-free: the counts are sums of comparisons, the histograms scattered increments.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active) {
+        std::int32_t* up = hist_on.data() + k * std::size_t(bins.count);
+        std::int32_t* down = hist_off.data() + k * std::size_t(bins.count);
+        std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
         for (int i = 0; i < active; ++i) {
             const float theta = st.theta_c[i];
-            const bool is_on = st.on[i] > 0.5f;
-            const std::size_t bin = k * std::size_t(bins.count) + std::size_t(bins.of(theta));
-            if (is_on) {
-                ++on[k];
-                if (theta < t.theta_max) ++on_below_max[k];
-                if (theta > t.theta_lo) {
-                    ++can_off[k];
-                    ++hist_off[bin];
-                }
-            } else if (theta < t.theta_max) {
-                ++can_on[k];
-                ++hist_on[bin];
-            }
+            const int is_on = st.on[i] > 0.5f;
+            const int below_max = theta < t.theta_max;
+            const int may_on = (1 - is_on) & below_max;
+            const int may_off = is_on & int(theta > t.theta_lo);
+            const int bin = bins.of(theta);
+            n_on += is_on;
+            n_below += is_on & below_max;
+            n_up += may_on;
+            n_down += may_off;
+            up[bin] += may_on;
+            down[bin] += may_off;
         }
+        on[k] += n_on;
+        on_below_max[k] += n_below;
+        can_on[k] += n_up;
+        can_off[k] += n_down;
     }
     // this = other, and other back to zero for the next minute (exact integers: the order of
     // the threads' parts does not matter).
@@ -153,7 +166,7 @@ class Pass {
         start_ = fleet.types.front().fleet->cursor();
         long heaters = 0;
         for (const BlockRef& b : blocks_) heaters += b.block->households.active_heaters;
-        bins_ = Bins(heaters);
+        bins_ = Bins(heaters, fleet.types.size());
         for (CandidateTrace& t : traces) {
             work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
             Working& w = work_.back();
@@ -211,9 +224,19 @@ class Pass {
         return s;
     }
 
+    // f(block index) for every block, in parallel; a task takes 8 blocks at least, so that a
+    // small fleet's minute is not spent handing out tasks.
+    template <class F>
+    void for_each_block(const F& f) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.size(), 8),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t b = r.begin(); b < r.end(); ++b) f(b);
+                          });
+    }
+
     // Stats of every live candidate from its states, summed over the threads.
     void count_stats() {
-        tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+        for_each_block([&](std::size_t b) {
             ThreadScratch& s = scratch();
             for (std::size_t c = 0; c < work_.size(); ++c)
                 if (work_[c].alive) count_block(c, b, s);
@@ -234,6 +257,16 @@ class Pass {
 
     double gap(const Working& w, double power, int t) const {
         return plan_.sign * (power - plan_.base_mw[std::size_t(t)]) - w.gap_threshold;
+    }
+    // Whether the gap after the switches so far is at least 0, by the exact fleet power
+    // (fleet_power_mw), which is formed only when a running estimate of it, off by rounding
+    // alone, is too close to 0 to tell.
+    bool target_met(const Working& w, int action, int t, double estimate) {
+        const double g = gap(w, estimate, t);
+        const double margin = 1e-9 * (std::abs(estimate) + std::abs(w.trace.bid) + 1.0);
+        if (g > margin) return true;
+        if (g < -margin) return false;
+        return gap(w, power_with(w, action), t) >= 0.0;
     }
     double power_with(const Working& w, int action) {
         for (std::size_t k = 0; k < w.switched.size(); ++k)
@@ -269,16 +302,18 @@ class Pass {
         const std::vector<std::int32_t>& hist = action > 0 ? w.stats.hist_on : w.stats.hist_off;
         const std::size_t types = fleet_.types.size();
         const int count = bins_.count;
+        double estimate = fleet_power_mw(fleet_, w.stats.on);
         for (int i = 0; i < count; ++i) {
             const int bin = action > 0 ? i : count - 1 - i;
-            bool empty = true;
+            double added = 0.0;
             for (std::size_t k = 0; k < types; ++k) {
-                w.switched[k] += hist[k * std::size_t(count) + std::size_t(bin)];
-                empty = empty && hist[k * std::size_t(count) + std::size_t(bin)] == 0;
+                const std::int32_t n = hist[k * std::size_t(count) + std::size_t(bin)];
+                w.switched[k] += n;
+                added += fleet_.types[k].weight_mw * n;
             }
-            if (empty) continue;
-            const double g = gap(w, power_with(w, action), t);
-            if (deficit ? g >= 0.0 : g < 0.0) {
+            if (added == 0.0) continue;
+            estimate += action * added;
+            if (target_met(w, action, t, estimate) == deficit) {
                 for (std::size_t k = 0; k < types; ++k)
                     w.switched[k] -= hist[k * std::size_t(count) + std::size_t(bin)];
                 w.crossing = bin;
@@ -294,7 +329,7 @@ class Pass {
         bool needed = false;
         for (const Working& w : work_) needed = needed || (w.alive && w.gather);
         if (needed) {
-            tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+            for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
                 const BlockRef& ref = blocks_[b];
                 const FleetType& type = fleet_.types[ref.type];
@@ -327,23 +362,30 @@ class Pass {
             s.contenders[c].clear();
         }
         // Coldest first to switch on, hottest first to switch off; ties by type, then heater.
+        // A heap ranks only the heaters taken: the crossing bin's few, not all it holds.
         const int a = w.action;
-        std::sort(all.begin(), all.end(), [a](const Contender& x, const Contender& y) {
-            if (x.theta != y.theta) return a > 0 ? x.theta < y.theta : x.theta > y.theta;
-            if (x.type != y.type) return x.type < y.type;
-            return x.heater < y.heater;
-        });
+        const auto later = [a](const Contender& x, const Contender& y) {
+            if (x.theta != y.theta) return a > 0 ? x.theta > y.theta : x.theta < y.theta;
+            if (x.type != y.type) return x.type > y.type;
+            return x.heater > y.heater;
+        };
+        std::make_heap(all.begin(), all.end(), later);
         const bool deficit = a == plan_.sign;
         const int t = int(w.trace.power_mw.size());
-        for (const Contender& h : all) {
+        double estimate = power_with(w, a);
+        while (!all.empty()) {
+            std::pop_heap(all.begin(), all.end(), later);
+            const Contender h = all.back();
+            all.pop_back();
             ++w.switched[h.type];
-            const double g = gap(w, power_with(w, a), t);
-            if (!deficit && g < 0.0) {
+            estimate += a * fleet_.types[h.type].weight_mw;
+            const bool met = target_met(w, a, t, estimate);
+            if (!deficit && !met) {
                 --w.switched[h.type];
                 break;
             }
             w.marks[h.block] |= std::uint64_t(1) << h.lane;
-            if (deficit && g >= 0.0) break;
+            if (deficit && met) break;
         }
     }
 
@@ -375,7 +417,7 @@ class Pass {
         const int offset = m >= MINUTES_PER_DAY ? MINUTES_PER_DAY : 0;
         const bool more = t + 1 < plan_.length;
         if (plan_.cancel) throw_if_cancelled(plan_.cancel);
-        tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+        for_each_block([&](std::size_t b) {
             ThreadScratch& s = scratch();
             const BlockRef& ref = blocks_[b];
             const FleetType& type = fleet_.types[ref.type];
@@ -440,7 +482,7 @@ class Pass {
     bool stop_on_fail_;
     int start_ = 0;
     std::vector<BlockRef> blocks_;
-    Bins bins_{0};
+    Bins bins_{0, 1};
     std::vector<std::size_t> flow_at_;
     std::vector<Working> work_;
     std::vector<std::int64_t> counts_;
