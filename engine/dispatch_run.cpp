@@ -267,6 +267,8 @@ std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
     std::map<int, std::vector<std::size_t>> by_start;  // start -> spec indices, in spec order
     for (std::size_t i = 0; i < specs.size(); ++i) by_start[specs[i].start_min].push_back(i);
     const int replicas = replicas_used(s);
+    const int total = int(out.size()) * s.measured_days;
+    int done = 0;
     for (std::size_t mi = 0; mi < months; ++mi)
         for (int day = 0; day < s.measured_days; ++day) {
             MonthFleets m = month_fleets(c, mi, day);
@@ -292,6 +294,7 @@ std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
                         const std::size_t index = (a * months + mi) * specs.size() + i;
                         if (!filled[index] || r.firm_mw < slot.firm_mw) slot = std::move(r);
                         filled[index] = true;
+                        if (c.on_done) c.on_done(++done, total);
                     }
                 }
             }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <vector>
 
 #include "area_profiles.hpp"
@@ -54,6 +55,7 @@ struct DispatchContext {
     const DrawModel& draws;
     const kernels::Kernel& kernel;
     const std::atomic<bool>* cancel = nullptr;
+    std::function<void(int done, int total)> on_done;  // after each dispatch of each day
 };
 
 // One month's type fleets for one measured day (every type of the run, in type order), with

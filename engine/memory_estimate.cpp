@@ -12,6 +12,7 @@
 #include "condition_kinds.hpp"
 #include "input_error.hpp"
 #include "simulation.hpp"
+#include "type_fleet.hpp"
 
 namespace ewhflex {
 namespace {
@@ -116,6 +117,22 @@ MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int thre
              "activation.windows_min, activation.directions), run.replicas or months",
              events_in_flight_bytes(s, event_types_in_flight(s, in, threads), threads) +
                  double(s.areas.size()) * event_tally_bytes(s) * (replicas + 2) / (2 * replicas)});
+    // Dispatches: one month's fleets of every type (households, base states and the sparse
+    // flows of two days: a heater draws in about daily_volume / mean flow minutes a day), and
+    // the states of the candidates of a pass over the largest area (docs/model.md §20).
+    if (s.dispatch) {
+        const double draw_minutes =
+            s.daily_volume_l / (0.5 * (s.draw_min_flow_lpm + s.draw_max_flow_lpm)) +
+            s.draw_max_duration_min;
+        const double per_heater =
+            double(sizeof(FleetBlock)) / kernels::BLOCK_HEATERS +
+            2 * draw_minutes * double(sizeof(SparseFlow)) +
+            8 * double(sizeof(kernels::ThermalBlock)) / kernels::BLOCK_HEATERS;
+        e.parts.push_back(
+            {fmt::format("the dispatch fleets of {} types x {} heaters", types(in), s.heaters),
+             "fewer run.heaters, zones or classes",
+             double(types(in)) * double(s.heaters) * per_heater});
+    }
     return e;
 }
 

@@ -49,8 +49,9 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
     if (!event_specs.empty()) r.events = event_sums.results(s.months, full, interval);
     const std::vector<DispatchSpec> dispatch_specs = scenario_dispatches(s, in.products);
     if (!dispatch_specs.empty()) {
-        const DispatchContext context{s,    in,    r.types, r.nominal_mw,   r.set_points,
-                                      full, draws, kernel,  progress.cancel};
+        const DispatchContext context{
+            s,    in,    r.types, r.nominal_mw,    r.set_points,
+            full, draws, kernel,  progress.cancel, progress.on_dispatch_done};
         r.dispatches = run_dispatches(context, dispatch_specs);
         r.products = qualify_products(s, in.products, r.dispatches);
     }

@@ -48,6 +48,7 @@ struct Progress {
     // When set, polled between heater blocks (and chunks of T_0^min profiles): run_model then
     // throws Cancelled (cancel.hpp).
     const std::atomic<bool>* cancel = nullptr;
+    std::function<void(int done, int total)> on_dispatch_done;  // one per dispatch and day
 };
 
 // Who runs the simulations: this process alone, or every rank of the job (cluster.hpp), each

@@ -120,18 +120,19 @@ std::string megabytes(std::uint64_t bytes) {
 // Progress on stderr: an updating line on a terminal, a line per tenth otherwise.
 class ProgressPrinter {
   public:
-    explicit ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO)) {}
+    ProgressPrinter(bool quiet, const char* what)
+        : quiet_(quiet), tty_(::isatty(STDERR_FILENO)), what_(what) {}
     void operator()(int done, int total) {
         if (quiet_) return;
         std::lock_guard lock(mutex_);
         const double elapsed = seconds_since(start_);
         const double remaining = elapsed / done * (total - done);
         if (tty_) {
-            std::fprintf(stderr, "\rsimulations %d/%d, %.1f s elapsed, ~%.0f s left   ", done,
-                         total, elapsed, remaining);
+            std::fprintf(stderr, "\r%s %d/%d, %.1f s elapsed, ~%.0f s left   ", what_, done, total,
+                         elapsed, remaining);
             if (done == total) std::fputc('\n', stderr);
         } else if (done * 10 / total != (done - 1) * 10 / total || done == total) {
-            std::fprintf(stderr, "simulations %d/%d, %.1f s elapsed, ~%.0f s left\n", done, total,
+            std::fprintf(stderr, "%s %d/%d, %.1f s elapsed, ~%.0f s left\n", what_, done, total,
                          elapsed, remaining);
         }
     }
@@ -141,6 +142,7 @@ class ProgressPrinter {
 
   private:
     bool quiet_, tty_;
+    const char* what_;  // what is counted: "simulations", "dispatches"
     std::mutex mutex_;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
@@ -226,8 +228,13 @@ int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
                      threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "",
                      megabytes(estimated_output_bytes(s, in)).c_str());
-    ProgressPrinter printer(quiet);
-    Progress progress{[&printer](int done, int total) { printer(done, total); }, stop};
+    ProgressPrinter printer(quiet, "simulations");
+    std::optional<ProgressPrinter> dispatches;  // started with the first dispatch
+    Progress progress{[&printer](int done, int total) { printer(done, total); }, stop,
+                      [&](int done, int total) {
+                          if (!dispatches) dispatches.emplace(quiet, "dispatches");
+                          (*dispatches)(done, total);
+                      }};
     const ModelRun r = run_model(s, in, *kernel, progress, nullptr, Spread::all_ranks);
     throw_if_cancelled(stop);  // a stop during the last block: nothing is written
     const double wall = ProgressPrinter::seconds_since(start);

@@ -40,7 +40,7 @@ py::tuple run(const PyScenario& scenario, const py::object& threads, const py::o
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
             tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(n));
-            Progress p{[&sink](int done, int total) { sink.report(done, total); }, &cancel};
+            Progress p{[&sink](int done, int total) { sink.report(done, total); }, &cancel, {}};
             const ModelRun r = run_model(s, in, kernel, p);
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
