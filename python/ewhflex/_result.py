@@ -10,22 +10,34 @@ from .plot._manifest import MANIFEST, listed_names, manifest_problem
 
 # Units of a column or variable, by the end of its name (the columns are defined in
 # docs/model.md §9 Aggregation, §10 Flexibility, §16 Monte Carlo uncertainty and the extra
-# outputs, and §19 Activation events). Duties and shares are fractions ("1") whatever their
-# suffix: duty_min is the duty cycle under the minimum condition, not minutes.
+# outputs, §19 Activation events and §20-§21 dispatches and products). Duties and shares are
+# fractions ("1") whatever their suffix: duty_min is the duty cycle under the minimum
+# condition, not minutes. rebound_cap is a share of the bid, candidate_passes a count and
+# measured_day the measured day (from 0) of a dispatch's smallest firm MW.
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
-_UNITS = {"minute": "min", "month": None, "case": None}
+_UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
+          "candidate_passes": "1", "measured_day": "d", "criterion": None}
 # The columns a row is about (its dimensions), wherever a table has them in front.
-_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "direction",
-                "start_min", "window_min", "minute")
+_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
+                "direction", "start_min", "window_min", "rebound_cap", "minute")
 # Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
-_LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "direction")
+_LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "product", "direction",
+                  "criterion")
+# Value columns whose empty cell is missing: the engine writes free release (no rebound cap)
+# as an empty rebound_cap (docs/model.md §20), read as NaN.
+_EMPTY_IS_MISSING = ("rebound_cap",)
 # Dimension names for the key columns of the tables.
 _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # The tables of a run in groups, one Dataset each. The activation events have their own: their
 # `minute` counts from the event's start τ (docs/model.md §19), not from midnight as in
 # profiles.csv, and activation.csv's base_mw is the baseline of each event, not the profile.
-_GROUP_OF_TABLE = {"events": "events", "activation": "events"}
-_MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start"}
+# The dispatches likewise (minute since the dispatch's start); products.csv is a group of its
+# own: it is over products, and its firm_lo_mw and rebound_peak_mw are those of each
+# product's binding start, not of every dispatch as in dispatch.csv.
+_GROUP_OF_TABLE = {"events": "events", "activation": "events", "dispatch": "dispatch",
+                   "dispatch_minutes": "dispatch", "products": "products"}
+_MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start",
+                   "dispatch": "minute since the dispatch's start"}
 
 
 def _units(name):
@@ -49,7 +61,8 @@ def _parse_csv(text):
     # CLI's decimal text denotes. Only nan in a value column (as the engine writes it) is
     # missing; names (areas, zones, a sweep's axis values) are never read as missing.
     return pd.read_csv(io.StringIO(text), float_precision="round_trip", keep_default_na=False,
-                       na_values={c: ["nan", "-nan"] for c in values},
+                       na_values={c: ["nan", "-nan"] + ([""] if c in _EMPTY_IS_MISSING else [])
+                                  for c in values},
                        dtype={c: str for c in header if c in _LABEL_COLUMNS})
 
 
@@ -64,8 +77,11 @@ def _key_columns(df):
 
 
 def _values(column, shape):
-    """A value column as an array: integers stay integers where no combination is missing."""
+    """A value column as an array: integers stay integers where no combination is missing,
+    names (a product's criterion) stay strings, "" where a combination is missing."""
     import numpy as np
+    if column.dtype.kind == "O":
+        return column.fillna("").to_numpy(dtype=object).reshape(shape)
     if column.dtype.kind in "iu" and not column.isna().any():
         return column.to_numpy(dtype=np.int64).reshape(shape)
     return column.to_numpy(dtype=np.float64).reshape(shape)
@@ -196,7 +212,8 @@ class Result:
     @property
     def groups(self):
         """The Datasets the tables make, in order: "run" (profiles, flexibility,
-        subaggregates, energy) and, with [activation], "events" (events, activation)."""
+        subaggregates, energy); with [activation], "events" (events, activation); with
+        [dispatch], "dispatch" (dispatch, dispatch_minutes) and "products" (products)."""
         out = []
         for t in self._data_tables():
             group = _GROUP_OF_TABLE.get(t, "run")
@@ -215,7 +232,9 @@ class Result:
         columns as named dimensions (area, month, minute; direction, window, start; zone,
         class; operating_condition ...), with units in the attributes and run.json in
         attrs["run_info"]. group="events" gives events.csv and activation.csv, whose minute
-        counts from the event's start."""
+        counts from the event's start; group="dispatch" dispatch.csv and dispatch_minutes.csv
+        (minute since the dispatch's start, rebound_cap a dimension, NaN for free release) and
+        group="products" products.csv (over product and direction)."""
         import xarray as xr
         parts = [_table_dataset(df, _key_columns(df), group) for df in self._frames_of(group)]
         ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")

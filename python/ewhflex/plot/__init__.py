@@ -5,6 +5,8 @@
   setpoints     T_0^min and min-OC set-points per EWH class
   sensitivity   (sweeps) peak flexibility against each swept parameter
   year          (month sweeps) peak flexibility against month
+  events        (with [activation]) activation events
+  dispatch      (with [dispatch]) firm MW, dispatched response, product qualification
   cli           the command line (tools/plot.py, python3 -m ewhflex.plot)
 
 draw(result_or_folder, out) is the one call most users need.
