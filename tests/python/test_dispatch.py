@@ -173,17 +173,22 @@ def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
     s = ewhflex.sweep(sweep, out=tmp_path / "out")
     assert s.groups == ["run", "dispatch", "products"]
     for table in TABLES:
-        assert s.files[f"{table}.csv"] == (tmp_path / "out" / f"{table}.csv").read_text()
         df = s.table(table)
         assert list(df.columns[:2]) == ["case", "dispatch.horizon_min"]
         assert sorted(set(df.case)) == [1, 2]
+        for case in (1, 2):  # the combined table is each case's table with case and axis
+            alone = ewhflex.Result.read(tmp_path / "out" / "cases" / f"{case:04d}").table(table)
+            rows = df[df.case == case].drop(columns=["case", "dispatch.horizon_min"])
+            assert rows.reset_index(drop=True).equals(alone), (table, case)
     d = s.dispatch
     assert (d["horizon_min"] == d["dispatch.horizon_min"]).all()
     assert d.rebound_cap.isna().all()
     ds = s.to_xarray("dispatch")
-    assert ds.firm_mw.dims[0] == "case" and ds.minute.size == 30 + 60
+    assert ds.firm_mw.dims[0] == "case"
     assert ds["dispatch.horizon_min"].values.tolist() == [30, 60]
-    # the shorter horizon has no minutes past 30 + 30: missing, not zero
+    last = s.dispatch_minutes.groupby("case").minute.max()
+    assert ds.minute.size == last[2] + 1 and last[2] - last[1] == 30
+    # the shorter horizon has no minutes past its own last one: missing, not zero
     assert np.isnan(ds.delta_mw.sel(case=1).isel(minute=-1)).all()
     products = s.to_xarray("products")
     assert products.qualified_mw.dims[:2] == ("case", "area")

@@ -14,9 +14,8 @@ Per area:
       qualified MW per month and product (bars), with the criterion of a product that does
       not qualify written on its bar.
 
-The chosen dispatches of dispatch_response are those at a product's binding start (same
-direction, start and firm lower bound as products.csv gives), or every dispatch of the area
-when it has at most FEW_DISPATCHES.
+The chosen dispatches of dispatch_response are those at a product's binding start (see
+at_binding_start), or every dispatch of the area when it has at most FEW_DISPATCHES.
 """
 
 import csv
@@ -61,7 +60,8 @@ def load(run_dir):
     for r in _rows(os.path.join(run_dir, DISPATCH_CSV)):
         d = dict(zip(("area", "month", "direction", "start_min", "window_min", "rebound_cap"),
                      _key(r)))
-        for k in ("firm_mw", "firm_lo_mw", "firm_hi_mw", "open_loop_mw", "potential_mw"):
+        for k in ("firm_mw", "firm_lo_mw", "firm_hi_mw", "open_loop_mw", "potential_mw",
+                  "rebound_peak_mw"):
             d[k] = float(r[k])
         out[d["area"]].append(d)
     return out
@@ -73,9 +73,9 @@ def load_products(run_dir):
     for r in _rows(os.path.join(run_dir, PRODUCTS_CSV)):
         p = {k: r[k] for k in ("area", "product", "direction", "criterion")}
         p["month"] = int(r["month"])
-        p["qualified_mw"] = float(r["qualified_mw"])
-        p["firm_lo_mw"] = float(r["firm_lo_mw"])
-        p["binding_start_min"] = int(r["binding_start_min"]) if r["binding_start_min"] else None
+        p["binding_start_min"] = int(r["binding_start_min"])
+        for k in ("qualified_mw", "firm_lo_mw", "rebound_peak_mw"):
+            p[k] = float(r[k])
         out[p["area"]].append(p)
     return out
 
@@ -104,19 +104,22 @@ def _same(a, b):
     return a == b or (math.isnan(a) and math.isnan(b))
 
 
+def at_binding_start(d, p):
+    """Whether dispatch d is product p's at its binding start. products.csv names no window:
+    the binding dispatch is the one at that month, direction and start whose rebound peak
+    (copied from it) or firm lower bound (the same at the products' 95 %) is the product's."""
+    return (d["month"], d["direction"], d["start_min"]) == (
+        p["month"], p["direction"], p["binding_start_min"]) and (
+        _same(d["rebound_peak_mw"], p["rebound_peak_mw"]) or
+        _same(d["firm_lo_mw"], p["firm_lo_mw"]))
+
+
 def chosen(dispatches, products):
     """The dispatches drawn over time: those at a product's binding start, or all if few."""
     if len(dispatches) <= FEW_DISPATCHES:
         return sorted(dispatches, key=_order)
-    picked = {}
-    for p in products:
-        if p["binding_start_min"] is None:
-            continue
-        for d in dispatches:
-            if (d["month"], d["direction"], d["start_min"]) == (
-                    p["month"], p["direction"], p["binding_start_min"]) and _same(
-                    d["firm_lo_mw"], p["firm_lo_mw"]):
-                picked[_dispatch_key(d)] = d
+    picked = {_dispatch_key(d): d for p in products for d in dispatches
+              if at_binding_start(d, p)}
     return sorted(picked.values(), key=_order)
 
 
