@@ -16,7 +16,8 @@ from .plot._manifest import MANIFEST, listed_names, manifest_problem
 # measured_day the measured day (from 0) of a dispatch's smallest firm MW.
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
 _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
-          "candidate_passes": "1", "measured_day": "d", "criterion": None}
+          "candidate_passes": "1", "measured_day": "d", "criterion": None,
+          "stored_mwh_at_horizon": "MWh"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
 _KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
                 "direction", "start_min", "window_min", "rebound_cap", "minute")
