@@ -29,6 +29,7 @@ PRODUCTS_CSV = "products.csv"
 FEW_DISPATCHES = 6
 SE_BAND = 2.0
 DIRECTIONS = ("up", "down")
+SUPTITLE_TOP = 0.97  # the panels end below the figure's title
 # What a product that does not qualify is marked with on its bar (products.csv criterion).
 NOT_QUALIFIED = {"below_minimum": "below min.", "not_resolvable": "not resolvable",
                  "no_interval": "no interval"}
@@ -165,7 +166,7 @@ def plot_firm(plt, saver, area, slug, dispatches):
             if row == 0:
                 ax.legend(loc="best", fontsize=8)
     fig.suptitle(f"{area}: firm MW held by the priority controller vs open loop and potential")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, SUPTITLE_TOP))
     saver.save(fig, f"dispatch_firm_{slug}", area,
                "firm MW: largest bid held by the priority controller, with its 95 % interval, "
                "vs the open-loop response and the potential ΔP, against the start τ")
@@ -200,7 +201,7 @@ def plot_response(plt, saver, area, slug, picked, traces):
             if row == 0:
                 ax.legend(loc="best", fontsize=8)
     fig.suptitle(f"{area}: dispatched response over time")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, SUPTITLE_TOP))
     saver.save(fig, f"dispatch_response_{slug}", area,
                "base vs dispatched power and the deviation with its ±2 SE band over time "
                "(window shaded), for the dispatches at the products' binding starts")
