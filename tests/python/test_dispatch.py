@@ -125,7 +125,9 @@ def test_the_dispatch_dataset_is_the_table(dispatch_result):
     assert ds.attrs["group"] == "dispatch"
     assert ds.firm_mw.dims == ("area", "month", "direction", "start", "window", "rebound_cap")
     assert ds.delta_mw.dims == ds.firm_mw.dims + ("minute",)
-    assert ds.recovery_min.dtype == np.int64 and ds.candidate_passes.dtype == np.int64
+    # the products' starts and windows are not on the [dispatch] grid: absent combinations
+    # are NaN, so the integer columns are float variables here (see grid_only below)
+    assert np.isnan(ds.recovery_min).any() and ds.recovery_min.dtype == np.float64
     for _, row in dispatch_result.dispatch.iterrows():
         at = ds.sel(area=row.area, month=row.month, direction=row.direction,
                     start=row.start_min, window=row.window_min).isel(rebound_cap=0)
@@ -139,18 +141,34 @@ def test_the_dispatch_dataset_is_the_table(dispatch_result):
     assert products.criterion.dtype == object
 
 
-def test_netcdf_has_the_dispatch_groups(dispatch_result, tmp_path):
+def grid_only(result):
+    """The run's dispatch tables without the products' dispatches: every combination of the
+    [dispatch] grid (directions x start x windows 30, 60) is there."""
+    files = {}
+    for table in ("dispatch", "dispatch_minutes"):
+        lines = result.files[f"{table}.csv"].splitlines(keepends=True)
+        files[f"{table}.csv"] = lines[0] + "".join(
+            l for l in lines[1:] if l.split(",")[4] in ("30", "60"))
+    return ewhflex.Result(files)
+
+
+@pytest.mark.parametrize("subset", ["whole run", "grid only"])
+def test_netcdf_has_the_dispatch_groups(dispatch_result, tmp_path, subset):
+    result = dispatch_result if subset == "whole run" else grid_only(dispatch_result)
     path = tmp_path / "dispatch.nc"
-    dispatch_result.to_netcdf(path)
-    for group in ("dispatch", "products"):
-        with xr.open_dataset(path, group=group) as back:
+    result.to_netcdf(path)
+    for group in result.groups:
+        with xr.open_dataset(path, group=None if group == "run" else group) as back:
             back = back.load()
-        xr.testing.assert_identical(back, dispatch_result.to_xarray(group))
-        for name in ("recovery_min", "horizon_min", "measured_day", "candidate_passes"):
-            if name in back:
+        xr.testing.assert_identical(back, result.to_xarray(group))
+    if subset == "grid only":
+        with xr.open_dataset(path, group="dispatch") as back:
+            for name in INTEGERS["dispatch"][3:]:  # integers where nothing is missing
                 assert back[name].dtype == np.int64, name
-    with xr.open_dataset(path) as back:
-        xr.testing.assert_identical(back.load(), dispatch_result.to_xarray())
+            row = result.dispatch.iloc[-1]
+            at = back.sel(direction=row.direction, start=row.start_min,
+                          window=row.window_min).isel(area=0, month=0, rebound_cap=0)
+            assert at.candidate_passes.item() == row.candidate_passes
 
 
 def test_the_dispatch_figures_are_drawn(dispatch_result, tmp_path):
@@ -175,8 +193,8 @@ def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
     for table in TABLES:
         df = s.table(table)
         assert list(df.columns[:2]) == ["case", "dispatch.horizon_min"]
-        assert sorted(set(df.case)) == [1, 2]
-        for case in (1, 2):  # the combined table is each case's table with case and axis
+        assert sorted(set(df.case)) == [0, 1]
+        for case in (0, 1):  # the combined table is each case's table with case and axis
             alone = ewhflex.Result.read(tmp_path / "out" / "cases" / f"{case:04d}").table(table)
             rows = df[df.case == case].drop(columns=["case", "dispatch.horizon_min"])
             assert rows.reset_index(drop=True).equals(alone), (table, case)
@@ -187,9 +205,9 @@ def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
     assert ds.firm_mw.dims[0] == "case"
     assert ds["dispatch.horizon_min"].values.tolist() == [30, 60]
     last = s.dispatch_minutes.groupby("case").minute.max()
-    assert ds.minute.size == last[2] + 1 and last[2] - last[1] == 30
+    assert ds.minute.size == last[1] + 1 and last[1] - last[0] == 30
     # the shorter horizon has no minutes past its own last one: missing, not zero
-    assert np.isnan(ds.delta_mw.sel(case=1).isel(minute=-1)).all()
+    assert np.isnan(ds.delta_mw.sel(case=0).isel(minute=-1)).all()
     products = s.to_xarray("products")
     assert products.qualified_mw.dims[:2] == ("case", "area")
     path = tmp_path / "sweep.nc"
