@@ -183,6 +183,19 @@ def test_the_dispatch_figures_are_drawn(dispatch_result, tmp_path):
     assert "largest bid held by the priority controller, with its 95 % interval" in index
 
 
+def test_the_response_figure_draws_the_dispatches_at_the_binding_starts(dispatch_result,
+                                                                         tmp_path):
+    from ewhflex.plot import dispatch as figures
+    dispatch_result.write(tmp_path, figures=False)
+    dispatches = figures.load(tmp_path)["Sicily"]
+    assert len(dispatches) > figures.FEW_DISPATCHES  # the grid's and the products'
+    picked = figures.chosen(dispatches, figures.load_products(tmp_path)["Sicily"])
+    p = dispatch_result.products
+    assert sorted((d["direction"], d["start_min"]) for d in picked) == sorted(
+        zip(p.direction, p.binding_start_min))
+    assert {d["window_min"] for d in picked} == {240}  # both presets' window
+
+
 def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
     sweep = tmp_path / "sweep.toml"
     sweep.write_text(f'scenario = "{dispatch_toml}"\n[set]\n"dispatch.windows_min" = [30]\n'
