@@ -56,3 +56,10 @@ if(EWHFLEX_WITH_MPI)
                    ${MPIEXEC_EXECUTABLE})
   set_tests_properties(cli_mpi_reduced PROPERTIES TIMEOUT 600 LABELS "cli;mpi")
 endif()
+
+# A tiny dispatch scenario with a product: dispatch.csv, dispatch_minutes.csv and products.csv
+# in their documented order, the firm bid held and inside its interval (docs/model.md §20-§21).
+add_test(NAME cli_dispatch_small
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_small.py $<TARGET_FILE:ewhflex>
+                 ${PROJECT_SOURCE_DIR}/data)
+set_tests_properties(cli_dispatch_small PROPERTIES TIMEOUT 600 LABELS cli)
