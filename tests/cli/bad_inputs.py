@@ -248,6 +248,46 @@ def env(name: str, value: str) -> Mutation:
     return m
 
 
+# [dispatch] appended after the base scenario: its first key is on line DISPATCH_LINE.
+DISPATCH_LINE = len(BASE_TOML.splitlines()) + 3
+
+
+def dispatch(*keys: str) -> Mutation:
+    """Appends a [dispatch] table with `keys` (one per line, from DISPATCH_LINE on)."""
+    def m(w):
+        w.scenario_text += "\n[dispatch]\n" + "".join(k + "\n" for k in keys)
+    return m
+
+
+# A product file p.toml beside the scenario, named by the scenario's [dispatch] table.
+PRODUCT_KEYS = ['title = "test product"', 'directions = ["down"]', "window_min = 60",
+                "start_min = [1080]", "min_mw = 1.0"]
+
+
+def product(*keys: str) -> Mutation:
+    """Writes p.toml from `keys` (line n is keys[n-1]) and names it in [dispatch]."""
+    def m(w):
+        (w.root / "p.toml").write_text("".join(k + "\n" for k in keys))
+        dispatch('products = ["p.toml"]', "start_min = [1080]", "horizon_min = 60")(w)
+    return m
+
+
+def product_with(old: str, new: str | None) -> Mutation:
+    """PRODUCT_KEYS with the line starting `old` replaced by `new` (or removed), or `new`
+    appended when `old` is empty."""
+    keys = [k for k in PRODUCT_KEYS]
+    if old:
+        i = next(i for i, k in enumerate(keys) if k.startswith(old))
+        keys = keys[:i] + ([new] if new is not None else []) + keys[i + 1:]
+    else:
+        keys.append(new)
+    return product(*keys)
+
+
+def product_line(key: str, keys: list[str] = PRODUCT_KEYS) -> int:
+    return next(i for i, k in enumerate(keys, 1) if k.startswith(key))
+
+
 # --------------------------------------------------------------------------------------------
 # The table.
 
@@ -270,6 +310,67 @@ class Case:
 SC = "scenario.toml"
 T = toml_line
 C = [  # noqa: E501 - a table reads better with long lines
+    # ---------------------------------------------------------------- [dispatch] and products
+    Case("dispatch: unknown direction", "dispatch", [dispatch('directions = ["sideways"]')],
+         [f"{SC}:{DISPATCH_LINE}:", "dispatch.directions", "'sideways'", '"up", "down"']),
+    Case("dispatch: windows_min is not a list", "dispatch", [dispatch('windows_min = "60"')],
+         [f"{SC}:{DISPATCH_LINE}:", "windows_min", "list"]),
+    Case("dispatch: window 0", "dispatch", [dispatch("windows_min = [0]")],
+         [f"{SC}:{DISPATCH_LINE}:", "windows_min", "0", "1 to 1440"]),
+    Case("dispatch: window + horizon > 1440", "dispatch",
+         [dispatch("windows_min = [1000]", "horizon_min = 720")],
+         [f"{SC}:{DISPATCH_LINE}:", "dispatch.windows_min", "1000", "720", "1440"]),
+    Case("dispatch: rebound_cap -0.5", "dispatch", [dispatch("rebound_cap = -0.5")],
+         [f"{SC}:{DISPATCH_LINE}:", "dispatch.rebound_cap", "-0.5", "-1 (free release)"]),
+    Case("dispatch: rebound_cap 11", "dispatch", [dispatch("rebound_cap = 11")],
+         [f"{SC}:{DISPATCH_LINE}:", "rebound_cap", "11", "-1 to 10"]),
+    Case("dispatch: start_step_min does not divide 1440", "dispatch", [dispatch("start_step_min = 7")],
+         [f"{SC}:{DISPATCH_LINE}:", "dispatch.start_step_min", "7", "divide"]),
+    Case("dispatch: start_min beside start_step_min", "dispatch",
+         [dispatch("start_min = [60]", "start_step_min = 60")],
+         [f"{SC}:{DISPATCH_LINE + 1}:", "dispatch.start_step_min", "not both"]),
+    Case("dispatch: start_min 1440", "dispatch", [dispatch("start_min = [1440]")],
+         [f"{SC}:{DISPATCH_LINE}:", "start_min", "1440", "0 to 1439"]),
+    Case("dispatch: unknown key", "dispatch", [dispatch("window_min = [60]")],
+         [f"{SC}:{DISPATCH_LINE}:", "window_min", "did you mean", "windows_min"]),
+    Case("dispatch: unknown preset", "dispatch", [dispatch('products = ["uvam_nope"]')],
+         [f"{SC}:{DISPATCH_LINE}", "dispatch.products", "'uvam_nope'", "not found", "uvam_nope.toml"]),
+    Case("dispatch: product listed twice", "dispatch", [dispatch('products = ["mfrr", "mfrr"]')],
+         [f"{SC}:{DISPATCH_LINE}", "dispatch.products", "'mfrr'", "listed twice"]),
+    Case("dispatch: product file not found", "dispatch", [dispatch('products = ["nope/p.toml"]')],
+         [f"{SC}:{DISPATCH_LINE}", "dispatch.products", "not found", "p.toml"]),
+    Case("product: unknown key", "product file", [product_with("", "windw_min = 60")],
+         [f"p.toml:{len(PRODUCT_KEYS) + 1}:", "'windw_min'", "did you mean", "window_min"]),
+    Case("product: window_min is a string", "product file", [product_with("window_min", 'window_min = "sixty"')],
+         [f"p.toml:{product_line('window_min')}:", "window_min", "must be a number"]),
+    Case("product: window_min not whole minutes", "product file", [product_with("window_min", "window_min = 60.5")],
+         [f"p.toml:{product_line('window_min')}:", "window_min", "whole minutes"]),
+    Case("product: directions is a string", "product file", [product_with("directions", 'directions = "down"')],
+         [f"p.toml:{product_line('directions')}:", "directions", "list of strings"]),
+    Case("product: unknown direction", "product file", [product_with("directions", 'directions = ["upward"]')],
+         [f"p.toml:{product_line('directions')}:", "directions", "'upward'", "up = more consumption"]),
+    Case("product: missing directions", "product file", [product_with("directions", None)],
+         ["p.toml", "directions is missing"]),
+    Case("product: missing window_min", "product file", [product_with("window_min", None)],
+         ["p.toml", "window_min is missing"]),
+    Case("product: both start_min and band_min", "product file", [product_with("", "band_min = [900, 1200]")],
+         [f"p.toml:{product_line('start_min')}:", "start_min", "band_min", "either"]),
+    Case("product: neither start_min nor band_min", "product file", [product_with("start_min", None)],
+         [f"p.toml:{product_line('window_min')}:", "start_min", "band_min", "either"]),
+    Case("product: band too short for the window", "product file",
+         [product_with("start_min", "band_min = [900, 930]")],
+         [f"p.toml:{product_line('window_min')}:", "band_min", "no window of 60 min", "[900, 930]"]),
+    Case("product: band the wrong way round", "product file",
+         [product_with("start_min", "band_min = [1200, 900]")],
+         [f"p.toml:{product_line('window_min')}:", "band_min", "first <= last"]),
+    Case("product: start 1440", "product file", [product_with("start_min", "start_min = [1440]")],
+         [f"p.toml:{product_line('start_min')}:", "start_min", "1440", "0 to 1439"]),
+    Case("product: confidence 1", "product file", [product_with("", "confidence = 1.0")],
+         [f"p.toml:{len(PRODUCT_KEYS) + 1}:", "confidence", "out of range", "0.5 to 0.999"]),
+    Case("product: rebound_cap -0.5", "product file", [product_with("", "rebound_cap = -0.5")],
+         [f"p.toml:{len(PRODUCT_KEYS) + 1}:", "rebound_cap", "-1 (free release)"]),
+    Case("product: TOML syntax error", "product file", [product_with("", "min_mw = = 1")],
+         ["p.toml:"]),
     # ---------------------------------------------------------------- ewh_classes.csv
     # header on line 11; rows 50l (12), 80l (13), 100l (14)
     Case("classes: missing column", "classes.csv", [map_data_lines("classes", 11, lambda c: c[:-1])],
