@@ -124,6 +124,26 @@ std::vector<int> product_starts(const ProductReader& r, int window) {
     return starts;
 }
 
+// The presets of the data folder in use (their names, sorted), for a preset not found.
+std::vector<std::string> preset_names(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string not_found_message(const std::string& name, const std::filesystem::path& file,
+                              bool preset) {
+    std::string message = fmt::format("product {} not found: no file {}", quote_value(name),
+                                      printable(file.string()));
+    if (!preset) return message + " (a path is relative to the scenario's folder)";
+    const std::vector<std::string> presets = preset_names(file.parent_path());
+    return message + did_you_mean(name, presets) + "; presets: " +
+           (presets.empty() ? std::string("none") : fmt::format("{}", fmt::join(presets, ", ")));
+}
+
 }  // namespace
 
 Product load_product(const std::filesystem::path& file) {
@@ -173,9 +193,7 @@ std::vector<Product> scenario_products(const Scenario& s) {
             preset ? data_dir().path / "products" / (name + ".toml") : dir / name;
         if (!std::filesystem::is_regular_file(file)) {
             const Scenario::Source where = s.source_of("dispatch.products");
-            throw InputError(where.where, where.line, 0,
-                             fmt::format("product {} not found: no file {}", quote_value(name),
-                                         printable(file.string())),
+            throw InputError(where.where, where.line, 0, not_found_message(name, file, preset),
                              "dispatch.products");
         }
         out.push_back(load_product(file));
@@ -183,7 +201,9 @@ std::vector<Product> scenario_products(const Scenario& s) {
             if (out[i].name == out.back().name) {
                 const Scenario::Source where = s.source_of("dispatch.products");
                 throw InputError(where.where, where.line, 0,
-                                 "product " + quote_value(out.back().name) + " is listed twice",
+                                 "product " + quote_value(out.back().name) +
+                                     " is listed twice (products.csv names a product by its "
+                                     "file's stem)",
                                  "dispatch.products");
             }
     }
