@@ -161,7 +161,8 @@ Product load_product(const std::filesystem::path& file) {
         if (!kind)
             r.fail("directions",
                    fmt::format("directions contains '{}'; expected \"up\" or \"down\" "
-                               "(the fleet's direction: up = more consumption)",
+                               "(the fleet's direction: up = more consumption; a market's upward "
+                               "regulation, less consumption, is \"down\")",
                                d));
         if (std::find(p.directions.begin(), p.directions.end(), kind->direction) ==
             p.directions.end())

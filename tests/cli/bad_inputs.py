@@ -351,7 +351,7 @@ C = [  # noqa: E501 - a table reads better with long lines
     Case("product: directions is a string", "product file", [product_with("directions", 'directions = "down"')],
          [f"p.toml:{product_line('directions')}:", "directions", "list of strings"]),
     Case("product: unknown direction", "product file", [product_with("directions", 'directions = ["upward"]')],
-         [f"p.toml:{product_line('directions')}:", "directions", "'upward'", "up = more consumption"]),
+         [f"p.toml:{product_line('directions')}:", "directions", "'upward'", "up = more consumption", "upward regulation, less consumption, is \"down\""]),
     Case("product: missing directions", "product file", [product_with("directions", None)],
          ["p.toml", "directions is missing"]),
     Case("product: missing window_min", "product file", [product_with("window_min", None)],
