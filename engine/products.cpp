@@ -160,10 +160,10 @@ Product load_product(const std::filesystem::path& file) {
         const DirectionKind* kind = find_direction(d);
         if (!kind)
             r.fail("directions",
-                   fmt::format("directions contains '{}'; expected \"up\" or \"down\" "
+                   fmt::format("directions contains {}; expected \"up\" or \"down\" "
                                "(the fleet's direction: up = more consumption; a market's upward "
                                "regulation, less consumption, is \"down\")",
-                               d));
+                               quote_value(d)));
         if (std::find(p.directions.begin(), p.directions.end(), kind->direction) ==
             p.directions.end())
             p.directions.push_back(kind->direction);
