@@ -56,6 +56,13 @@ class ProductReader {
         return *v;
     }
 
+    // A number of minutes that must be whole (a 1-minute step has no fractions of a minute).
+    int whole_minutes(const char* key, int lo, int hi, int fallback) const {
+        const double v = number(key, lo, hi, fallback);
+        if (v != double(int(v))) fail(key, fmt::format("{} = {} must be whole minutes", key, v));
+        return int(v);
+    }
+
     std::vector<int> integers(const char* key, int lo, int hi) const {
         const toml::node* n = root_.get(key);
         std::vector<int> out;
@@ -114,7 +121,7 @@ std::vector<int> product_starts(const ProductReader& r, int window) {
     const std::vector<int> band = r.integers("band_min", 0, 1439);
     if (band.size() != 2 || band[0] > band[1])
         r.fail("band_min", "band_min must be [first, last] minutes of the day, first <= last");
-    const int step = int(r.number("start_step_min", 1, 1440, 60));
+    const int step = r.whole_minutes("start_step_min", 1, 1440, 60);
     std::vector<int> starts;
     // Every start whose whole window lies inside the band (band_min's last minute included).
     for (int m = band[0]; m + window - 1 <= band[1]; m += step) starts.push_back(m);
@@ -171,9 +178,7 @@ Product load_product(const std::filesystem::path& file) {
     if (p.directions.empty())
         r.fail("directions", "directions is empty; expected \"up\" or \"down\"");
     if (!r.has("window_min")) r.fail("window_min", "window_min is missing");
-    p.window_min = int(r.number("window_min", 1, 1440, 60));
-    if (double(p.window_min) != r.number("window_min", 1, 1440, 60))
-        r.fail("window_min", "window_min must be whole minutes");
+    p.window_min = r.whole_minutes("window_min", 1, 1440, 60);
     p.starts = product_starts(r, p.window_min);
     p.min_mw = r.number("min_mw", 0, 1e6, 1.0);
     p.confidence = r.number("confidence", 0.5, 0.999, 0.95);
