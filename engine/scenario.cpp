@@ -317,9 +317,10 @@ void validate_dispatch(const Scenario& s, const Fail& fail_at) {
     for (int w : s.dispatch_windows_min)
         if (w + s.dispatch_horizon_min > 1440)
             fail_at("dispatch.windows_min",
-                    "window " + std::to_string(w) + " min + horizon_min " +
+                    "dispatch.windows_min has " + std::to_string(w) +
+                        " min, and with dispatch.horizon_min = " +
                         std::to_string(s.dispatch_horizon_min) +
-                        " min exceed 1440: a dispatch may run at most into the next day");
+                        " min exceeds 1440: a dispatch may run at most into the next day");
     if (s.dispatch_rebound_cap != -1.0 && s.dispatch_rebound_cap < 0.0)
         fail_at("dispatch.rebound_cap",
                 fmt::format("dispatch.rebound_cap = {}; expected -1 (free release) or a share of "
