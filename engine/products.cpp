@@ -143,8 +143,8 @@ std::vector<std::string> preset_names(const std::filesystem::path& folder) {
 
 std::string not_found_message(const std::string& name, const std::filesystem::path& file,
                               bool preset) {
-    std::string message = fmt::format("product {} not found: no file {}", quote_value(name),
-                                      printable(file.string()));
+    std::string message = fmt::format("dispatch.products: product {} not found: no file {}",
+                                      quote_value(name), printable(file.string()));
     if (!preset) return message + " (a path is relative to the scenario's folder)";
     const std::vector<std::string> presets = preset_names(file.parent_path());
     return message + did_you_mean(name, presets) + "; presets: " +
@@ -207,7 +207,7 @@ std::vector<Product> scenario_products(const Scenario& s) {
             if (out[i].name == out.back().name) {
                 const Scenario::Source where = s.source_of("dispatch.products");
                 throw InputError(where.where, where.line, 0,
-                                 "product " + quote_value(out.back().name) +
+                                 "dispatch.products: product " + quote_value(out.back().name) +
                                      " is listed twice (products.csv names a product by its "
                                      "file's stem)",
                                  "dispatch.products");
