@@ -56,6 +56,13 @@ class ProductReader {
         return *v;
     }
 
+    // A number of minutes that must be whole (a 1-minute step has no fractions of a minute).
+    int whole_minutes(const char* key, int lo, int hi, int fallback) const {
+        const double v = number(key, lo, hi, fallback);
+        if (v != double(int(v))) fail(key, fmt::format("{} = {} must be whole minutes", key, v));
+        return int(v);
+    }
+
     std::vector<int> integers(const char* key, int lo, int hi) const {
         const toml::node* n = root_.get(key);
         std::vector<int> out;
@@ -114,7 +121,7 @@ std::vector<int> product_starts(const ProductReader& r, int window) {
     const std::vector<int> band = r.integers("band_min", 0, 1439);
     if (band.size() != 2 || band[0] > band[1])
         r.fail("band_min", "band_min must be [first, last] minutes of the day, first <= last");
-    const int step = int(r.number("start_step_min", 1, 1440, 60));
+    const int step = r.whole_minutes("start_step_min", 1, 1440, 60);
     std::vector<int> starts;
     // Every start whose whole window lies inside the band (band_min's last minute included).
     for (int m = band[0]; m + window - 1 <= band[1]; m += step) starts.push_back(m);
@@ -122,6 +129,26 @@ std::vector<int> product_starts(const ProductReader& r, int window) {
         r.fail("band_min", fmt::format("no window of {} min fits in band_min = [{}, {}]", window,
                                        band[0], band[1]));
     return starts;
+}
+
+// The presets of the data folder in use (their names, sorted), for a preset not found.
+std::vector<std::string> preset_names(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string not_found_message(const std::string& name, const std::filesystem::path& file,
+                              bool preset) {
+    std::string message = fmt::format("dispatch.products: product {} not found: no file {}",
+                                      quote_value(name), printable(file.string()));
+    if (!preset) return message + " (a path is relative to the scenario's folder)";
+    const std::vector<std::string> presets = preset_names(file.parent_path());
+    return message + did_you_mean(name, presets) + "; presets: " +
+           (presets.empty() ? std::string("none") : fmt::format("{}", fmt::join(presets, ", ")));
 }
 
 }  // namespace
@@ -140,9 +167,10 @@ Product load_product(const std::filesystem::path& file) {
         const DirectionKind* kind = find_direction(d);
         if (!kind)
             r.fail("directions",
-                   fmt::format("directions contains '{}'; expected \"up\" or \"down\" "
-                               "(the fleet's direction: up = more consumption)",
-                               d));
+                   fmt::format("directions contains {}; expected \"up\" or \"down\" "
+                               "(the fleet's direction: up = more consumption; a market's upward "
+                               "regulation, less consumption, is \"down\")",
+                               quote_value(d)));
         if (std::find(p.directions.begin(), p.directions.end(), kind->direction) ==
             p.directions.end())
             p.directions.push_back(kind->direction);
@@ -150,9 +178,7 @@ Product load_product(const std::filesystem::path& file) {
     if (p.directions.empty())
         r.fail("directions", "directions is empty; expected \"up\" or \"down\"");
     if (!r.has("window_min")) r.fail("window_min", "window_min is missing");
-    p.window_min = int(r.number("window_min", 1, 1440, 60));
-    if (double(p.window_min) != r.number("window_min", 1, 1440, 60))
-        r.fail("window_min", "window_min must be whole minutes");
+    p.window_min = r.whole_minutes("window_min", 1, 1440, 60);
     p.starts = product_starts(r, p.window_min);
     p.min_mw = r.number("min_mw", 0, 1e6, 1.0);
     p.confidence = r.number("confidence", 0.5, 0.999, 0.95);
@@ -173,9 +199,7 @@ std::vector<Product> scenario_products(const Scenario& s) {
             preset ? data_dir().path / "products" / (name + ".toml") : dir / name;
         if (!std::filesystem::is_regular_file(file)) {
             const Scenario::Source where = s.source_of("dispatch.products");
-            throw InputError(where.where, where.line, 0,
-                             fmt::format("product {} not found: no file {}", quote_value(name),
-                                         printable(file.string())),
+            throw InputError(where.where, where.line, 0, not_found_message(name, file, preset),
                              "dispatch.products");
         }
         out.push_back(load_product(file));
@@ -183,7 +207,9 @@ std::vector<Product> scenario_products(const Scenario& s) {
             if (out[i].name == out.back().name) {
                 const Scenario::Source where = s.source_of("dispatch.products");
                 throw InputError(where.where, where.line, 0,
-                                 "product " + quote_value(out.back().name) + " is listed twice",
+                                 "dispatch.products: product " + quote_value(out.back().name) +
+                                     " is listed twice (products.csv names a product by its "
+                                     "file's stem)",
                                  "dispatch.products");
             }
     }
