@@ -19,6 +19,7 @@ namespace ewhflex::test {
 inline double nudged_number(double v, double lo, double hi, bool integer) {
     double next = integer ? v + 1 : (v != 0.0 ? v * 1.1 : lo + (hi - lo) / 10.0);
     if (next > hi) next = integer ? v - 1 : v - (v - lo) / 10.0;
+    if (next < lo) next = v + (hi - v) / 10.0;  // a negative value at its lower bound
     return std::clamp(next, lo, hi);
 }
 

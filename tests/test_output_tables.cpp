@@ -37,6 +37,19 @@ Scenario with_events() {
     return s;
 }
 
+// The paper's case, small, with [dispatch] (Sicily, two windows, a product).
+Scenario with_dispatch() {
+    Scenario s = test::small_paper_scenario(128, 200, {8});
+    s.areas = {"Sicily"};
+    s.replicas = 3;
+    s.dispatch = true;
+    s.dispatch_start_min = {1080};
+    s.dispatch_windows_min = {30, 60};
+    s.dispatch_horizon_min = 45;
+    s.dispatch_products = {"fcr"};
+    return s;
+}
+
 // The cells of a CSV table (no quoted cells) by column name.
 std::map<std::string, std::vector<std::string>> cells_by_column(const std::string& text) {
     std::istringstream lines(text);
@@ -70,12 +83,14 @@ void expect_written(const std::string& cell, double value, const std::string& wh
 }
 
 TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
-    const Inputs& in = test::paper_inputs();
-    // Without [activation] a run writes the tables without written_for; with it, all.
-    for (const Scenario& s : {test::small_paper_scenario(128, 200, {2}), with_events()}) {
+    // A plain run writes the tables without written_for; [activation] adds the events',
+    // [dispatch] the dispatches' and products'.
+    for (const Scenario& s :
+         {test::small_paper_scenario(128, 200, {2}), with_events(), with_dispatch()}) {
+        const Inputs in = load_inputs(s);
         const ModelRun r = run_model(s, in, kernels::select_kernel(""));
         EXPECT_EQ(output_tables_for(s).size(),
-                  s.activation ? output_tables().size() : output_tables().size() - 2);
+                  output_tables().size() - (s.activation ? 0 : 2) - (s.dispatch ? 0 : 3));
         for (const OutputTable* table : output_tables_for(s)) {
             const OutputTable& t = *table;
             if (t.columns.empty()) continue;
@@ -96,6 +111,74 @@ TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
             // or above where an area has no heaters of some zone (subaggregates.csv).
             EXPECT_LE(rows, t.estimated_rows(s, in)) << t.name << ", activation " << s.activation;
         }
+    }
+}
+
+// dispatch.csv, dispatch_minutes.csv and products.csv hold each field of the results under
+// the column of its name.
+TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
+    const Scenario s = with_dispatch();
+    const Inputs in = load_inputs(s);
+    const ModelRun r = run_model(s, in, kernels::select_kernel(""));
+    const TableContext context{s, in, r, {1, 1, "reference", 0.0}};
+    auto rows = cells_by_column(table_text(output_table("dispatch.csv"), context));
+    ASSERT_EQ(rows["area"].size(), r.dispatches.size());
+    using D = DispatchResult;
+    const std::vector<std::pair<std::string, std::function<double(const D&)>>> fields{
+        {"month", [](const D& d) { return double(d.month); }},
+        {"start_min", [](const D& d) { return double(d.spec.start_min); }},
+        {"window_min", [](const D& d) { return double(d.spec.window_min); }},
+        {"firm_mw", [](const D& d) { return d.firm_mw; }},
+        {"firm_lo_mw", [](const D& d) { return d.firm_lo_mw; }},
+        {"firm_hi_mw", [](const D& d) { return d.firm_hi_mw; }},
+        {"open_loop_mw", [](const D& d) { return d.open_loop_mw; }},
+        {"potential_mw", [](const D& d) { return d.potential_mw; }},
+        {"rebound_peak_mw", [](const D& d) { return d.rebound_peak_mw; }},
+        {"rebound_energy_mwh", [](const D& d) { return d.rebound_energy_mwh; }},
+        {"recovery_min", [](const D& d) { return double(d.recovery_min); }},
+        {"net_energy_mwh", [](const D& d) { return d.net_energy_mwh; }},
+        {"stored_mwh_at_horizon", [](const D& d) { return d.stored_mwh_at_horizon; }},
+        {"cold_share_base", [](const D& d) { return d.cold_share_base; }},
+        {"cold_share_dispatch", [](const D& d) { return d.cold_share_dispatch; }},
+        {"horizon_min", [](const D& d) { return double(d.spec.horizon_min); }},
+        {"firm_replica_mean_mw", [](const D& d) { return d.replica_mean_mw; }},
+        {"measured_day", [](const D& d) { return double(d.measured_day); }},
+        {"candidate_passes", [](const D& d) { return double(d.candidate_passes); }},
+    };
+    for (std::size_t i = 0; i < r.dispatches.size(); ++i) {
+        const D& d = r.dispatches[i];
+        EXPECT_EQ(rows["area"][i], s.areas[d.area]);
+        EXPECT_EQ(rows["direction"][i], direction_kind(d.spec.direction).name);
+        EXPECT_EQ(rows["rebound_cap"][i], "");
+        for (const auto& [name, field] : fields)
+            expect_written(rows[name][i], field(d), name + ", dispatch " + std::to_string(i));
+    }
+    auto minutes = cells_by_column(table_text(output_table("dispatch_minutes.csv"), context));
+    std::size_t row = 0;
+    for (const D& d : r.dispatches)
+        for (std::size_t m = 0; m < d.base_mw.size(); ++m, ++row) {
+            ASSERT_LT(row, minutes["minute"].size());
+            EXPECT_EQ(minutes["start_min"][row], std::to_string(d.spec.start_min));
+            EXPECT_EQ(minutes["window_min"][row], std::to_string(d.spec.window_min));
+            EXPECT_EQ(minutes["minute"][row], std::to_string(m));
+            expect_written(minutes["base_mw"][row], d.base_mw[m], "base_mw");
+            expect_written(minutes["dispatched_mw"][row], d.dispatched_mw[m], "dispatched_mw");
+            expect_written(minutes["delta_mw"][row], d.dispatched_mw[m] - d.base_mw[m], "delta_mw");
+            expect_written(minutes["delta_se_mw"][row], d.delta_se_mw[m], "delta_se_mw");
+        }
+    EXPECT_EQ(row, minutes["minute"].size());
+    auto products = cells_by_column(table_text(output_table("products.csv"), context));
+    ASSERT_EQ(products["product"].size(), r.products.size());
+    for (std::size_t i = 0; i < r.products.size(); ++i) {
+        const ProductResult& p = r.products[i];
+        EXPECT_EQ(products["product"][i], in.products[p.product].name);
+        EXPECT_EQ(products["direction"][i], direction_kind(p.direction).name);
+        EXPECT_EQ(products["criterion"][i], p.criterion);
+        EXPECT_EQ(products["criterion"][i], "not_resolvable") << "fcr's 30 s activation";
+        EXPECT_EQ(products["binding_start_min"][i], std::to_string(p.binding_start_min));
+        expect_written(products["qualified_mw"][i], p.qualified_mw, "qualified_mw");
+        expect_written(products["firm_lo_mw"][i], p.firm_lo_mw, "firm_lo_mw");
+        expect_written(products["rebound_peak_mw"][i], p.rebound_peak_mw, "rebound_peak_mw");
     }
 }
 

@@ -24,12 +24,18 @@ Scenario every_parameter_moved(const test::TempDir& dir, bool stepped) {
     s.activation_start_min = {1000, 300};
     s.activation_ramp_min = 5;
     s.activation_release_min = 7;
+    s.dispatch = true;
+    s.dispatch_start_min = {1200, 60};
+    s.dispatch_windows_min = {30, 90};
+    s.dispatch_horizon_min = 300;
     if (stepped) {
         s.activation_start_min.clear();
         s.activation_start_step_min = 359;  // nudged to 360, which divides the day
+        s.dispatch_start_min.clear();
+        s.dispatch_start_step_min = 179;  // nudged to 180
     }
     for (const ScenarioParam& p : scenario_params())
-        if (scenario_holds(p, s)) s = test::nudged(p, s, paper, dir.path());
+        if (scenario_holds(p, s)) s = test::nudged(p, s, test::products_scenario(), dir.path());
     return s;
 }
 
@@ -66,7 +72,8 @@ TEST(RoundTrips, EveryParameterThroughRunJsonAndBack) {
             EXPECT_NE(param_value_json(p, s), param_value_json(p, paper))
                 << p.name() << " was not moved";
         }
-        ASSERT_EQ(held, int(scenario_params().size()) - 1);  // one of the two start keys
+        // One of the two start keys of [activation] and of [dispatch].
+        ASSERT_EQ(held, int(scenario_params().size()) - 2);
         const auto j =
             nlohmann::json::parse(run_json(s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
         const auto file = dir.write("from_run_json.toml", as_toml(j["scenario"]));

@@ -42,7 +42,7 @@ constexpr std::size_t member_count() {
 // Members of Scenario that are not parameters: the file, the constants of eq. (1) (not
 // settable, but in the key), the sources of values for messages and whether the scenario has
 // an [activation] table.
-constexpr std::size_t NON_PARAMETER_MEMBERS = 6;
+constexpr std::size_t NON_PARAMETER_MEMBERS = 7;
 
 TEST(ScenarioParams, MembersHaveDescriptors) {
     std::size_t described = 0;
@@ -80,7 +80,7 @@ TEST(ScenarioParams, EveryKeyIsRead) {
     TempDir dir;
     const Scenario& paper = test::paper_scenario();
     for (const ScenarioParam& p : scenario_params()) {
-        const Scenario want = test::nudged(p, paper, paper, dir.path());
+        const Scenario want = test::nudged(p, paper, test::products_scenario(), dir.path());
         const std::string value = param_value_json(p, want);
         ASSERT_NE(value, param_value_json(p, paper)) << p.name() << ": nudge did not change it";
         const auto file =
@@ -348,7 +348,7 @@ TEST(ScenarioParams, SimulationFlagMatchesTheTallies) {
     for (const ScenarioParam& p : scenario_params()) {
         if (std::holds_alternative<Field<std::filesystem::path>>(p.member)) continue;
         SCOPED_TRACE(p.name());
-        const Scenario s = test::nudged(p, base, test::paper_scenario(), dir.path());
+        const Scenario s = test::nudged(p, base, test::products_scenario(), dir.path());
         ASSERT_NO_THROW(validate_scenario(s));
         EXPECT_EQ(simulation_key(s, in) != simulation_key(base, in), p.simulation);
         EXPECT_NE(parameters_key(s, in, false), parameters_key(base, in, false));
@@ -365,8 +365,11 @@ TEST(ScenarioParams, EveryParameterIsASweepAxis) {
     const std::string base = default_scenario_path().string();
     for (const ScenarioParam& p : scenario_params()) {
         if (std::holds_alternative<Field<std::filesystem::path>>(p.member)) continue;
-        const Scenario& paper = test::paper_scenario();
-        const Scenario alt = test::nudged(p, paper, paper, dir.path());
+        // A list that is empty by default (dispatch.products) sweeps over two non-empty ones.
+        const Scenario& products = test::products_scenario();
+        const Scenario& paper =
+            param_value_json(p, test::paper_scenario()) == "[]" ? products : test::paper_scenario();
+        const Scenario alt = test::nudged(p, paper, products, dir.path());
         const auto file =
             dir.write("sweep.toml",
                       fmt::format("scenario = \"{}\"\n[axes]\n\"{}\" = [{}, {}]\n", base, p.name(),

@@ -77,6 +77,13 @@ inline const Scenario& paper_scenario() {
     return s;
 }
 
+// The paper's case with dispatches and every product preset (data/scenarios/products.toml).
+inline const Scenario& products_scenario() {
+    static const Scenario s =
+        load_scenario(default_scenario_path().parent_path() / "products.toml");
+    return s;
+}
+
 // The paper's scenario made small enough for a test: N heaters, L T_0^min profiles, months.
 inline Scenario small_paper_scenario(long heaters, long t0min_profiles, std::vector<int> months) {
     Scenario s = paper_scenario();
