@@ -59,7 +59,7 @@ grep -q "Run the same command again to resume" "$tmp/err" || {
 finished=$(compgen -G "$tmp/killed/cases/*/manifest.json" | wc -l)
 # The stop message counts finished cases that are there (rank 0 counts those it was told of:
 # a case the killed rank finished just before it died may be on disk but not counted).
-said=$(sed -nE "s|.*stopped; ([0-9]+) of 6 cases are finished in $tmp/killed, .*|\1|p" "$tmp/err")
+said=$(sed -nE "s|.*stopped.* ([0-9]+) of 6 cases are finished in $tmp/killed, .*|\1|p" "$tmp/err")
 test -n "$said" && test "$said" -le "$finished" || {
     echo "the stop message does not count the $finished finished cases:"
     cat "$tmp/err"
