@@ -262,13 +262,16 @@ TEST(Dispatch, FreeReleaseReboundsAndTheFirmBidLiesInItsInterval) {
         EXPECT_GE(d.firm_hi_mw, d.firm_mw);
         EXPECT_EQ(d.replica_firm_mw.size(), 3u);
         EXPECT_GT(d.rebound_energy_mwh, 0.0) << "a held bid is paid back after the window";
-        EXPECT_GE(d.firm_mw, d.open_loop_mw - 1e-9)
-            << "the controller holds at least what the step delivers";
+        EXPECT_GE(d.firm_mw, d.open_loop_mw - std::max(0.1, 0.002 * d.firm_mw))
+            << "the controller holds at least what the step delivers, to the bisection's "
+               "resolution";
         EXPECT_EQ(d.dispatched_mw.size(), std::size_t(d.spec.length_min()));
     }
-    // A longer window holds no more than a shorter one from the same start.
-    EXPECT_LE(r.dispatches[1].firm_mw, r.dispatches[0].firm_mw);
-    EXPECT_LE(r.dispatches[3].firm_mw, r.dispatches[2].firm_mw);
+    // A longer window holds no more than a shorter one from the same start, to the
+    // bisection's resolution (docs/model.md §20: max(0.1 MW, 0.2 % of the bracket's top)).
+    for (std::size_t i : {0u, 2u})
+        EXPECT_LE(r.dispatches[i + 1].firm_mw,
+                  r.dispatches[i].firm_mw + std::max(0.1, 0.002 * r.dispatches[i].firm_mw));
 }
 
 class DispatchKernel : public test::KernelTest {};
