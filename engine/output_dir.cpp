@@ -10,6 +10,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "file_access.hpp"
 #include "input_error.hpp"
@@ -25,30 +26,52 @@ const std::string STAGING_PREFIX = ".ewhflex-staging-";
                              std::strerror(errno));
 }
 
-// Writes, flushes to the disk and closes `p`; every step is checked (a full disk shows at
-// write, fsync or close).
-void write_durably(const std::filesystem::path& p, const std::string& content) {
+int create_file(const std::filesystem::path& p) {
     const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) io_failure(p, "create");
-    std::size_t done = 0;
-    while (done < content.size()) {
-        const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    return fd;
+}
+
+void write_all(int fd, const std::filesystem::path& p, std::string_view content) {
+    while (!content.empty()) {
+        const ssize_t n = ::write(fd, content.data(), content.size());
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            const int error = errno;
-            ::close(fd);
-            errno = error;
-            io_failure(p, "write");
-        }
-        done += std::size_t(n);
+        if (n < 0) io_failure(p, "write");
+        content.remove_prefix(std::size_t(n));
     }
-    if (::fsync(fd) != 0) {
-        const int error = errno;
-        ::close(fd);
-        errno = error;
-        io_failure(p, "flush");
+}
+
+// Flushes the file to the disk and closes it (fd becomes -1); every step is checked (a full
+// disk shows at write, fsync or close).
+void flush_and_close(int& fd, const std::filesystem::path& p) {
+    if (::fsync(fd) != 0) io_failure(p, "flush");
+    if (::close(std::exchange(fd, -1)) != 0) io_failure(p, "close");
+}
+
+// An open file being written, closed when it goes out of scope (an error unwinding).
+class WrittenFile {
+  public:
+    explicit WrittenFile(std::filesystem::path p) : path_(std::move(p)), fd_(create_file(path_)) {}
+    WrittenFile(WrittenFile&& other) noexcept
+        : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)) {}
+    WrittenFile(const WrittenFile&) = delete;
+    WrittenFile& operator=(const WrittenFile&) = delete;
+    WrittenFile& operator=(WrittenFile&&) = delete;
+    ~WrittenFile() {
+        if (fd_ >= 0) ::close(fd_);
     }
-    if (::close(fd) != 0) io_failure(p, "close");
+    void write(std::string_view content) { write_all(fd_, path_, content); }
+    void flush_and_close() { ewhflex::flush_and_close(fd_, path_); }
+
+  private:
+    std::filesystem::path path_;
+    int fd_;
+};
+
+void write_durably(const std::filesystem::path& p, const std::string& content) {
+    WrittenFile file(p);
+    file.write(content);
+    file.flush_and_close();
 }
 
 void sync_folder(const std::filesystem::path& dir) {
@@ -76,6 +99,87 @@ bool process_alive(pid_t pid) {
     return ::kill(pid, 0) == 0 || errno == EPERM;
 }
 
+// A folder's manifest: the fingerprint it was made from and every file with its SHA-256.
+std::string manifest_text(const std::string& fingerprint,
+                          const std::vector<std::pair<std::string, std::string>>& files) {
+    nlohmann::ordered_json manifest;
+    manifest["fingerprint"] = fingerprint;
+    manifest["files"] = nlohmann::ordered_json::array();
+    for (const auto& [name, sha] : files)
+        manifest["files"].push_back({{"name", name}, {"sha256", sha}});
+    return manifest.dump(2) + "\n";
+}
+
+// The (name, SHA-256) entries of dir's manifest, or why there is no usable one made from
+// `fingerprint` (empty: any).
+struct ManifestEntries {
+    std::vector<std::pair<std::string, std::string>> files;
+    std::optional<std::string> problem;
+};
+
+ManifestEntries manifest_entries(const std::filesystem::path& dir, const std::string& fingerprint) {
+    const std::filesystem::path file = dir / MANIFEST_FILE;
+    if (auto problem = regular_file_problem(file))
+        return {{}, std::string(MANIFEST_FILE) + " " + *problem};
+    std::string text;
+    try {
+        text = read_file(file);
+    } catch (const InputError& e) {
+        return {{}, e.message()};
+    }
+    const auto manifest = nlohmann::json::parse(text, nullptr, false);
+    if (manifest.is_discarded() || !manifest.contains("files") || !manifest["files"].is_array())
+        return {{}, std::string(MANIFEST_FILE) + " is not a manifest"};
+    if (!fingerprint.empty() && manifest.value("fingerprint", "") != fingerprint)
+        return {{}, "made from another definition (fingerprint differs)"};
+    ManifestEntries entries;
+    for (const auto& f : manifest["files"])
+        entries.files.emplace_back(f.value("name", ""), f.value("sha256", ""));
+    return entries;
+}
+
+// The content of a file a manifest lists, or why it does not match the manifest.
+std::optional<std::string> listed_file_problem(const std::filesystem::path& dir,
+                                               const std::string& name, const std::string& sha,
+                                               std::string* content) {
+    if (auto problem = regular_file_problem(dir / name)) return name + " " + *problem;
+    try {
+        std::string text = read_file(dir / name);
+        if (sha256_hex(text) != sha) return name + " does not match the manifest";
+        if (content) *content = std::move(text);
+    } catch (const InputError& e) {
+        return name + ": " + e.message();
+    }
+    return std::nullopt;
+}
+
+// Keeps a staging folder of write_folder_atomically() only until the commit moved it.
+struct StagingGuard {
+    std::filesystem::path path;
+    ~StagingGuard() {
+        std::error_code ec;
+        if (!path.empty()) std::filesystem::remove_all(path, ec);
+    }
+};
+
+// The files and their manifest, written but not yet flushed to the disk.
+std::vector<WrittenFile> write_unflushed(const std::filesystem::path& staged,
+                                         const std::vector<FolderFile>& files,
+                                         const std::string& fingerprint) {
+    std::vector<WrittenFile> written;
+    std::vector<std::pair<std::string, std::string>> listed;
+    const auto write = [&](const std::string& name, const std::string& text) {
+        written.emplace_back(staged / name);
+        written.back().write(text);
+    };
+    for (const FolderFile& f : files) {
+        write(f.name, f.text);
+        listed.emplace_back(f.name, sha256_hex(f.text));
+    }
+    write(MANIFEST_FILE, manifest_text(fingerprint, listed));
+    return written;
+}
+
 }  // namespace
 
 OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -101,7 +205,7 @@ OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
                              (ec ? ec.message() : std::string("unknown reason")) +
                              "; expected a writable folder (--out)");
     lock();
-    clean_leftovers();
+    remove_leftovers(dir_);
     staging_ = dir_ / (STAGING_PREFIX + std::to_string(::getpid()));
     std::filesystem::remove_all(staging_, ec);
     if (::mkdir(staging_.c_str(), 0755) != 0)
@@ -159,18 +263,59 @@ void OutputDir::lock() {
     throw std::runtime_error("cannot lock " + file.string() + ": it keeps being replaced");
 }
 
-void OutputDir::clean_leftovers() const {
+void remove_leftovers(const std::filesystem::path& dir) {
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
         const pid_t pid = leftover_pid(entry.path().filename().string());
         if (pid > 0 && pid != ::getpid() && !process_alive(pid))
             std::filesystem::remove_all(entry.path(), ec);
     }
 }
 
+StagedFile::StagedFile(std::filesystem::path path, std::string name)
+    : path_(std::move(path)), name_(std::move(name)), fd_(create_file(path_)) {}
+
+StagedFile::StagedFile(StagedFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      name_(std::move(other.name_)),
+      fd_(std::exchange(other.fd_, -1)),
+      buffer_(std::move(other.buffer_)),
+      sha_(other.sha_) {}
+
+StagedFile::~StagedFile() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+void StagedFile::append(std::string_view text) {
+    sha_.update(text);
+    buffer_ += text;
+    if (buffer_.size() >= (std::size_t(1) << 20)) write_buffer();  // bounded, large writes
+}
+
+void StagedFile::write_buffer() {
+    write_all(fd_, path_, buffer_);
+    buffer_.clear();
+}
+
+std::string StagedFile::finish() {
+    write_buffer();
+    flush_and_close(fd_, path_);
+    return sha_.hex();
+}
+
+StagedFile OutputDir::open_staged(const std::string& name) const {
+    return StagedFile(staging_ / name, name);
+}
+
+void OutputDir::stage(StagedFile& file) {
+    const std::string sha = file.finish();
+    staged_.emplace_back(file.name(), sha);
+}
+
 void OutputDir::stage(const std::string& name, const std::string& content) {
-    write_durably(staging_ / name, content);
-    staged_.emplace_back(name, sha256_hex(content));
+    StagedFile file = open_staged(name);
+    file.append(content);
+    stage(file);
 }
 
 void OutputDir::commit(const std::string& fingerprint) {
@@ -197,12 +342,7 @@ void OutputDir::commit(const std::string& fingerprint) {
     }
     staged_.clear();
     sync_folder(dir_);
-    nlohmann::ordered_json manifest;
-    manifest["fingerprint"] = fingerprint;
-    manifest["files"] = nlohmann::ordered_json::array();
-    for (const auto& [name, sha] : committed_)
-        manifest["files"].push_back({{"name", name}, {"sha256", sha}});
-    write_durably(staging_ / MANIFEST_FILE, manifest.dump(2) + "\n");
+    write_durably(staging_ / MANIFEST_FILE, manifest_text(fingerprint, committed_));
     if (::rename((staging_ / MANIFEST_FILE).c_str(), (dir_ / MANIFEST_FILE).c_str()) != 0)
         io_failure(dir_ / MANIFEST_FILE, "move");
     sync_folder(dir_);
@@ -210,31 +350,55 @@ void OutputDir::commit(const std::string& fingerprint) {
 
 std::optional<std::string> OutputDir::incomplete(const std::filesystem::path& dir,
                                                  const std::string& fingerprint) {
-    const std::filesystem::path file = dir / MANIFEST_FILE;
-    if (auto problem = regular_file_problem(file))
-        return std::string(MANIFEST_FILE) + " " + *problem;
-    std::string text;
-    try {
-        text = read_file(file);
-    } catch (const InputError& e) {
-        return e.message();
-    }
-    const auto manifest = nlohmann::json::parse(text, nullptr, false);
-    if (manifest.is_discarded() || !manifest.contains("files") || !manifest["files"].is_array())
-        return std::string(MANIFEST_FILE) + " is not a manifest";
-    if (!fingerprint.empty() && manifest.value("fingerprint", "") != fingerprint)
-        return "made from another definition (fingerprint differs)";
-    for (const auto& f : manifest["files"]) {
-        const std::string name = f.value("name", "");
-        if (auto problem = regular_file_problem(dir / name)) return name + " " + *problem;
-        try {
-            if (sha256_hex(read_file(dir / name)) != f.value("sha256", ""))
-                return name + " does not match the manifest";
-        } catch (const InputError& e) {
-            return name + ": " + e.message();
-        }
-    }
+    const ManifestEntries manifest = manifest_entries(dir, fingerprint);
+    if (manifest.problem) return manifest.problem;
+    for (const auto& [name, sha] : manifest.files)
+        if (auto problem = listed_file_problem(dir, name, sha, nullptr)) return problem;
     return std::nullopt;
+}
+
+std::vector<FolderFile> read_committed_folder(const std::filesystem::path& dir,
+                                              const std::string& fingerprint) {
+    const auto fail = [&dir](const std::string& problem) {
+        return std::runtime_error("folder " + dir.string() + " is not complete: " + problem);
+    };
+    const ManifestEntries manifest = manifest_entries(dir, fingerprint);
+    if (manifest.problem) throw fail(*manifest.problem);
+    std::vector<FolderFile> files;
+    for (const auto& [name, sha] : manifest.files) {
+        files.push_back({name, {}});
+        if (auto problem = listed_file_problem(dir, name, sha, &files.back().text))
+            throw fail(*problem);
+    }
+    return files;
+}
+
+void write_folder_atomically(const std::filesystem::path& folder,
+                             const std::vector<FolderFile>& files, const std::string& fingerprint) {
+    const std::filesystem::path parent = folder.parent_path();
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    // One staging folder per process, named as the leftovers remove_leftovers() knows.
+    const std::filesystem::path root = parent / (STAGING_PREFIX + std::to_string(::getpid()));
+    if (::mkdir(root.c_str(), 0755) != 0 && errno != EEXIST) io_failure(root, "create");
+    StagingGuard staged{root / folder.filename()};
+    std::filesystem::remove_all(staged.path, ec);
+    if (::mkdir(staged.path.c_str(), 0755) != 0) io_failure(staged.path, "create");
+    std::vector<WrittenFile> written = write_unflushed(staged.path, files, fingerprint);
+    // The batched pass: every file was written before the first fsync, so the disk takes
+    // them in one flush rather than one per file.
+    for (WrittenFile& f : written) f.flush_and_close();
+    sync_folder(staged.path);
+    StagingGuard previous{root / (folder.filename().string() + ".previous")};
+    std::filesystem::remove_all(previous.path, ec);
+    if (::rename(folder.c_str(), previous.path.c_str()) != 0 && errno != ENOENT)
+        io_failure(folder, "replace");
+    if (::rename(staged.path.c_str(), folder.c_str()) != 0) io_failure(folder, "move");
+    staged.path.clear();
+    sync_folder(parent);
+    std::filesystem::remove_all(previous.path, ec);
+    previous.path.clear();
+    ::rmdir(root.c_str());  // fails, harmlessly, while another thread stages a folder in it
 }
 
 }  // namespace ewhflex

@@ -15,12 +15,64 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "sha256.hpp"
 
 namespace ewhflex {
 
 inline constexpr const char* MANIFEST_FILE = "manifest.json";
 inline constexpr const char* LOCK_FILE = ".ewhflex.lock";
+
+// A file written piece by piece into a staging folder (OutputDir::open_staged), so that a
+// table larger than memory (a sweep's combined tables) is never held whole.
+class StagedFile {
+  public:
+    StagedFile(std::filesystem::path path, std::string name);
+    ~StagedFile();  // closes the file if finish() was not reached (an error unwinding)
+    StagedFile(StagedFile&& other) noexcept;
+    StagedFile(const StagedFile&) = delete;
+    StagedFile& operator=(const StagedFile&) = delete;
+    StagedFile& operator=(StagedFile&&) = delete;
+
+    void append(std::string_view text);
+    // Writes what is buffered, flushes the file to the disk and closes it: its SHA-256.
+    std::string finish();
+    const std::string& name() const { return name_; }
+
+  private:
+    void write_buffer();
+
+    std::filesystem::path path_;
+    std::string name_;
+    int fd_ = -1;
+    std::string buffer_;
+    Sha256 sha_;
+};
+
+// A file of a folder written whole by write_folder_atomically().
+struct FolderFile {
+    std::string name;
+    std::string text;
+};
+
+// Writes `folder` (a sweep's case folder) in one durable commit: its files and their
+// manifest into a staging folder beside it, one fsync pass over them, then one rename that
+// replaces any previous `folder` and an fsync of the parent. A reader sees the complete new
+// folder or none (a previous one until the rename). The folder belongs to the engine: what
+// it held before is removed.
+void write_folder_atomically(const std::filesystem::path& folder,
+                             const std::vector<FolderFile>& files, const std::string& fingerprint);
+
+// The files of a complete folder made from `fingerprint` (empty: any), each read once and
+// checked against the manifest, in the manifest's order; throws std::runtime_error naming
+// the folder and what does not match otherwise.
+std::vector<FolderFile> read_committed_folder(const std::filesystem::path& dir,
+                                              const std::string& fingerprint);
+
+// Removes what dead processes left in `dir` (staging folders, .NAME.tmp-PID files).
+void remove_leftovers(const std::filesystem::path& dir);
 
 class OutputDir {
   public:
@@ -33,6 +85,9 @@ class OutputDir {
     OutputDir& operator=(const OutputDir&) = delete;
 
     void stage(const std::string& name, const std::string& content);
+    // A file to stage piece by piece; stage(file) finishes it and adds it to the commit.
+    StagedFile open_staged(const std::string& name) const;
+    void stage(StagedFile& file);
     // Moves the staged files into place and rewrites the manifest (with `fingerprint`, the
     // definition the files were made from); may be called again with more files.
     void commit(const std::string& fingerprint = {});
@@ -48,7 +103,6 @@ class OutputDir {
 
   private:
     void lock();
-    void clean_leftovers() const;
 
     std::filesystem::path dir_;
     std::filesystem::path staging_;

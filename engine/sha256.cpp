@@ -1,6 +1,7 @@
 // FIPS 180-4 SHA-256; small enough to keep instead of a crypto dependency.
 #include "sha256.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -47,21 +48,43 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
 
 }  // namespace
 
-std::string sha256_hex(std::string_view bytes) {
-    std::array<std::uint32_t, 8> h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                   0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-    std::string data(bytes);
-    const std::uint64_t bits = std::uint64_t(bytes.size()) * 8;
-    data.push_back(char(0x80));
-    while (data.size() % 64 != 56) data.push_back('\0');
-    for (int i = 7; i >= 0; --i) data.push_back(char((bits >> (8 * i)) & 0xff));
-    for (std::size_t off = 0; off < data.size(); off += 64)
-        compress(h, reinterpret_cast<const unsigned char*>(data.data() + off));
+void Sha256::compress_buffer() {
+    compress(h_, block_.data());
+    used_ = 0;
+}
+
+void Sha256::update(std::string_view bytes) {
+    length_ += bytes.size();
+    while (!bytes.empty()) {
+        const std::size_t n = std::min(bytes.size(), block_.size() - used_);
+        std::copy_n(bytes.data(), n, reinterpret_cast<char*>(block_.data()) + used_);
+        used_ += n;
+        bytes.remove_prefix(n);
+        if (used_ == block_.size()) compress_buffer();
+    }
+}
+
+std::string Sha256::hex() {
+    const std::uint64_t bits = length_ * 8;
+    block_[used_++] = 0x80;
+    if (used_ > 56) {
+        std::fill(block_.begin() + std::ptrdiff_t(used_), block_.end(), 0);
+        compress_buffer();
+    }
+    std::fill(block_.begin() + std::ptrdiff_t(used_), block_.begin() + 56, 0);
+    for (int i = 0; i < 8; ++i) block_[std::size_t(56 + i)] = (bits >> (8 * (7 - i))) & 0xff;
+    compress_buffer();
     static constexpr char HEX[] = "0123456789abcdef";
     std::string out;
-    for (std::uint32_t word : h)
+    for (std::uint32_t word : h_)
         for (int i = 28; i >= 0; i -= 4) out.push_back(HEX[(word >> i) & 0xf]);
     return out;
+}
+
+std::string sha256_hex(std::string_view bytes) {
+    Sha256 sha;
+    sha.update(bytes);
+    return sha.hex();
 }
 
 std::string sha256_file_hex(const std::filesystem::path& path) {

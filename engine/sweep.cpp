@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "cluster.hpp"
 #include "csv_write.hpp"
@@ -18,6 +18,7 @@
 #include "output_guard.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "run_files.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
@@ -80,14 +81,6 @@ std::string resolved_label(const Scenario& s, const std::string& dotted,
 
 std::string case_folder(int index) {
     return fmt::format("{:04d}", index);
-}
-
-// The rows of a per-case table with the case and swept values in front.
-void append_rows(std::string& out, const std::string& table_text, const std::string& prefix) {
-    std::istringstream lines(table_text);
-    std::string line;
-    std::getline(lines, line);  // header
-    while (std::getline(lines, line)) out += prefix + line + "\n";
 }
 
 // Product of the axis lengths, or an InputError when it exceeds MAX_SWEEP_CASES (checked at
@@ -232,6 +225,8 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
     return sweep;
 }
 
+namespace {
+
 std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
                                                       const std::filesystem::path& out_dir) {
     std::vector<std::filesystem::path> paths = run_output_paths(out_dir);
@@ -243,106 +238,177 @@ std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
     return paths;
 }
 
-void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
-               const kernels::Kernel& kernel, int threads, const SweepProgress& progress) {
-    refuse_outputs_that_are_inputs(sweep_output_paths(sweep, out_dir), sweep.inputs);
-    // Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs.
-    std::optional<OutputDir> owned;
-    if (cluster::is_root()) owned.emplace(out_dir);  // locked until the sweep ends
-    const std::filesystem::path definition_file = out_dir / "sweep.json";
+// A case folder is replaced whole when its case runs, so no input may lie in one.
+void refuse_inputs_in_case_folders(const Sweep& sweep, const std::filesystem::path& out_dir) {
+    std::error_code ec;
+    const std::filesystem::path cases = std::filesystem::weakly_canonical(out_dir / "cases", ec);
+    for (const auto& input : sweep.inputs) {
+        const auto in = std::filesystem::weakly_canonical(input, ec).lexically_relative(cases);
+        if (!ec && !in.empty() && *in.begin() != ".." && *in.begin() != ".")
+            throw InputError(input.string(), 0, 0,
+                             "is an input of this sweep and lies in its case folders (" +
+                                 printable((out_dir / "cases").string()) +
+                                 "), which the sweep replaces; expected an output folder (--out) "
+                                 "that holds none of the sweep's inputs (nothing was written)");
+    }
+}
+
+// Rank 0: refuses a folder holding another sweep definition, then writes sweep.json.
+void write_definition(const Sweep& sweep, OutputDir& top) {
+    const std::filesystem::path definition_file = top.path() / "sweep.json";
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
+        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
+        if (previous.is_discarded() ||
+            previous.value("definition_sha256", "") != sweep.definition_sha256)
+            throw InputError(top.path().string(), 0, 0,
+                             "holds results of a different sweep definition (sweep.json "
+                             "differs: parameters, data or overrides changed); refusing to mix "
+                             "old and new results: use another --out folder or remove this one");
+    }
     nlohmann::ordered_json definition;
     definition["sweep"] = sweep.file.string();
     definition["definition_sha256"] = sweep.definition_sha256;
     definition["axes"] = sweep.axes;
     definition["cases"] = sweep.cases.size();
-    std::error_code ec;
-    if (owned && std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
-        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
-        if (previous.is_discarded() ||
-            previous.value("definition_sha256", "") != sweep.definition_sha256)
-            throw InputError(out_dir.string(), 0, 0,
-                             "holds results of a different sweep definition (sweep.json "
-                             "differs: parameters, data or overrides changed); refusing to mix "
-                             "old and new results: use another --out folder or remove this one");
-    }
-    if (owned) {
-        owned->stage(
-            "sweep.json",
-            definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-        owned->commit(sweep.definition_sha256);
-    }
+    top.stage("sweep.json",
+              definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    top.commit(sweep.definition_sha256);
+}
 
-    // The cases whose folder does not hold their finished, matching results run; each rank
-    // keeps its own cache of simulations shared between the cases it runs.
-    const int total = int(sweep.cases.size());
-    int done = 0;
+// Rank 0: the cases whose folder does not hold their finished, matching results; the others
+// are reported as skipped.
+std::vector<int> cases_to_run(const Sweep& sweep, const std::filesystem::path& out_dir,
+                              const SweepProgress& progress, int& done) {
     std::vector<int> todo;
-    if (owned)
-        for (const SweepCase& c : sweep.cases) {
-            if (!OutputDir::incomplete(out_dir / "cases" / case_folder(c.index), c.fingerprint)) {
-                if (progress.on_case_done) progress.on_case_done(c, true, ++done, total);
-            } else {
-                todo.push_back(c.index);
-            }
+    for (const SweepCase& c : sweep.cases) {
+        if (!OutputDir::incomplete(out_dir / "cases" / case_folder(c.index), c.fingerprint)) {
+            if (progress.on_case_done)
+                progress.on_case_done(c, true, ++done, int(sweep.cases.size()));
+        } else {
+            todo.push_back(c.index);
         }
-    SimulationCache cache;
-    CaseWork work;
-    work.stop = progress.cancel;
-    work.run = [&](int index) {
-        const SweepCase& c = sweep.cases[std::size_t(index)];
-        const auto start = std::chrono::steady_clock::now();
-        Progress simulations;
-        simulations.cancel = progress.cancel;
-        if (progress.on_simulation_done)
-            simulations.on_simulation_done = [&](int finished, int simulations_total) {
-                progress.on_simulation_done(c, finished, simulations_total);
-            };
-        const ModelRun r = run_model(c.scenario, c.inputs, kernel, simulations, &cache);
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        OutputDir out(out_dir / "cases" / case_folder(c.index));
-        const TableContext context{
-            c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}};
-        for (const OutputTable* t : output_tables_for(c.scenario))
-            out.stage(std::string(t->name), table_text(*t, context));
-        out.commit(c.fingerprint);
-    };
-    work.on_done = [&](int index, int) {
-        if (progress.on_case_done)
-            progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done, total);
-    };
-    run_cases(todo, work);
-    if (!owned) return;
-    OutputDir& top = *owned;
+    }
+    return todo;
+}
 
-    // The combined tables, assembled from the case folders in case order: the same bytes
-    // whether the cases ran in this invocation or an earlier one.
+// Runs one case and writes its folder in one durable commit.
+void run_case(const SweepCase& c, const std::filesystem::path& out_dir,
+              const kernels::Kernel& kernel, int threads, const SweepProgress& progress,
+              SimulationCache& cache) {
+    const auto start = std::chrono::steady_clock::now();
+    Progress simulations;
+    simulations.cancel = progress.cancel;
+    if (progress.on_simulation_done)
+        simulations.on_simulation_done = [&](int finished, int simulations_total) {
+            progress.on_simulation_done(c, finished, simulations_total);
+        };
+    const ModelRun r = run_model(c.scenario, c.inputs, kernel, simulations, &cache);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<FolderFile> files;
+    for (RunFile& f :
+         run_files(c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}))
+        files.push_back({std::move(f.name), std::move(f.text)});
+    write_folder_atomically(out_dir / "cases" / case_folder(c.index), files, c.fingerprint);
+}
+
+// The text of a case's table without its header line.
+std::string_view rows_of(const std::string& table_text) {
+    const auto end_of_header = table_text.find('\n');
+    return end_of_header == std::string::npos
+               ? std::string_view()
+               : std::string_view(table_text).substr(end_of_header + 1);
+}
+
+// Appends the rows of a case's table with the case and swept values in front.
+void append_rows(StagedFile& out, std::string_view rows, const std::string& prefix) {
+    while (!rows.empty()) {
+        const auto end = rows.find('\n');
+        const std::string_view line = rows.substr(0, end);
+        out.append(prefix);
+        out.append(line);
+        out.append("\n");
+        rows.remove_prefix(end == std::string_view::npos ? rows.size() : end + 1);
+    }
+}
+
+// Rank 0: cases.csv and the combined tables, streamed from the case folders in case order
+// (one folder in memory at a time): the same bytes whether the cases ran in this invocation
+// or an earlier one, and memory that does not grow with the case count.
+void write_combined_tables(const Sweep& sweep, OutputDir& top) {
     std::string columns = "case";
     for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
-    std::string cases = columns + "\n";
     // Every case writes the same tables: [activation]'s presence is not a sweep axis.
     std::vector<const OutputTable*> tables;
     if (!sweep.cases.empty())
         for (const OutputTable* t : output_tables_for(sweep.cases.front().scenario))
             if (t->combined) tables.push_back(t);
-    std::vector<std::string> combined;
-    for (const OutputTable* t : tables)
-        combined.push_back(columns + "," + std::string(t->columns) + "\n");
+    StagedFile cases = top.open_staged("cases.csv");
+    cases.append(columns + "\n");
+    std::vector<StagedFile> combined;
+    combined.reserve(tables.size());
+    for (const OutputTable* t : tables) {
+        combined.emplace_back(top.open_staged(std::string(t->name)));
+        combined.back().append(columns + "," + std::string(t->columns) + "\n");
+    }
     for (const SweepCase& c : sweep.cases) {
         std::string prefix = std::to_string(c.index);
         for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
-        cases += prefix + "\n";
-        const std::filesystem::path folder = out_dir / "cases" / case_folder(c.index);
-        if (auto problem = OutputDir::incomplete(folder, c.fingerprint))
-            throw std::runtime_error("case folder " + folder.string() +
-                                     " changed during the sweep: " + *problem);
-        for (std::size_t t = 0; t < tables.size(); ++t)
-            append_rows(combined[t], read_file(folder / tables[t]->name), prefix + ",");
+        cases.append(prefix + "\n");
+        const std::filesystem::path folder = top.path() / "cases" / case_folder(c.index);
+        std::vector<FolderFile> files;
+        try {
+            files = read_committed_folder(folder, c.fingerprint);
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error("case folder changed during the sweep: " +
+                                     std::string(e.what()));
+        }
+        for (std::size_t t = 0; t < tables.size(); ++t) {
+            const auto file = std::find_if(files.begin(), files.end(), [&](const FolderFile& f) {
+                return f.name == tables[t]->name;
+            });
+            if (file == files.end())
+                throw std::runtime_error("case folder " + folder.string() + " has no " +
+                                         std::string(tables[t]->name));
+            append_rows(combined[t], rows_of(file->text), prefix + ",");
+        }
     }
-    top.stage("cases.csv", cases);
-    for (std::size_t t = 0; t < tables.size(); ++t)
-        top.stage(std::string(tables[t]->name), combined[t]);
+    top.stage(cases);
+    for (StagedFile& f : combined) top.stage(f);
     top.commit(sweep.definition_sha256);
+}
+
+}  // namespace
+
+void run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
+               const kernels::Kernel& kernel, int threads, const SweepProgress& progress) {
+    refuse_outputs_that_are_inputs(sweep_output_paths(sweep, out_dir), sweep.inputs);
+    refuse_inputs_in_case_folders(sweep, out_dir);
+    // Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs.
+    std::optional<OutputDir> owned;
+    int done = 0;
+    std::vector<int> todo;
+    if (cluster::is_root()) {
+        owned.emplace(out_dir);  // locked until the sweep ends
+        write_definition(sweep, *owned);
+        remove_leftovers(out_dir / "cases");  // staging folders of dead processes
+        todo = cases_to_run(sweep, out_dir, progress, done);
+    }
+    // Each rank keeps its own cache of simulations shared between the cases it runs.
+    SimulationCache cache;
+    CaseWork work;
+    work.stop = progress.cancel;
+    work.run = [&](int index) {
+        run_case(sweep.cases[std::size_t(index)], out_dir, kernel, threads, progress, cache);
+    };
+    work.on_done = [&](int index, int) {
+        if (progress.on_case_done)
+            progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done,
+                                  int(sweep.cases.size()));
+    };
+    run_cases(todo, work);
+    if (owned) write_combined_tables(sweep, *owned);
 }
 
 }  // namespace ewhflex
