@@ -22,6 +22,7 @@ std::vector<FlexPoint> flexibility_with_interval(const Scenario& s, const AreaPr
         for (const auto& rp : replica_points) raw.push_back(rp[i].raw_min_mw);
         const double half = interval.half_width(raw);
         const double centre = points[i].raw_min_mw - interval.bias(raw, points[i].raw_min_mw);
+        points[i].raw_corrected_mw = centre;
         points[i].raw_lo_mw = centre - half;
         points[i].raw_hi_mw = centre + half;
     }

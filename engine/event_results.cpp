@@ -121,6 +121,7 @@ std::vector<EventResult> EventAccumulator::results(const std::vector<int>& month
                 const double half = interval.half_width(replica_delivered);
                 const double centre =
                     r.delivered_mw - interval.bias(replica_delivered, r.delivered_mw);
+                r.delivered_corrected_mw = centre;
                 r.delivered_lo_mw = centre - half;
                 r.delivered_hi_mw = centre + half;
                 r.delta_se_mw.resize(n);

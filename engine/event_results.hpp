@@ -20,8 +20,11 @@ struct EventResult {
     EventSpec spec;
     double potential_mw = 0.0;  // Delta P of the steady operating conditions, same tau and window
     double delivered_mw = 0.0;  // min over the window of s * delta
-    double delivered_lo_mw = 0.0, delivered_hi_mw = 0.0;  // 95 % interval from the replicas
-    double delivered_mean_mw = 0.0;                       // mean over the window of s * delta
+    // delivered_mw corrected for the bias of a window minimum, and its 95 % interval from the
+    // replicas, centred on it (docs/model.md §19, as for Delta P in §16).
+    double delivered_corrected_mw = 0.0;
+    double delivered_lo_mw = 0.0, delivered_hi_mw = 0.0;
+    double delivered_mean_mw = 0.0;  // mean over the window of s * delta
     double window_energy_mwh = 0.0;
     double rebound_peak_mw = 0.0;
     double rebound_energy_mwh = 0.0;

@@ -12,12 +12,12 @@ std::string events_rows(const Scenario& s, const ModelRun& r) {
     for (const EventResult& e : r.events)
         out += fmt::format(
             "{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.6f},"
-            "{:.6f},{:.6f}\n",
+            "{:.6f},{:.6f},{:.6f}\n",
             csv_cell(s.areas[e.area]), e.month, direction_kind(e.spec.direction).name,
             e.spec.start_min, e.spec.window_min, e.potential_mw, e.delivered_mw, e.delivered_lo_mw,
             e.delivered_hi_mw, e.delivered_mean_mw, e.window_energy_mwh, e.rebound_peak_mw,
             e.rebound_energy_mwh, e.recovery_min, e.net_energy_mwh, e.cold_share_base,
-            e.cold_share_event);
+            e.cold_share_event, e.delivered_corrected_mw);
     return out;
 }
 

@@ -14,10 +14,13 @@ struct FlexPoint {
     double flex_mw;     // max(0, raw_min_mw)
     double energy_mwh;  // integral of the margin over the window (MWh), Sec. II.B's energy view
     double raw_min_mw;  // min over t = start .. start + window - 1 (mod 1440) of the margin
-    // 95 % interval of raw_min_mw from the replicas (NaN with one replica); the interval of
-    // flex_mw is the same clipped at zero.
+    // raw_min_mw corrected for the bias of a window minimum, and its 95 % interval from the
+    // replicas (NaN with one replica), which is centred on it (docs/model.md §16); the flex_
+    // values are the same clipped at zero, so flex_lo <= flex_corrected <= flex_hi.
+    double raw_corrected_mw = 0.0;
     double raw_lo_mw = 0.0;
     double raw_hi_mw = 0.0;
+    double flex_corrected_mw() const { return clip(raw_corrected_mw); }
     double flex_lo_mw() const { return clip(raw_lo_mw); }
     double flex_hi_mw() const { return clip(raw_hi_mw); }
 

@@ -34,15 +34,16 @@ const std::vector<OutputTable>& output_tables() {
          [](const Scenario& s, const Inputs&) { return area_months(s) * 1440; }, 90},
         {"flexibility.csv",
          "area,month,direction,window_min,start_min,flex_mw,raw_min_mw,flex_lo_mw,flex_hi_mw,"
-         "energy_mwh",
-         "ΔP± per window and start (`up`/`down`) with its 95 % interval; `raw_min_mw` is the "
-         "unclipped minimum",
+         "energy_mwh,flex_corrected_mw",
+         "ΔP± per window and start (`up`/`down`): `flex_mw` the paper's estimate, `raw_min_mw` "
+         "the unclipped minimum, `flex_corrected_mw` the bias-corrected estimate and "
+         "`flex_lo_mw` … `flex_hi_mw` its 95 % interval",
          true, [](const TableContext& c) { return flexibility_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
              return area_months(s) * DIRECTION_KINDS.size() * s.windows_min.size() *
                     std::uint64_t(1440 / s.start_step_min);
          },
-         85},
+         95},
         {"subaggregates.csv",
          "area,zone,class,month,nominal_mw,t0min_c,tsp_min_unclamped_c,tsp_min_c,duty_base,"
          "duty_max,duty_min,cold_share_base,cold_share_max,cold_share_min",
@@ -67,12 +68,14 @@ const std::vector<OutputTable>& output_tables() {
         {"events.csv",
          "area,month,direction,start_min,window_min,potential_mw,delivered_mw,delivered_lo_mw,"
          "delivered_hi_mw,delivered_mean_mw,window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,"
-         "recovery_min,net_energy_mwh,cold_share_base,cold_share_event",
-         "per activation event (with `[activation]`): delivered power and its 95 % interval "
-         "beside the potential ΔP±, window, rebound and net energies, recovery, cold shares",
+         "recovery_min,net_energy_mwh,cold_share_base,cold_share_event,delivered_corrected_mw",
+         "per activation event (with `[activation]`): delivered power (`delivered_mw`; "
+         "`delivered_corrected_mw` bias-corrected, with its 95 % interval `delivered_lo_mw` … "
+         "`delivered_hi_mw`) beside the potential ΔP±, window, rebound and net energies, "
+         "recovery, cold shares",
          true, [](const TableContext& c) { return events_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * events_per_area_month(s); },
-         150, has_events},
+         160, has_events},
         {"activation.csv",
          "area,month,direction,start_min,window_min,minute,base_mw,event_mw,delta_mw,delta_se_mw",
          "per event and minute since τ (with `[activation]`): base and event power, their "

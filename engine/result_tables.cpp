@@ -34,10 +34,10 @@ std::string flexibility_rows(const Scenario& s, const ModelRun& r) {
     for (const AreaMonth& am : r.area_months)
         for (const DirectionKind& d : DIRECTION_KINDS)
             for (const FlexPoint& p : am.flex[std::size_t(d.direction)])
-                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
+                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
                                    csv_cell(s.areas[am.area]), am.month, d.name, p.window_min,
                                    p.start_min, p.flex_mw, p.raw_min_mw, p.flex_lo_mw(),
-                                   p.flex_hi_mw(), p.energy_mwh);
+                                   p.flex_hi_mw(), p.energy_mwh, p.flex_corrected_mw());
     return out;
 }
 

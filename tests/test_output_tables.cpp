@@ -113,6 +113,7 @@ TEST(OutputTables, EventTablesHoldEachResultUnderItsColumn) {
         {"delivered_mw", [](const EventResult& e) { return e.delivered_mw; }},
         {"delivered_lo_mw", [](const EventResult& e) { return e.delivered_lo_mw; }},
         {"delivered_hi_mw", [](const EventResult& e) { return e.delivered_hi_mw; }},
+        {"delivered_corrected_mw", [](const EventResult& e) { return e.delivered_corrected_mw; }},
         {"delivered_mean_mw", [](const EventResult& e) { return e.delivered_mean_mw; }},
         {"window_energy_mwh", [](const EventResult& e) { return e.window_energy_mwh; }},
         {"rebound_peak_mw", [](const EventResult& e) { return e.rebound_peak_mw; }},
@@ -145,6 +146,42 @@ TEST(OutputTables, EventTablesHoldEachResultUnderItsColumn) {
             expect_written(minutes["delta_se_mw"][row], e.delta_se_mw[m], "delta_se_mw");
         }
     EXPECT_EQ(row, minutes["minute"].size());
+}
+
+// Every 95 % interval of a run's tables contains the bias-corrected estimate written beside it
+// (docs/model.md §16, §19), read back by column name from the tables a run writes. The paper's
+// estimates (flex_mw, delivered_mw) are not centred on the interval: some flex_mw of this run
+// lie outside theirs, and delivered_mw differs from the corrected value, so a table
+// that wrote the paper's estimate under the corrected column fails here.
+TEST(OutputTables, EveryIntervalContainsTheCorrectedEstimateBesideIt) {
+    Scenario s = with_events();
+    s.heaters = 640;  // 10 blocks: 10 replicas
+    const Inputs& in = test::paper_inputs();
+    const ModelRun r = run_model(s, in, kernels::select_kernel(""));
+    const TableContext context{s, in, r, {1, 1, "reference", 0.0}};
+    struct Checked {
+        const char* table;
+        const char *paper, *corrected, *lo, *hi;
+    };
+    for (const Checked& c :
+         {Checked{"flexibility.csv", "flex_mw", "flex_corrected_mw", "flex_lo_mw", "flex_hi_mw"},
+          Checked{"events.csv", "delivered_mw", "delivered_corrected_mw", "delivered_lo_mw",
+                  "delivered_hi_mw"}}) {
+        auto cells = cells_by_column(table_text(output_table(c.table), context));
+        ASSERT_FALSE(cells[c.corrected].empty()) << c.table;
+        int paper_outside = 0, paper_differs = 0;
+        for (std::size_t i = 0; i < cells[c.corrected].size(); ++i) {
+            const double lo = number(cells[c.lo][i]), hi = number(cells[c.hi][i]);
+            const double corrected = number(cells[c.corrected][i]);
+            const double paper = number(cells[c.paper][i]);
+            EXPECT_LE(lo, corrected) << c.table << " row " << i + 2;
+            EXPECT_LE(corrected, hi) << c.table << " row " << i + 2;
+            paper_outside += paper < lo || paper > hi;
+            paper_differs += paper != corrected;
+        }
+        EXPECT_GT(paper_differs, 0) << c.table;
+        if (c.table == std::string("flexibility.csv")) EXPECT_GT(paper_outside, 0);
+    }
 }
 
 // The Python module's files are those a run writes: every table of the registry the scenario

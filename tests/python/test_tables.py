@@ -109,8 +109,18 @@ def test_a_tqdm_bar_works_as_progress():
     assert f"{bar.total}/{bar.total}" in text.getvalue()
 
 
+def test_every_interval_contains_the_corrected_estimate(small_result):
+    f = small_result.flexibility
+    assert f["flex_lo_mw"].notna().all()
+    assert (f["flex_lo_mw"] <= f["flex_corrected_mw"]).all()
+    assert (f["flex_corrected_mw"] <= f["flex_hi_mw"]).all()
+    assert small_result.to_xarray().flex_corrected_mw.attrs["units"] == "MW"
+
+
 def test_nan_stays_nan_and_names_stay_names():
     r = ewhflex.run(small_scenario().set("run.replicas", 1), months=[2], areas=["Sicily"])
     assert r.flexibility["flex_lo_mw"].isna().all()
+    # one replica: no correction
+    assert r.flexibility["flex_corrected_mw"].equals(r.flexibility["flex_mw"])
     assert r.flexibility["area"].eq("Sicily").all()
     assert not math.isnan(r.flexibility["flex_mw"].iloc[0])

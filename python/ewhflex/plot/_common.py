@@ -11,7 +11,8 @@ SUBAGG_CSV = "subaggregates.csv"
 
 # Columns this script reads from each CSV (other columns are ignored).
 FLEX_REQUIRED = ("area", "month", "direction", "window_min", "start_min", "flex_mw", "raw_min_mw")
-FLEX_OPTIONAL = ("flex_lo_mw", "flex_hi_mw")
+# The band is drawn with the estimate it contains: the bias-corrected one (docs/model.md §16).
+FLEX_OPTIONAL = ("flex_lo_mw", "flex_hi_mw", "flex_corrected_mw")
 PROFILES_REQUIRED = ("area", "month", "minute", "base_mw", "max_mw", "min_mw")
 PROFILES_OPTIONAL = ("base_se_mw", "max_se_mw", "min_se_mw")
 SUBAGG_REQUIRED = ("area", "zone", "class", "month", "nominal_mw",

@@ -81,12 +81,21 @@ def read_csv(path, required, optional=()):
 def load_flexibility(path):
     """-> {area: {direction: {month: {window: [(start_min, flex, lo, hi), ...]}}}}, has_band"""
     rows, opt = read_csv(path, FLEX_REQUIRED, FLEX_OPTIONAL)
-    has_band = "flex_lo_mw" in opt and "flex_hi_mw" in opt
+    has_band = band_present(opt)
     return flex_from_rows(rows, path, has_band), has_band
 
 
+def band_present(optional_columns):
+    """Whether a flexibility table has the interval and the bias-corrected estimate it is
+    centred on (older tables have the interval alone: it is then not drawn)."""
+    return all(c in optional_columns for c in FLEX_OPTIONAL)
+
+
 def flex_from_rows(rows, path, has_band):
-    """(lineno, row) pairs of one run -> {area: {direction: {month: {window: [...]}}}}"""
+    """(lineno, row) pairs of one run -> {area: {direction: {month: {window: [...]}}}}
+
+    With a band, `flex` is the bias-corrected estimate (flex_corrected_mw), which the band
+    contains; without, the paper's estimate flex_mw."""
     data, seen = {}, {}
     for ln, r in rows:
         area = r["area"].strip()
@@ -97,6 +106,9 @@ def flex_from_rows(rows, path, has_band):
         window = _parse_int(r["window_min"], path, ln, "window_min")
         start = _parse_float(r["start_min"], path, ln, "start_min")
         flex = _parse_float(r["flex_mw"], path, ln, "flex_mw")
+        if has_band:
+            flex = _parse_float(r["flex_corrected_mw"], path, ln, "flex_corrected_mw",
+                                optional=True)
         _parse_float(r["raw_min_mw"], path, ln, "raw_min_mw", optional=True)  # validated, not drawn
         lo = _parse_float(r.get("flex_lo_mw"), path, ln, "flex_lo_mw", optional=True) if has_band else math.nan
         hi = _parse_float(r.get("flex_hi_mw"), path, ln, "flex_hi_mw", optional=True) if has_band else math.nan

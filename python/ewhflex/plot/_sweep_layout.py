@@ -132,7 +132,8 @@ def _sens_dir_title(direction, window):
 def _band_handle():
     from matplotlib.lines import Line2D
     return Line2D([], [], color="#555555", marker="|", markersize=12, linestyle="none",
-                  label="error bar: flex_lo_mw … flex_hi_mw at the peak start")
+                  label="error bar: 95 % interval flex_lo_mw … flex_hi_mw of the "
+                        "bias-corrected peak flex_corrected_mw")
 
 
 def _zero_floor(ax):

@@ -7,9 +7,9 @@ Per area:
       event power, the window shaded, and the potential (base +- Delta P of the steady
       operating conditions) over the window for comparison;
   event_delivered_<area>
-      delivered (solid, min over the window of the signed deviation) and potential
-      (dashed) against the start time, one panel per month and direction, one colour per
-      window;
+      delivered (solid: the bias-corrected min over the window of the signed deviation,
+      delivered_corrected_mw, inside its 95 % band) and potential (dashed) against the start
+      time, one panel per month and direction, one colour per window;
   event_rebound_<area>
       rebound peak and rebound energy after the window against the start time.
 
@@ -18,6 +18,7 @@ The chosen events of event_response are, per direction, the 4-hour evening produ
 """
 
 import csv
+import math
 import os
 from collections import defaultdict
 
@@ -48,6 +49,8 @@ def load(run_dir):
         for k in ("potential_mw", "delivered_mw", "delivered_lo_mw", "delivered_hi_mw",
                   "rebound_peak_mw", "rebound_energy_mwh"):
             e[k] = float(r[k])
+        # The band's centre; a table written before the column existed has the band alone.
+        e["delivered_corrected_mw"] = float(r.get("delivered_corrected_mw") or "nan")
         events[e["area"]][e["month"]].append(e)
     return events
 
@@ -146,11 +149,17 @@ def plot_delivered(plt, saver, area, slug, by_month):
             for k, (window, evs) in enumerate(_by_window(by_month[month], direction).items()):
                 x = [e["start_min"] / 60.0 for e in evs]
                 c = colours[k % len(colours)]
-                ax.plot(x, [e["delivered_mw"] for e in evs], color=c, marker=".",
-                        label=f"delivered, Δt = {window} min")
-                ax.fill_between(x, [e["delivered_lo_mw"] for e in evs],
-                                [e["delivered_hi_mw"] for e in evs], color=c, alpha=0.2,
-                                linewidth=0)
+                corrected = [e["delivered_corrected_mw"] for e in evs]
+                if all(math.isfinite(e[k]) for e in evs
+                       for k in ("delivered_corrected_mw", "delivered_lo_mw", "delivered_hi_mw")):
+                    ax.plot(x, corrected, color=c, marker=".",
+                            label=f"delivered (bias-corrected, 95 % band), Δt = {window} min")
+                    ax.fill_between(x, [e["delivered_lo_mw"] for e in evs],
+                                    [e["delivered_hi_mw"] for e in evs], color=c, alpha=0.2,
+                                    linewidth=0)
+                else:
+                    ax.plot(x, [e["delivered_mw"] for e in evs], color=c, marker=".",
+                            label=f"delivered, Δt = {window} min")
                 ax.plot(x, [e["potential_mw"] for e in evs], color=c, linestyle="--",
                         label=f"potential ΔP, Δt = {window} min")
             ax.axhline(0.0, color="#888888", linewidth=0.8)
@@ -158,7 +167,8 @@ def plot_delivered(plt, saver, area, slug, by_month):
     fig.suptitle(f"{area}: delivered vs potential flexibility")
     fig.tight_layout()
     saver.save(fig, f"event_delivered_{slug}", area,
-               "delivered (with 95 % interval) vs potential flexibility against the start time")
+               "delivered (bias-corrected, with its 95 % interval) vs potential flexibility "
+               "against the start time")
 
 
 def plot_rebound(plt, saver, area, slug, by_month):

@@ -1,5 +1,7 @@
 """The paper's Figs. 3-6: upward and downward flexibility against time of day, one panel
-per month, one line per window."""
+per month, one line per window. With replicas the line is the bias-corrected estimate
+(flex_corrected_mw) inside its 95 % band (flex_lo_mw … flex_hi_mw), docs/model.md §16;
+with one replica it is the paper's estimate flex_mw."""
 
 import math
 import sys
@@ -48,11 +50,14 @@ def plot_flex(plt, saver, area, slug, by_dir, has_band, directions=tuple(DIRECTI
                           label=f"Δt = {w} min") for w in windows]
         if band_drawn:
             handles.append(Patch(facecolor="#888888", alpha=0.3,
-                                 label="band: flex_lo_mw … flex_hi_mw"))
+                                 label="lines: bias-corrected flex_corrected_mw; "
+                                       "band: its 95 % interval flex_lo_mw … flex_hi_mw"))
         ncol = min(len(handles), 5)
         fig.legend(handles=handles, loc="lower center", ncol=ncol, frameon=False, fontsize=11)
         finish_layout(fig, math.ceil(len(handles) / ncol))
         kind = "Upward" if direction == "up" else "Downward"
+        estimate = ("the bias-corrected estimate with its 95 % band" if band_drawn
+                    else "the paper's estimate")
         saver.save(fig, f"flex_{direction}_{slug}", area,
-                   f"{kind} flexibility vs. time of day, one panel per month, one line per window",
-                   tight=False)
+                   f"{kind} flexibility vs. time of day ({estimate}), one panel per month, "
+                   "one line per window", tight=False)

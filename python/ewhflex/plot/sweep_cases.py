@@ -8,7 +8,7 @@ import re
 import sys
 
 from ._common import FLEX_OPTIONAL, FLEX_REQUIRED, InputError, SERIES_COLOURS
-from ._read import _parse_int, flex_from_rows, read_csv
+from ._read import _parse_int, band_present, flex_from_rows, read_csv
 
 
 CASES_CSV = "cases.csv"
@@ -149,7 +149,7 @@ def load_sweep_flexibility(path, cases):
     """Combined flexibility.csv -> {case: flex data as load_flexibility}, has_band."""
     required = ("case",) + tuple(cases.axes) + FLEX_REQUIRED
     rows, opt = read_csv(path, required, FLEX_OPTIONAL)
-    has_band = "flex_lo_mw" in opt and "flex_hi_mw" in opt
+    has_band = band_present(opt)
     by_case = {}
     for ln, r in rows:
         case = _parse_int(r["case"], path, ln, "case")
@@ -169,7 +169,8 @@ def load_sweep_flexibility(path, cases):
 
 
 def peak_of(series):
-    """(start, flex, lo, hi) of the largest finite flex_mw (earliest start on ties), or None."""
+    """(start, flex, lo, hi) of the largest finite flex (flex_corrected_mw with a band, else
+    flex_mw; earliest start on ties), or None."""
     best = None
     for rec in series:
         if math.isfinite(rec[1]) and (best is None or rec[1] > best[1]):
