@@ -99,6 +99,17 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
     return std::size_t(total);
 }
 
+// The inputs of a case: those of an earlier case read from the same bytes, or `in`. What
+// load_inputs() reads depends on the files alone (the scenario only checks it).
+std::shared_ptr<const Inputs> shared_inputs(
+    Inputs in, std::map<std::string, std::shared_ptr<const Inputs>>& loaded) {
+    std::string key;
+    for (const auto& c : in.checksums) key += c.role + " " + c.path + " " + c.sha256 + "\n";
+    auto& shared = loaded[key];
+    if (!shared) shared = std::make_shared<const Inputs>(std::move(in));
+    return shared;
+}
+
 }  // namespace
 
 std::string case_values(const Sweep& sweep, const SweepCase& c) {
@@ -179,6 +190,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         }
 
     std::string definition = fmt::format("axes={}\n", fmt::join(sweep.axes, ";"));
+    std::map<std::string, std::shared_ptr<const Inputs>> loaded;
     for (std::size_t index = 0; index < total; ++index) {
         toml::table table = base;
         SweepCase c{int(index), {}, {}, {}, {}};
@@ -199,7 +211,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         try {
             c.scenario = scenario_from_table(table, base_path);
             adjust(c.scenario);
-            c.inputs = load_inputs(c.scenario);
+            c.inputs = shared_inputs(load_inputs(c.scenario), loaded);
         } catch (const InputError& e) {
             const std::string context = fmt::format("case {} ({})", index, fmt::join(which, ", "));
             // A value the sweep file set is reported at its line there; anything else where it
@@ -212,13 +224,16 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         }
         for (std::size_t a = 0; a < axis_values.size(); ++a)
             c.values.push_back(resolved_label(c.scenario, sweep.axes[a], axis_display[a][pick[a]]));
-        for (const auto& checksum : c.inputs.checksums)
+        for (const auto& checksum : c.inputs->checksums)
             if (std::find(sweep.inputs.begin(), sweep.inputs.end(), checksum.path) ==
                 sweep.inputs.end())
                 sweep.inputs.emplace_back(checksum.path);
-        c.fingerprint = run_fingerprint(c.scenario, c.inputs);
+        c.fingerprint = run_fingerprint(c.scenario, *c.inputs);
         definition += c.fingerprint + "\n";
-        sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, c.inputs);
+        sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, *c.inputs);
+        // Where each key was set serves the messages of the checks above, which the case has
+        // passed; kept for 10^4 cases it would be most of a sweep's memory.
+        c.scenario.sources.clear();
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);
@@ -303,12 +318,12 @@ void run_case(const SweepCase& c, const std::filesystem::path& out_dir,
         simulations.on_simulation_done = [&](int finished, int simulations_total) {
             progress.on_simulation_done(c, finished, simulations_total);
         };
-    const ModelRun r = run_model(c.scenario, c.inputs, kernel, simulations, &cache);
+    const ModelRun r = run_model(c.scenario, *c.inputs, kernel, simulations, &cache);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<FolderFile> files;
     for (RunFile& f :
-         run_files(c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}))
+         run_files(c.scenario, *c.inputs, r, {threads, threads, std::string(kernel.name), wall}))
         files.push_back({std::move(f.name), std::move(f.text)});
     write_folder_atomically(out_dir / "cases" / case_folder(c.index), files, c.fingerprint);
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,9 @@ struct SweepCase {
     // round-trip numbers; data files as written in the sweep file.
     std::vector<std::string> values;
     Scenario scenario;
-    Inputs inputs;
+    // Shared by the cases whose data files have the same bytes, so that a sweep's memory does
+    // not grow with its case count.
+    std::shared_ptr<const Inputs> inputs;
     // SHA-256 of everything the case's results depend on: the engine version, every resolved
     // parameter (so the command-line overrides too) and the bytes of every input file.
     std::string fingerprint;

@@ -358,8 +358,8 @@ TEST(ScenarioParams, EveryParameterIsASweepAxis) {
         ASSERT_EQ(sweep.cases.size(), 2u);
         EXPECT_EQ(param_value_json(p, sweep.cases[0].scenario), param_value_json(p, paper));
         EXPECT_EQ(param_value_json(p, sweep.cases[1].scenario), param_value_json(p, alt));
-        EXPECT_NE(parameters_key(sweep.cases[0].scenario, sweep.cases[0].inputs, false),
-                  parameters_key(sweep.cases[1].scenario, sweep.cases[1].inputs, false));
+        EXPECT_NE(parameters_key(sweep.cases[0].scenario, *sweep.cases[0].inputs, false),
+                  parameters_key(sweep.cases[1].scenario, *sweep.cases[1].inputs, false));
     }
 }
 

@@ -8,6 +8,8 @@
 #include "data_location.hpp"
 #include "file_access.hpp"
 #include "model_run.hpp"
+#include "output_dir.hpp"
+#include "sha256.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
 
@@ -134,6 +136,95 @@ TEST(Sweep, CasesThatDifferOnlyInAreasShareSimulations) {
     for (std::size_t t = 0; t < fresh.types.size(); ++t)
         EXPECT_EQ(cached.tallies(t, 0, BASE).on, fresh.tallies(t, 0, BASE).on);
     EXPECT_EQ(cached.area_months[0].flex[0][5].flex_mw, fresh.area_months[0].flex[0][5].flex_mw);
+}
+
+// A case folder is written in one durable commit (write_folder_atomically): afterwards it
+// holds exactly the new files and their manifest, whatever it held before, and nothing is
+// left staged beside it; a file edited afterwards makes it unreadable, naming the file.
+TEST(SweepCaseFolder, IsReplacedWholeInOneCommitAndReadBackAgainstItsManifest) {
+    test::TempDir dir;
+    const auto folder = dir.path() / "cases" / "0003";
+    std::filesystem::create_directories(folder);
+    dir.write("cases/0003/profiles.csv", "half-written");
+    dir.write("cases/0003/stale.csv", "from an older engine");
+    const std::vector<FolderFile> files{{"profiles.csv", "a,b\n1,2\n"}, {"run.json", "{}\n"}};
+    write_folder_atomically(folder, files, "fp");
+    EXPECT_EQ(OutputDir::incomplete(folder, "fp"), std::nullopt);
+    EXPECT_FALSE(std::filesystem::exists(folder / "stale.csv"));
+    std::vector<std::string> beside;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path() / "cases"))
+        beside.push_back(e.path().filename().string());
+    EXPECT_EQ(beside, std::vector<std::string>{"0003"});  // no staging folder left
+    const std::vector<FolderFile> back = read_committed_folder(folder, "fp");
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[0].name, "profiles.csv");
+    EXPECT_EQ(back[0].text, files[0].text);
+    EXPECT_EQ(back[1].text, files[1].text);
+    EXPECT_THROW(read_committed_folder(folder, "another definition"), std::runtime_error);
+    dir.write("cases/0003/profiles.csv", "a,b\n1,3\n");
+    try {
+        read_committed_folder(folder, "fp");
+        ADD_FAILURE() << "an edited file was read";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("profiles.csv does not match the manifest"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+// A staged file is hashed as it is written, in pieces larger and smaller than its buffer:
+// the manifest of a streamed table is the SHA-256 of its bytes.
+TEST(SweepCaseFolder, StreamedFilesAreHashedLikeTheirWholeBytes) {
+    std::string whole;
+    for (int i = 0; whole.size() < (3u << 20); ++i) whole += std::to_string(i) + ",row\n";
+    Sha256 pieces;
+    for (std::size_t at = 0, n = 1; at < whole.size(); at += n, n = n * 7 % 100003 + 1)
+        pieces.update(std::string_view(whole).substr(at, n));
+    EXPECT_EQ(pieces.hex(), sha256_hex(whole));
+    EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    EXPECT_EQ(sha256_hex("abc"),
+              "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    test::TempDir dir;
+    {
+        OutputDir out(dir.path() / "out");
+        StagedFile file = out.open_staged("big.csv");
+        for (std::size_t at = 0; at < whole.size(); at += 300000)
+            file.append(std::string_view(whole).substr(at, 300000));
+        out.stage(file);
+        out.commit("fp");
+    }
+    EXPECT_EQ(read_file(dir.path() / "out" / "big.csv"), whole);
+    EXPECT_EQ(OutputDir::incomplete(dir.path() / "out", "fp"), std::nullopt);
+}
+
+// A case folder is replaced whole when its case runs, so a sweep refuses an input inside one.
+TEST(SweepCaseFolder, AnInputInsideACaseFolderIsRefused) {
+    test::TempDir dir;
+    const auto out = dir.path() / "out";
+    std::filesystem::create_directories(out / "cases" / "0001");
+    std::filesystem::copy(data_dir().path / "hot_water" / "en12831_3.csv",
+                          out / "cases" / "0001" / "mine.csv");
+    const Sweep sw =
+        load_sweep(write_sweep(dir, "\"data.hot_water_share\" = [\"out/cases/0001/mine.csv\"]\n"),
+                   NO_OVERRIDES);
+    test::expect_input_error([&] { run_sweep(sw, out, kernels::select_kernel(""), 1, {}); },
+                             {"mine.csv", "case folders", "nothing was written"});
+    EXPECT_TRUE(std::filesystem::exists(out / "cases" / "0001" / "mine.csv"));
+}
+
+// Cases whose data files have the same bytes share one copy of their inputs.
+TEST(Sweep, CasesShareTheInputsOfTheSameFiles) {
+    test::TempDir dir;
+    const Sweep sw = load_sweep(
+        write_sweep(dir, "\"run.seed\" = [1, 2, 3]\n\"data.hot_water_share\" = [\"" +
+                             data_dir().path.string() + "/hot_water/en12831_3.csv\", \"" +
+                             data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv\"]\n"),
+        NO_OVERRIDES);
+    ASSERT_EQ(sw.cases.size(), 6u);
+    // data.hot_water_share is the first axis, run.seed the fastest
+    EXPECT_EQ(sw.cases[0].inputs.get(), sw.cases[2].inputs.get());  // another seed
+    EXPECT_NE(sw.cases[0].inputs.get(), sw.cases[3].inputs.get());  // another profile
+    EXPECT_EQ(sw.cases[3].inputs.get(), sw.cases[5].inputs.get());
 }
 
 }  // namespace

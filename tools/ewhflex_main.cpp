@@ -231,8 +231,8 @@ int command_sweep(const RunOptions& o) {
     std::uint64_t largest_run = 0, cached = 0;
     for (const SweepCase& c : sweep.cases) {
         largest_run =
-            std::max(largest_run, estimated_run_bytes(c.scenario, c.inputs, threads.running));
-        cached += estimated_cached_bytes(c.scenario, c.inputs);
+            std::max(largest_run, estimated_run_bytes(c.scenario, *c.inputs, threads.running));
+        cached += estimated_cached_bytes(c.scenario, *c.inputs);
     }
     check_memory(largest_run + cached, sweep.file.string(), "this sweep");
     // Under mpirun the cases are handed out over the ranks (sweep_schedule.hpp); rank 0 alone
