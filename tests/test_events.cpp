@@ -719,7 +719,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
               "case,activation.windows_min,area,month,direction,start_min,window_min,"
               "potential_mw,delivered_mw,delivered_lo_mw,delivered_hi_mw,delivered_mean_mw,"
               "window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
-              "net_energy_mwh,cold_share_base,cold_share_event");
+              "net_energy_mwh,cold_share_base,cold_share_event,delivered_corrected_mw");
     // 2 directions x 24 starts x (1 + 2) windows.
     EXPECT_EQ(std::count(events.begin(), events.end(), '\n'), 1 + 2 * 24 * 3);
     EXPECT_NE(events.find("\n1,60;120,Sicily,8,down,1020,120,"), std::string::npos);
