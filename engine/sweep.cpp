@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <tuple>
 
 #include "cluster.hpp"
@@ -85,16 +85,10 @@ std::string case_folder(int index) {
     return fmt::format("{:04d}", index);
 }
 
-// The rows of a per-case table with the case and swept values in front.
-void append_rows(std::string& out, const std::string& table_text, const std::string& prefix) {
-    std::istringstream lines(table_text);
-    std::string line;
-    std::getline(lines, line);  // header
-    while (std::getline(lines, line)) out += prefix + line + "\n";
-}
-
 }  // namespace
 
+// Product of the axis lengths, or an InputError when it exceeds MAX_SWEEP_CASES (checked at
+// every step, so it cannot wrap around).
 std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::string& file) {
     std::uint64_t total = 1;
     for (const std::size_t n : lengths) {
@@ -111,30 +105,15 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
 
 namespace {
 
-// Locks the sweep's folder for the life of `owned`, refuses results of another definition
-// and writes sweep.json.
-void own_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
-                      std::optional<OutputDir>& owned) {
-    owned.emplace(out_dir);  // locked until the sweep ends
-    const std::filesystem::path definition_file = out_dir / "sweep.json";
-    nlohmann::ordered_json definition;
-    definition["sweep"] = sweep.file.string();
-    definition["definition_sha256"] = sweep.definition_sha256;
-    definition["axes"] = sweep.axes;
-    definition["cases"] = sweep.cases.size();
-    std::error_code ec;
-    if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
-        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
-        if (previous.is_discarded() ||
-            previous.value("definition_sha256", "") != sweep.definition_sha256)
-            throw InputError(out_dir.string(), 0, 0,
-                             "holds results of a different sweep definition (sweep.json "
-                             "differs: parameters, data or overrides changed); refusing to mix "
-                             "old and new results: use another --out folder or remove this one");
-    }
-    owned->stage("sweep.json",
-                 definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-    owned->commit(sweep.definition_sha256);
+// The inputs of a case: those of an earlier case read from the same bytes, or `in`. What
+// load_inputs() reads depends on the files alone (the scenario only checks it).
+std::shared_ptr<const Inputs> shared_inputs(
+    Inputs in, std::map<std::string, std::shared_ptr<const Inputs>>& loaded) {
+    std::string key;
+    for (const auto& c : in.checksums) key += c.role + " " + c.path + " " + c.sha256 + "\n";
+    auto& shared = loaded[key];
+    if (!shared) shared = std::make_shared<const Inputs>(std::move(in));
+    return shared;
 }
 
 }  // namespace
@@ -221,6 +200,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         }
 
     std::string definition = fmt::format("axes={}\n", fmt::join(sweep.axes, ";"));
+    std::map<std::string, std::shared_ptr<const Inputs>> loaded;
     for (std::size_t index = 0; index < total; ++index) {
         toml::table table = parse_toml_text(base_text, base_path);
         for (const auto& [t, k, value] : set_values) assign_override(table, t, k, *value);
@@ -242,7 +222,7 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         try {
             c.scenario = scenario_from_table(table, base_path);
             adjust(c.scenario);
-            c.inputs = load_inputs(c.scenario);
+            c.inputs = shared_inputs(load_inputs(c.scenario), loaded);
         } catch (const InputError& e) {
             const std::string context = fmt::format("case {} ({})", index, fmt::join(which, ", "));
             // A value the sweep file set is reported at its line there; anything else where it
@@ -255,18 +235,23 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         }
         for (std::size_t a = 0; a < axis_values.size(); ++a)
             c.values.push_back(resolved_label(c.scenario, sweep.axes[a], axis_display[a][pick[a]]));
-        for (const auto& checksum : c.inputs.checksums)
+        for (const auto& checksum : c.inputs->checksums)
             if (std::find(sweep.inputs.begin(), sweep.inputs.end(), checksum.path) ==
                 sweep.inputs.end())
                 sweep.inputs.emplace_back(checksum.path);
-        c.fingerprint = run_fingerprint(c.scenario, c.inputs);
+        c.fingerprint = run_fingerprint(c.scenario, *c.inputs);
         definition += c.fingerprint + "\n";
-        sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, c.inputs);
+        sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, *c.inputs);
+        // Where each key was set serves the messages of the checks above, which the case has
+        // passed; kept for 10^4 cases it would be most of a sweep's memory.
+        c.scenario.sources.clear();
         sweep.cases.push_back(std::move(c));
     }
     sweep.definition_sha256 = sha256_hex(definition);
     return sweep;
 }
+
+namespace {
 
 std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
                                                       const std::filesystem::path& out_dir) {
@@ -279,6 +264,150 @@ std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
     return paths;
 }
 
+// A case folder is replaced whole when its case runs, so no input may lie in one.
+void refuse_inputs_in_case_folders(const Sweep& sweep, const std::filesystem::path& out_dir) {
+    std::error_code ec;
+    const std::filesystem::path cases = std::filesystem::weakly_canonical(out_dir / "cases", ec);
+    for (const auto& input : sweep.inputs) {
+        const auto in = std::filesystem::weakly_canonical(input, ec).lexically_relative(cases);
+        if (!ec && !in.empty() && *in.begin() != ".." && *in.begin() != ".")
+            throw InputError(input.string(), 0, 0,
+                             "is an input of this sweep and lies in its case folders (" +
+                                 printable((out_dir / "cases").string()) +
+                                 "), which the sweep replaces; expected an output folder (--out) "
+                                 "that holds none of the sweep's inputs (nothing was written)");
+    }
+}
+
+// Locks the sweep's folder for the life of `owned`, refuses results of another definition
+// and writes sweep.json.
+void own_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
+                      std::optional<OutputDir>& owned) {
+    owned.emplace(out_dir);  // locked until the sweep ends
+    const std::filesystem::path definition_file = out_dir / "sweep.json";
+    nlohmann::ordered_json definition;
+    definition["sweep"] = sweep.file.string();
+    definition["definition_sha256"] = sweep.definition_sha256;
+    definition["axes"] = sweep.axes;
+    definition["cases"] = sweep.cases.size();
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
+        const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
+        if (previous.is_discarded() ||
+            previous.value("definition_sha256", "") != sweep.definition_sha256)
+            throw InputError(out_dir.string(), 0, 0,
+                             "holds results of a different sweep definition (sweep.json "
+                             "differs: parameters, data or overrides changed); refusing to mix "
+                             "old and new results: use another --out folder or remove this one");
+    }
+    owned->stage("sweep.json",
+                 definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    owned->commit(sweep.definition_sha256);
+}
+
+// Rank 0: the cases whose folder does not hold their finished, matching results; the others
+// are reported as skipped.
+std::vector<int> cases_to_run(const Sweep& sweep, const std::filesystem::path& out_dir,
+                              const SweepProgress& progress, int& done) {
+    std::vector<int> todo;
+    for (const SweepCase& c : sweep.cases) {
+        if (!OutputDir::incomplete(out_dir / "cases" / case_folder(c.index), c.fingerprint)) {
+            if (progress.on_case_done)
+                progress.on_case_done(c, true, ++done, int(sweep.cases.size()));
+        } else {
+            todo.push_back(c.index);
+        }
+    }
+    return todo;
+}
+
+// Runs one case and writes its folder in one durable commit (write_run_files).
+void run_case(const Sweep& sweep, const SweepCase& c, const std::filesystem::path& out_dir,
+              const kernels::Kernel& kernel, int threads, const SweepProgress& progress,
+              SimulationCache& cache) {
+    const auto start = std::chrono::steady_clock::now();
+    Progress simulations;
+    simulations.cancel = progress.cancel;
+    if (progress.on_simulation_done)
+        simulations.on_simulation_done = [&](int finished, int simulations_total) {
+            progress.on_simulation_done(c, finished, simulations_total);
+        };
+    const ModelRun r = run_model(c.scenario, *c.inputs, kernel, simulations, &cache);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_run_files(
+        out_dir / "cases" / case_folder(c.index),
+        run_files(c.scenario, *c.inputs, r, {threads, threads, std::string(kernel.name), wall}),
+        sweep.inputs, c.fingerprint);
+}
+
+// The text of a case's table without its header line.
+std::string_view rows_of(const std::string& table_text) {
+    const auto end_of_header = table_text.find('\n');
+    return end_of_header == std::string::npos
+               ? std::string_view()
+               : std::string_view(table_text).substr(end_of_header + 1);
+}
+
+// Appends the rows of a case's table with the case and swept values in front.
+void append_rows(StagedFile& out, std::string_view rows, const std::string& prefix) {
+    while (!rows.empty()) {
+        const auto end = rows.find('\n');
+        const std::string_view line = rows.substr(0, end);
+        out.append(prefix);
+        out.append(line);
+        out.append("\n");
+        rows.remove_prefix(end == std::string_view::npos ? rows.size() : end + 1);
+    }
+}
+
+// Rank 0: cases.csv and the combined tables, streamed from the case folders in case order
+// (one folder in memory at a time): the same bytes whether the cases ran in this invocation
+// or an earlier one, and memory that does not grow with the case count. The names written,
+// manifest.json last.
+std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& top) {
+    std::string columns = "case";
+    for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
+    // Every case writes the same tables: [activation]'s presence is not a sweep axis.
+    std::vector<const OutputTable*> tables;
+    if (!sweep.cases.empty())
+        for (const OutputTable* t : output_tables_for(sweep.cases.front().scenario))
+            if (t->combined) tables.push_back(t);
+    std::vector<StagedFile> written;  // cases.csv, then the combined tables
+    written.reserve(tables.size() + 1);
+    StagedFile& cases = written.emplace_back(top.open_staged("cases.csv"));
+    cases.append(columns + "\n");
+    for (const OutputTable* t : tables) {
+        written.emplace_back(top.open_staged(std::string(t->name)));
+        written.back().append(columns + "," + std::string(t->columns) + "\n");
+    }
+    for (const SweepCase& c : sweep.cases) {
+        std::string prefix = std::to_string(c.index);
+        for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
+        cases.append(prefix + "\n");
+        const std::filesystem::path folder = top.path() / "cases" / case_folder(c.index);
+        std::vector<FolderFile> files;
+        try {
+            files = read_committed_folder(folder, c.fingerprint);
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error("case folder changed during the sweep: " +
+                                     std::string(e.what()));
+        }
+        for (std::size_t t = 0; t < tables.size(); ++t) {
+            const auto file = std::find_if(files.begin(), files.end(), [&](const FolderFile& f) {
+                return f.name == tables[t]->name;
+            });
+            if (file == files.end())
+                throw std::runtime_error("case folder " + folder.string() + " has no " +
+                                         std::string(tables[t]->name));
+            append_rows(written[t + 1], rows_of(file->text), prefix + ",");
+        }
+    }
+    return write_run_files(top, written, sweep.inputs, sweep.definition_sha256);
+}
+
+}  // namespace
+
 std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
                                    const kernels::Kernel& kernel, int threads,
                                    const SweepProgress& progress) {
@@ -289,80 +418,31 @@ std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::pa
         const std::vector<std::filesystem::path> outputs = sweep_output_paths(sweep, out_dir);
         refuse_outputs_that_are_inputs(outputs, sweep.inputs);
         refuse_outputs_that_cannot_be_replaced(outputs);
-        if (cluster::is_root()) own_sweep_folder(sweep, out_dir, owned);
+        refuse_inputs_in_case_folders(sweep, out_dir);
+        if (cluster::is_root()) {
+            own_sweep_folder(sweep, out_dir, owned);
+            remove_leftovers(out_dir / "cases");  // staging folders of dead processes
+        }
     });
-
-    // The cases whose folder does not hold their finished, matching results run; each rank
-    // keeps its own cache of simulations shared between the cases it runs.
-    const int total = int(sweep.cases.size());
     int done = 0;
     std::vector<int> todo;
-    if (owned)
-        for (const SweepCase& c : sweep.cases) {
-            if (!OutputDir::incomplete(out_dir / "cases" / case_folder(c.index), c.fingerprint)) {
-                if (progress.on_case_done) progress.on_case_done(c, true, ++done, total);
-            } else {
-                todo.push_back(c.index);
-            }
-        }
+    if (owned) todo = cases_to_run(sweep, out_dir, progress, done);
+    // Each rank keeps its own cache of simulations shared between the cases it runs.
     SimulationCache cache;
     CaseWork work;
     work.stop = progress.cancel;
     work.run = [&](int index) {
-        const SweepCase& c = sweep.cases[std::size_t(index)];
-        const auto start = std::chrono::steady_clock::now();
-        Progress simulations;
-        simulations.cancel = progress.cancel;
-        if (progress.on_simulation_done)
-            simulations.on_simulation_done = [&](int finished, int simulations_total) {
-                progress.on_simulation_done(c, finished, simulations_total);
-            };
-        const ModelRun r = run_model(c.scenario, c.inputs, kernel, simulations, &cache);
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        OutputDir out(out_dir / "cases" / case_folder(c.index));
-        write_run_files(
-            out,
-            run_files(c.scenario, c.inputs, r, {threads, threads, std::string(kernel.name), wall}),
-            sweep.inputs, c.fingerprint);
+        run_case(sweep, sweep.cases[std::size_t(index)], out_dir, kernel, threads, progress, cache);
     };
     work.on_done = [&](int index, int) {
         if (progress.on_case_done)
-            progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done, total);
+            progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done,
+                                  int(sweep.cases.size()));
     };
     run_cases(todo, work);
     if (!owned) return {};
-    OutputDir& top = *owned;
-
-    // The combined tables, assembled from the case folders in case order: the same bytes
-    // whether the cases ran in this invocation or an earlier one.
-    std::string columns = "case";
-    for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
-    std::string cases = columns + "\n";
-    // Every case writes the same tables: [activation]'s presence is not a sweep axis.
-    std::vector<const OutputTable*> tables;
-    if (!sweep.cases.empty())
-        for (const OutputTable* t : output_tables_for(sweep.cases.front().scenario))
-            if (t->combined) tables.push_back(t);
-    std::vector<std::string> combined;
-    for (const OutputTable* t : tables)
-        combined.push_back(columns + "," + std::string(t->columns) + "\n");
-    for (const SweepCase& c : sweep.cases) {
-        std::string prefix = std::to_string(c.index);
-        for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
-        cases += prefix + "\n";
-        const std::filesystem::path folder = out_dir / "cases" / case_folder(c.index);
-        if (auto problem = OutputDir::incomplete(folder, c.fingerprint))
-            throw std::runtime_error("case folder " + folder.string() +
-                                     " changed during the sweep: " + *problem);
-        for (std::size_t t = 0; t < tables.size(); ++t)
-            append_rows(combined[t], read_file(folder / tables[t]->name), prefix + ",");
-    }
-    std::vector<RunFile> files{{"cases.csv", std::move(cases)}};
-    for (std::size_t t = 0; t < tables.size(); ++t)
-        files.push_back({std::string(tables[t]->name), std::move(combined[t])});
     std::vector<std::string> written{"sweep.json"};  // committed before the cases ran
-    const auto names = write_run_files(top, files, sweep.inputs, sweep.definition_sha256);
+    const auto names = write_combined_tables(sweep, *owned);
     written.insert(written.end(), names.begin(), names.end());
     return written;
 }

@@ -381,7 +381,7 @@ UNITS = {
     "profiles": dict(base_mw="MW", max_mw="MW", min_mw="MW", base_se_mw="MW", max_se_mw="MW",
                      min_se_mw="MW"),
     "flexibility": dict(flex_mw="MW", raw_min_mw="MW", flex_lo_mw="MW", flex_hi_mw="MW",
-                        energy_mwh="MWh"),
+                        energy_mwh="MWh", flex_corrected_mw="MW"),
     "subaggregates": dict(nominal_mw="MW", t0min_c="degC", tsp_min_unclamped_c="degC",
                           tsp_min_c="degC", duty_base="1", duty_max="1", duty_min="1",
                           cold_share_base="1", cold_share_max="1", cold_share_min="1"),
@@ -389,7 +389,8 @@ UNITS = {
     "events": dict(potential_mw="MW", delivered_mw="MW", delivered_lo_mw="MW",
                    delivered_hi_mw="MW", delivered_mean_mw="MW", window_energy_mwh="MWh",
                    rebound_peak_mw="MW", rebound_energy_mwh="MWh", recovery_min="min",
-                   net_energy_mwh="MWh", cold_share_base="1", cold_share_event="1"),
+                   net_energy_mwh="MWh", cold_share_base="1", cold_share_event="1",
+                   delivered_corrected_mw="MW"),
     "activation": dict(base_mw="MW", event_mw="MW", delta_mw="MW", delta_se_mw="MW"),
 }
 COORDINATE_UNITS = {"minute": "min", "window": "min", "start": "min"}
