@@ -160,9 +160,9 @@ MemoryEstimate sweep_memory_estimate(const Sweep& sweep, int threads) {
     MemoryEstimate largest;
     double cached = 0.0;
     for (const SweepCase& c : sweep.cases) {
-        MemoryEstimate e = run_memory_estimate(c.scenario, c.inputs, threads);
+        MemoryEstimate e = run_memory_estimate(c.scenario, *c.inputs, threads);
         if (largest.parts.empty() || e.total() > largest.total()) largest = std::move(e);
-        cached += double(estimated_cached_bytes(c.scenario, c.inputs));
+        cached += double(estimated_cached_bytes(c.scenario, *c.inputs));
     }
     largest.parts.push_back({fmt::format("the cached simulations of {} cases", sweep.cases.size()),
                              "fewer cases (shorter axes)", cached});
