@@ -250,43 +250,62 @@ class Reader {
     std::map<std::string, Scenario::Source>& sources_;
 };
 
+// What [activation] and [dispatch] share: directions x starts (a list, or every k minutes)
+// x windows, each followed by a horizon that may run at most into the next day.
+struct WindowedTable {
+    std::string table;  // "activation", "dispatch"
+    std::string what;   // "an event", "a dispatch": what runs past the window
+    const std::vector<std::string>& directions;
+    int start_step_min;
+    const std::vector<int>& windows_min;
+    int horizon_min;
+    std::string key(const char* k) const { return table + "." + k; }
+};
+
 template <class Fail>
-void validate_activation(const Scenario& s, const Fail& fail_at) {
-    if (!s.activation) return;
+void validate_windowed_table(const Scenario& s, const WindowedTable& w, const Fail& fail_at) {
     // start_step_min = 0 means "the start_min list" (docs/parameters.md), so only a positive
     // step beside a list is ambiguous.
-    if (s.activation_start_step_min > 0 && s.sources.contains("activation.start_min") &&
-        s.sources.contains("activation.start_step_min"))
-        fail_at("activation.start_step_min",
-                "activation.start_step_min = " + std::to_string(s.activation_start_step_min) +
-                    " beside activation.start_min: give either activation.start_min (a list) or "
-                    "a positive activation.start_step_min (every k minutes), not both; "
-                    "start_step_min = 0 uses the start_min list");
-    for (const std::string& d : s.activation_directions)
+    const std::string step = w.key("start_step_min"), list = w.key("start_min");
+    if (w.start_step_min > 0 && s.sources.contains(list) && s.sources.contains(step))
+        fail_at(step, step + " = " + std::to_string(w.start_step_min) + " beside " + list +
+                          ": give either " + list + " (a list) or a positive " + step +
+                          " (every k minutes), not both; start_step_min = 0 uses the "
+                          "start_min list");
+    for (const std::string& d : w.directions)
         if (!find_direction(d)) {
             std::vector<std::string> names;
             for (const DirectionKind& k : DIRECTION_KINDS)
                 names.push_back(fmt::format("\"{}\"", k.name));
-            fail_at("activation.directions",
-                    fmt::format("activation.directions contains '{}'; expected one or more of {}",
+            fail_at(w.key("directions"),
+                    fmt::format("{} contains '{}'; expected one or more of {}", w.key("directions"),
                                 d, fmt::join(names, ", ")));
         }
-    if (s.activation_start_step_min > 0 && 1440 % s.activation_start_step_min != 0)
-        fail_at("activation.start_step_min",
-                "activation.start_step_min = " + std::to_string(s.activation_start_step_min) +
-                    " does not divide the 1440 minutes of a day");
-    for (int w : s.activation_windows_min) {
-        if (w + s.activation_horizon_min > 1440)
-            fail_at("activation.windows_min",
-                    "window " + std::to_string(w) + " min + horizon_min " +
-                        std::to_string(s.activation_horizon_min) +
-                        " min exceed 1440: an event may run at most into the next day");
+    if (w.start_step_min > 0 && 1440 % w.start_step_min != 0)
+        fail_at(step, step + " = " + std::to_string(w.start_step_min) +
+                          " does not divide the 1440 minutes of a day");
+    for (int window : w.windows_min)
+        if (window + w.horizon_min > 1440)
+            fail_at(w.key("windows_min"),
+                    w.key("windows_min") + " has " + std::to_string(window) + " min, and with " +
+                        w.key("horizon_min") + " = " + std::to_string(w.horizon_min) +
+                        " min exceeds 1440: " + w.what + " may run at most into the next day");
+}
+
+template <class Fail>
+void validate_activation(const Scenario& s, const Fail& fail_at) {
+    if (!s.activation) return;
+    validate_windowed_table(
+        s,
+        {"activation", "an event", s.activation_directions, s.activation_start_step_min,
+         s.activation_windows_min, s.activation_horizon_min},
+        fail_at);
+    for (int w : s.activation_windows_min)
         if (s.activation_ramp_min > w)
             fail_at("activation.ramp_min",
                     "activation.ramp_min = " + std::to_string(s.activation_ramp_min) +
                         " is longer than the window of " + std::to_string(w) +
                         " min; expected every heater to switch before the release");
-    }
     if (s.activation_release_min > s.activation_horizon_min)
         fail_at("activation.release_min",
                 "activation.release_min = " + std::to_string(s.activation_release_min) +
@@ -296,31 +315,11 @@ void validate_activation(const Scenario& s, const Fail& fail_at) {
 template <class Fail>
 void validate_dispatch(const Scenario& s, const Fail& fail_at) {
     if (!s.dispatch) return;
-    if (s.sources.contains("dispatch.start_min") && s.sources.contains("dispatch.start_step_min") &&
-        s.dispatch_start_step_min > 0)
-        fail_at("dispatch.start_step_min",
-                "give either dispatch.start_min (a list) or dispatch.start_step_min (every k "
-                "minutes, 0: the list), not both");
-    for (const std::string& d : s.dispatch_directions)
-        if (!find_direction(d)) {
-            std::vector<std::string> names;
-            for (const DirectionKind& k : DIRECTION_KINDS)
-                names.push_back(fmt::format("\"{}\"", k.name));
-            fail_at("dispatch.directions",
-                    fmt::format("dispatch.directions contains '{}'; expected one or more of {}", d,
-                                fmt::join(names, ", ")));
-        }
-    if (s.dispatch_start_step_min > 0 && 1440 % s.dispatch_start_step_min != 0)
-        fail_at("dispatch.start_step_min",
-                "dispatch.start_step_min = " + std::to_string(s.dispatch_start_step_min) +
-                    " does not divide the 1440 minutes of a day");
-    for (int w : s.dispatch_windows_min)
-        if (w + s.dispatch_horizon_min > 1440)
-            fail_at("dispatch.windows_min",
-                    "dispatch.windows_min has " + std::to_string(w) +
-                        " min, and with dispatch.horizon_min = " +
-                        std::to_string(s.dispatch_horizon_min) +
-                        " min exceeds 1440: a dispatch may run at most into the next day");
+    validate_windowed_table(
+        s,
+        {"dispatch", "a dispatch", s.dispatch_directions, s.dispatch_start_step_min,
+         s.dispatch_windows_min, s.dispatch_horizon_min},
+        fail_at);
     if (s.dispatch_rebound_cap != -1.0 && s.dispatch_rebound_cap < 0.0)
         fail_at("dispatch.rebound_cap",
                 fmt::format("dispatch.rebound_cap = {}; expected -1 (free release) or a share of "

@@ -674,7 +674,7 @@ TEST(EventScenario, ActivationTableIsReadAndChecked) {
         {"e.toml:5", "not both"});
     test::expect_input_error(
         [&] { load_scenario(dir.write("f.toml", head + "windows_min = [900]\n")); },
-        {"f.toml", "exceed 1440"});
+        {"f.toml", "exceeds 1440"});
     test::expect_input_error(
         [&] { load_scenario(dir.write("g.toml", head + "directions = [\"sideways\"]\n")); },
         {"g.toml:4", "sideways"});
