@@ -12,6 +12,7 @@
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
 #include "model_run.hpp"
+#include "product_results.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -272,6 +273,88 @@ TEST(Dispatch, FreeReleaseReboundsAndTheFirmBidLiesInItsInterval) {
     for (std::size_t i : {0u, 2u})
         EXPECT_LE(r.dispatches[i + 1].firm_mw,
                   r.dispatches[i].firm_mw + std::max(0.1, 0.002 * r.dispatches[i].firm_mw));
+}
+
+// The replicas' sub-fleets stand for the whole area (weights P^n / N_r): their firm MW lie
+// near the whole fleet's, a little lower on average (smaller portfolios pool less).
+TEST(Dispatch, ReplicaSubFleetsStandForTheWholeArea) {
+    const ModelRun r = dispatch_run(reference_kernel());
+    for (const DispatchResult& d : r.dispatches) {
+        ASSERT_GT(d.firm_mw, 1.0);
+        EXPECT_NEAR(d.replica_mean_mw, d.firm_mw, 0.25 * d.firm_mw);
+        double mean = 0.0;
+        for (double g : d.replica_firm_mw) mean += g / double(d.replica_firm_mw.size());
+        EXPECT_DOUBLE_EQ(mean, d.replica_mean_mw);
+    }
+}
+
+// Without a horizon the heat the bid stored is still in the tanks at its end: more than base
+// after an up bid, less after a down one.
+TEST(Dispatch, TheStoredHeatHasTheBidsSign) {
+    Scenario s = SmallFleet::scenario(192);
+    s.dispatch = true;
+    s.dispatch_start_min = {19 * 60};
+    s.dispatch_windows_min = {60};
+    s.dispatch_horizon_min = 0;
+    const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
+    ASSERT_EQ(r.dispatches.size(), 2u);
+    for (const DispatchResult& d : r.dispatches) {
+        const int sign = direction_kind(d.spec.direction).sign;
+        EXPECT_GT(sign * d.stored_mwh_at_horizon, 0.0);
+        EXPECT_GT(sign * d.net_energy_mwh, 0.0);
+        EXPECT_EQ(d.rebound_energy_mwh, 0.0);
+    }
+}
+
+// The lower bound at a confidence level: b* - t(0.5 + c/2, R - 1) sd(G) / sqrt(R), by hand.
+TEST(Products, TheLowerBoundAtTheProductsConfidence) {
+    DispatchResult d;
+    d.firm_mw = 10.0;
+    d.replica_firm_mw = {9.0, 10.0, 11.0, 10.0};  // sd = sqrt(2/3), SE = sd / 2
+    const double se = std::sqrt(2.0 / 3.0) / 2.0;
+    EXPECT_NEAR(firm_lower_bound(d, 0.95), 10.0 - 3.182446305284263 * se, 1e-9);
+    EXPECT_NEAR(firm_lower_bound(d, 0.90), 10.0 - 2.353363434801823 * se, 1e-9);
+    d.replica_firm_mw = {9.0};
+    EXPECT_TRUE(std::isnan(firm_lower_bound(d, 0.95)));
+}
+
+// Qualification by hand: the smallest lower bound over the product's starts binds; below the
+// minimum it is 0; a full activation under a minute is never passed.
+TEST(Products, QualifyAtTheSmallestLowerBoundOverTheStarts) {
+    Scenario s = SmallFleet::scenario(64);
+    Product p;
+    p.name = "block";
+    p.directions = {Direction::Down};
+    p.window_min = 60;
+    p.starts = {600, 660, 720};
+    p.min_mw = 5.0;
+    auto dispatch = [&](int start, double firm, double peak) {
+        DispatchResult d;
+        d.area = 0;
+        d.month = s.months[0];
+        d.spec = {Direction::Down, start, 60, 30, -1.0};
+        d.firm_mw = firm;
+        d.replica_firm_mw = {firm - 1.0, firm + 1.0, firm};
+        d.rebound_peak_mw = peak;
+        return d;
+    };
+    const std::vector<DispatchResult> all{dispatch(600, 20.0, 1.0), dispatch(660, 12.0, 2.0),
+                                          dispatch(720, 15.0, 3.0)};
+    const ProductResult q = qualify_products(s, {p}, all).at(0);
+    EXPECT_EQ(q.binding_start_min, 660);
+    EXPECT_EQ(q.criterion, "firm_lower_bound");
+    EXPECT_DOUBLE_EQ(q.firm_lo_mw, firm_lower_bound(all[1], 0.95));
+    EXPECT_DOUBLE_EQ(q.qualified_mw, q.firm_lo_mw);
+    EXPECT_EQ(q.rebound_peak_mw, 2.0);
+    p.min_mw = 12.0;  // above the binding lower bound
+    const ProductResult below = qualify_products(s, {p}, all).at(0);
+    EXPECT_EQ(below.criterion, "below_minimum");
+    EXPECT_EQ(below.qualified_mw, 0.0);
+    p.min_mw = 1.0;
+    p.full_activation_min = 0.5;
+    const ProductResult fcr = qualify_products(s, {p}, all).at(0);
+    EXPECT_EQ(fcr.criterion, "not_resolvable");
+    EXPECT_EQ(fcr.qualified_mw, 0.0);
 }
 
 class DispatchKernel : public test::KernelTest {};
