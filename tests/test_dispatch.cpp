@@ -158,9 +158,15 @@ TEST(DispatchController, SwitchesTheHeatersABruteForceControllerSwitches) {
     const SmallFleet fleet(150, start);  // 3 blocks per type, the last partial
     ASSERT_GE(fleet.fleet.types.size(), 3u) << "several types, so that ties cross types";
     const std::vector<double> base = fleet.base(window + horizon, reference_kernel());
-    for (int sign : {+1, -1})
-        for (double cap : {-1.0, 0.25})
-            for (double bid : {0.3, 2.0, 6.0}) {
+    for (int sign : {+1, -1}) {
+        // Small bids, and bids near and past the fleet's limit, where every switchable heater
+        // is switched and the limits (T_max, the comfort limit) decide.
+        const PassPlan first{sign, window, 1, -1.0, base};
+        const double limit =
+            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
+                .limit_mw[0];
+        for (double cap : {-1.0, 0.0, 0.25})
+            for (double bid : {0.3, 2.0, 6.0, 0.9 * limit, 1.5 * limit}) {
                 const PassPlan plan{sign, window, window + horizon, cap, base};
                 double expected_heat = 0.0;
                 const std::vector<double> expected =
@@ -175,6 +181,7 @@ TEST(DispatchController, SwitchesTheHeatersABruteForceControllerSwitches) {
                 // The controller did act: the dispatched power is not the base's.
                 EXPECT_NE(got.power_mw, base) << "sign " << sign << " bid " << bid;
             }
+    }
 }
 
 TEST(DispatchController, ABidOfZeroIsTheBaseByTheBit) {
@@ -303,6 +310,54 @@ TEST(Dispatch, TheStoredHeatHasTheBidsSign) {
         EXPECT_GT(sign * d.stored_mwh_at_horizon, 0.0);
         EXPECT_GT(sign * d.net_energy_mwh, 0.0);
         EXPECT_EQ(d.rebound_energy_mwh, 0.0);
+    }
+}
+
+// With several measured days every figure is the day's of the smallest firm MW; measured day
+// d of a run is the only measured day of a run with d more warm-up days (the same streams).
+TEST(Dispatch, SeveralMeasuredDaysReportTheDayOfTheSmallestFirmBid) {
+    auto run = [](int warmup, int days) {
+        Scenario s = SmallFleet::scenario(128);
+        s.warmup_days = warmup;
+        s.measured_days = days;
+        s.dispatch = true;
+        s.dispatch_start_min = {19 * 60};
+        s.dispatch_windows_min = {60};
+        s.dispatch_horizon_min = 30;
+        return run_model(s, load_inputs(s), reference_kernel()).dispatches;
+    };
+    const auto both = run(2, 2), first = run(2, 1), second = run(3, 1);
+    ASSERT_EQ(both.size(), 2u);
+    bool days_differ = false;
+    for (std::size_t i = 0; i < both.size(); ++i) {
+        const bool second_smaller = second[i].firm_mw < first[i].firm_mw;
+        days_differ = days_differ || second[i].firm_mw != first[i].firm_mw;
+        EXPECT_EQ(both[i].firm_mw, std::min(first[i].firm_mw, second[i].firm_mw)) << i;
+        EXPECT_EQ(both[i].measured_day, second_smaller ? 1 : 0) << i;
+        EXPECT_EQ(both[i].dispatched_mw, (second_smaller ? second : first)[i].dispatched_mw);
+    }
+    EXPECT_TRUE(days_differ) << "the two days must differ for the choice to be seen";
+}
+
+// Past midnight on the next day's draws: a dispatch's base is the events' base of the same
+// start (docs/model.md §19, §20), and its open-loop step is the event's delivered power.
+TEST(Dispatch, RunsPastMidnightOnTheEventsBaseAndStep) {
+    Scenario s = test::with_events(SmallFleet::scenario(128), 23 * 60, 60, 120);
+    s.dispatch = true;
+    s.dispatch_start_min = {23 * 60};
+    s.dispatch_windows_min = {60};
+    s.dispatch_horizon_min = 120;
+    const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
+    ASSERT_EQ(r.dispatches.size(), r.events.size());
+    for (std::size_t i = 0; i < r.events.size(); ++i) {
+        const EventResult& e = r.events[i];
+        const DispatchResult& d = r.dispatches[i];
+        ASSERT_EQ(d.spec.direction, e.spec.direction);
+        ASSERT_EQ(d.base_mw.size(), e.base_mw.size());
+        for (std::size_t m = 0; m < e.base_mw.size(); ++m)
+            EXPECT_NEAR(d.base_mw[m], e.base_mw[m], 1e-9 * (1.0 + e.base_mw[m])) << m;
+        EXPECT_NEAR(d.open_loop_mw, e.delivered_mw, 1e-9 * (1.0 + std::abs(e.delivered_mw)));
+        EXPECT_NEAR(d.potential_mw, e.potential_mw, 1e-12);
     }
 }
 
