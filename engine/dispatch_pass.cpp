@@ -50,7 +50,7 @@ struct Bins {
 // Which heaters the controller may switch: on (+1) only those off below T_max, off (-1) only
 // those on above T_lo (docs/model.md §20).
 inline bool switchable(int action, float theta, bool on, const FleetType& t) {
-    return action > 0 ? !on && theta < t.theta_max : on;
+    return action > 0 ? !on && theta < t.theta_max : on && theta > t.theta_lo;
 }
 
 // One block of the controlled fleet.
