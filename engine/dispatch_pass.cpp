@@ -1,8 +1,6 @@
 #include "dispatch_pass.hpp"
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <bit>
@@ -10,6 +8,7 @@
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
+#include "parallel_items.hpp"
 
 namespace ewhflex {
 
@@ -228,10 +227,7 @@ class Pass {
     // small fleet's minute is not spent handing out tasks.
     template <class F>
     void for_each_block(const F& f) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.size(), 8),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                              for (std::size_t b = r.begin(); b < r.end(); ++b) f(b);
-                          });
+        parallel_items(blocks_.size(), 8, f);
     }
 
     // Stats of every live candidate from its states, summed over the threads.

@@ -1,12 +1,12 @@
 #include "type_fleet.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
+#include "parallel_items.hpp"
 #include "simulation.hpp"
 
 namespace ewhflex {
@@ -90,7 +90,7 @@ TypeFleet::TypeFleet(const Scenario& s, const DrawModel& draws, std::uint32_t ty
     const int day = s.warmup_days + measured_day;
     tbb::enumerable_thread_specific<FlowRows> flow_rows(
         [&] { return FlowRows(draws.max_duration_min()); });
-    tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+    parallel_items(blocks_.size(), 1, [&](std::size_t b) {
         throw_if_cancelled(cancel);
         FleetBlock& block = blocks_[b];
         block.first_heater = long(b) * BLOCK_HEATERS;
@@ -118,7 +118,7 @@ TypeFleet::TypeFleet(const Scenario& s, const DrawModel& draws, std::uint32_t ty
 void TypeFleet::advance_to(int minute, const kernels::Kernel& kernel) {
     if (minute <= cursor_) return;
     tbb::enumerable_thread_specific<DayRows> scratch;
-    tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+    parallel_items(blocks_.size(), 1, [&](std::size_t b) {
         FleetBlock& block = blocks_[b];
         float* rows = scratch.local().rows.data();
         block.scatter(cursor_, minute, 0, rows);
@@ -138,7 +138,7 @@ std::vector<std::vector<std::int64_t>> TypeFleet::on_counts(const kernels::StepP
     tbb::enumerable_thread_specific<Counts> partial(
         [&] { return Counts(std::size_t(replicas), std::vector<std::int64_t>(length, 0)); });
     const bool switched = &held != &base_ && held_min > 0;
-    tbb::parallel_for(std::size_t(0), blocks_.size(), [&](std::size_t b) {
+    parallel_items(blocks_.size(), 1, [&](std::size_t b) {
         const FleetBlock& block = blocks_[b];
         DayRows& day = scratch.local();
         float* rows = day.rows.data();
