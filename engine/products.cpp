@@ -67,9 +67,7 @@ class ProductReader {
         const toml::node* n = root_.get(key);
         std::vector<int> out;
         if (!n) return out;
-        const toml::array* a = n->as_array();
-        if (!a) fail(*n, fmt::format("{} must be a list of integers", key));
-        for (const toml::node& e : *a) {
+        for (const toml::node& e : list(*n, fmt::format("{} must be a list of integers", key))) {
             const std::optional<std::int64_t> v =
                 e.is_integer() ? e.value<std::int64_t>() : std::nullopt;
             if (!v) fail(e, fmt::format("{} must be a list of integers", key));
@@ -84,13 +82,17 @@ class ProductReader {
         const toml::node* n = root_.get(key);
         std::vector<std::string> out;
         if (!n) return out;
-        const toml::array* a = n->as_array();
-        if (!a) fail(*n, fmt::format("{} must be a list of strings", key));
-        for (const toml::node& e : *a) {
+        for (const toml::node& e : list(*n, fmt::format("{} must be a list of strings", key))) {
             if (!e.is_string()) fail(e, fmt::format("{} must be a list of strings", key));
             out.emplace_back(**e.as_string());
         }
         return out;
+    }
+
+    // The node as an array, or the failure `message` at its line.
+    const toml::array& list(const toml::node& n, const std::string& message) const {
+        if (const toml::array* a = n.as_array()) return *a;
+        fail(n, message);
     }
 
     [[noreturn]] void fail(const toml::node& n, const std::string& message) const {

@@ -43,7 +43,7 @@ std::vector<std::string> closest_names(const std::string& word,
     for (std::size_t i = 0; i < candidates.size(); ++i)
         ranked.emplace_back(edit_distance(word, candidates[i]), i);
     const std::size_t n = std::min(count, ranked.size());
-    std::partial_sort(ranked.begin(), ranked.begin() + std::ptrdiff_t(n), ranked.end());
+    std::sort(ranked.begin(), ranked.end());  // on an error's path only: no need to be partial
     std::vector<std::string> names;
     for (std::size_t i = 0; i < n; ++i) names.push_back(candidates[ranked[i].second]);
     return names;

@@ -375,8 +375,8 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
             if (t->combined) tables.push_back(t);
     std::vector<StagedFile> written;  // cases.csv, then the combined tables
     written.reserve(tables.size() + 1);
-    StagedFile& cases = written.emplace_back(top.open_staged("cases.csv"));
-    cases.append(columns + "\n");
+    written.emplace_back(top.open_staged("cases.csv"));
+    written.front().append(columns + "\n");
     for (const OutputTable* t : tables) {
         written.emplace_back(top.open_staged(std::string(t->name)));
         written.back().append(columns + "," + std::string(t->columns) + "\n");
@@ -384,7 +384,7 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
     for (const SweepCase& c : sweep.cases) {
         std::string prefix = std::to_string(c.index);
         for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
-        cases.append(prefix + "\n");
+        written.front().append(prefix + "\n");
         const std::filesystem::path folder = top.path() / "cases" / case_folder(c.index);
         std::vector<FolderFile> files;
         try {
