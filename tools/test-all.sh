@@ -41,7 +41,7 @@ ctest --preset asan-ubsan -j"$jobs"
 stage "ThreadSanitizer on the parallel tests"
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan -j"$jobs" --target ewhflex_tests
-TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" ./build/tsan/bin/ewhflex_tests --gtest_filter='Threads/ThreadCount.BitIdenticalToOneThread/2threads:Threads/ThreadCount.BitIdenticalToOneThread/3threads:Profiles/QuarterPercentile.*/0:ConditionList.EventRunsAreParallelAndCached:Kernels/DispatchKernel.EveryKernelAndThreadCountGivesTheReferenceBits/reference'
+TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" ./build/tsan/bin/ewhflex_tests --gtest_filter='Threads/ThreadCount.BitIdenticalToOneThread/2threads:Threads/ThreadCount.BitIdenticalToOneThread/3threads:Profiles/QuarterPercentile.*/0:ConditionList.EventRunsAreParallelAndCached:DispatchController.ABidOfZeroIsTheBaseByTheBit'
 
 stage "static analysis (cppcheck) of engine/ and kernels/"
 bash tools/static-analysis.sh
