@@ -42,13 +42,6 @@ std::vector<Row> rows_of(const std::string& text) {
     return rows;
 }
 
-double number(const std::string& cell) {
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    EXPECT_TRUE(ec == std::errc{} && end == cell.data() + cell.size()) << cell;
-    return v;
-}
-
 std::string key_of(const Row& r) {
     return r.at("area") + "," + r.at("month") + "," + r.at("direction") + "," + r.at("start_min") +
            "," + r.at("window_min");
@@ -90,7 +83,7 @@ TEST(EventTables, PotentialIsFlexibilitysDeltaPOfTheSameWindow) {
     for (const Row& e : events) {
         ASSERT_TRUE(flex.contains(key_of(e))) << key_of(e);
         EXPECT_EQ(e.at("potential_mw"), flex[key_of(e)]) << key_of(e);
-        positive[e.at("direction")] += number(e.at("potential_mw")) > 0.0;
+        positive[e.at("direction")] += test::csv_number(e.at("potential_mw")) > 0.0;
     }
     // Potentials of zero would compare nothing.
     EXPECT_GE(positive["up"], 4);
@@ -116,9 +109,11 @@ TEST(EventTables, ActivationMinutesIntegrateToTheEventsEnergies) {
         double delivered = INFINITY, window_mwh = 0, peak = 0, rebound_mwh = 0, net_mwh = 0;
         for (std::size_t t = 0; t < rows.size(); ++t) {
             ASSERT_EQ(rows[t].at("minute"), std::to_string(t));
-            const double delta = number(rows[t].at("delta_mw"));
-            EXPECT_NEAR(delta, number(rows[t].at("event_mw")) - number(rows[t].at("base_mw")),
-                        3 * CELL);
+            const double delta = test::csv_number(rows[t].at("delta_mw"));
+            EXPECT_NEAR(
+                delta,
+                test::csv_number(rows[t].at("event_mw")) - test::csv_number(rows[t].at("base_mw")),
+                3 * CELL);
             net_mwh += delta / 60;
             if (int(t) < window) {
                 delivered = std::min(delivered, sign * delta);
@@ -129,12 +124,15 @@ TEST(EventTables, ActivationMinutesIntegrateToTheEventsEnergies) {
             }
         }
         const double n = double(rows.size());
-        EXPECT_NEAR(number(e.at("delivered_mw")), delivered, 2 * CELL);
-        EXPECT_NEAR(number(e.at("window_energy_mwh")), window_mwh, CELL + window * CELL / 60);
-        EXPECT_NEAR(number(e.at("delivered_mean_mw")), window_mwh * 60 / window, 3 * CELL);
-        EXPECT_NEAR(number(e.at("rebound_peak_mw")), peak, 2 * CELL);
-        EXPECT_NEAR(number(e.at("rebound_energy_mwh")), rebound_mwh, CELL + n * CELL / 60);
-        EXPECT_NEAR(number(e.at("net_energy_mwh")), net_mwh, CELL + n * CELL / 60);
+        EXPECT_NEAR(test::csv_number(e.at("delivered_mw")), delivered, 2 * CELL);
+        EXPECT_NEAR(test::csv_number(e.at("window_energy_mwh")), window_mwh,
+                    CELL + window * CELL / 60);
+        EXPECT_NEAR(test::csv_number(e.at("delivered_mean_mw")), window_mwh * 60 / window,
+                    3 * CELL);
+        EXPECT_NEAR(test::csv_number(e.at("rebound_peak_mw")), peak, 2 * CELL);
+        EXPECT_NEAR(test::csv_number(e.at("rebound_energy_mwh")), rebound_mwh,
+                    CELL + n * CELL / 60);
+        EXPECT_NEAR(test::csv_number(e.at("net_energy_mwh")), net_mwh, CELL + n * CELL / 60);
         rebounds += peak > 0.01;
     }
     EXPECT_GT(rebounds, 0) << "no rebound: the rebound columns compared nothing";

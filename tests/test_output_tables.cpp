@@ -68,17 +68,10 @@ std::map<std::string, std::vector<std::string>> cells_by_column(const std::strin
     return columns;
 }
 
-double number(const std::string& cell) {
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    EXPECT_TRUE(ec == std::errc{} && end == cell.data() + cell.size()) << cell;
-    return v;
-}
-
 // A cell written with 6 decimals holds `value` to half a unit of the sixth (plus the
 // double's own rounding at the value's scale).
 void expect_written(const std::string& cell, double value, const std::string& what) {
-    EXPECT_NEAR(number(cell), value, 5e-7 * (1.0 + 1e-9) + 1e-15 * std::abs(value))
+    EXPECT_NEAR(test::csv_number(cell), value, 5e-7 * (1.0 + 1e-9) + 1e-15 * std::abs(value))
         << what << ": " << cell;
 }
 
@@ -254,9 +247,10 @@ TEST(OutputTables, EveryIntervalContainsTheCorrectedEstimateBesideIt) {
         ASSERT_FALSE(cells[c.corrected].empty()) << c.table;
         int paper_outside = 0, paper_differs = 0;
         for (std::size_t i = 0; i < cells[c.corrected].size(); ++i) {
-            const double lo = number(cells[c.lo][i]), hi = number(cells[c.hi][i]);
-            const double corrected = number(cells[c.corrected][i]);
-            const double paper = number(cells[c.paper][i]);
+            const double lo = test::csv_number(cells[c.lo][i]),
+                         hi = test::csv_number(cells[c.hi][i]);
+            const double corrected = test::csv_number(cells[c.corrected][i]);
+            const double paper = test::csv_number(cells[c.paper][i]);
             EXPECT_LE(lo, corrected) << c.table << " row " << i + 2;
             EXPECT_LE(corrected, hi) << c.table << " row " << i + 2;
             paper_outside += paper < lo || paper > hi;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -70,6 +71,14 @@ inline std::string expect_input_error(const std::function<void()>& f,
     }
     ADD_FAILURE() << "expected InputError, nothing was thrown";
     return {};
+}
+
+// A CSV cell as the number it must be, whole (a failure names the cell otherwise).
+inline double csv_number(const std::string& cell) {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    EXPECT_TRUE(ec == std::errc{} && end == cell.data() + cell.size()) << cell;
+    return v;
 }
 
 inline const Scenario& paper_scenario() {
