@@ -3,6 +3,7 @@ add_library(ewhflex_engine STATIC
   activation.cpp
   area_months.cpp
   area_profiles.cpp
+  battery.cpp
   block_inputs.cpp
   $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   condition_list.cpp
