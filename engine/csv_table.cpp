@@ -68,7 +68,12 @@ CsvTable CsvTable::read(const std::filesystem::path& path) {
     t.path_ = path.string();
     if (auto problem = regular_file_problem(path))
         t.fail_file(*problem + (problem->starts_with("is a folder") ? " (a CSV file)" : ""));
-    std::string text = read_file(path);
+    return parse(read_file(path), path);
+}
+
+CsvTable CsvTable::parse(std::string text, const std::filesystem::path& path) {
+    CsvTable t;
+    t.path_ = path.string();
     t.sha256_ = sha256_hex(text);  // of the bytes parsed, not of a second read
     if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
     if (text.find('\0') != std::string::npos)

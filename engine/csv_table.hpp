@@ -20,6 +20,9 @@ struct CsvRow {
 class CsvTable {
   public:
     static CsvTable read(const std::filesystem::path& path);
+    // The table in `text`, already read from `path` (named in messages): a file read back
+    // after its manifest check (output_dir.hpp, read_committed_file).
+    static CsvTable parse(std::string text, const std::filesystem::path& path);
 
     // Throws unless the header is exactly `expected` (names and order).
     void expect_header(std::span<const std::string_view> expected) const;

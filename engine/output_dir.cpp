@@ -389,6 +389,53 @@ std::vector<FolderFile> read_committed_folder(const std::filesystem::path& dir,
     return files;
 }
 
+std::string read_committed_file(const std::filesystem::path& dir, const std::string& name) {
+    const auto incomplete = [&dir](const std::string& problem) {
+        return InputError(dir.string(), 0, 0,
+                          "is not a complete ewhflex output folder: " + problem +
+                              "; expected the folder of a finished run (its manifest.json, "
+                              "written last, and every file it lists unchanged)");
+    };
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throw InputError(
+            dir.string(), 0, 0,
+            std::string(std::filesystem::exists(dir, ec) ? "is not a folder" : "not found") +
+                "; expected the output folder of a finished run");
+    const ManifestEntries manifest = manifest_entries(dir, {});
+    if (manifest.problem) throw incomplete(*manifest.problem);
+    std::optional<std::string> text;
+    for (const auto& [listed, sha] : manifest.files) {
+        std::string content;
+        if (auto problem =
+                listed_file_problem(dir, listed, sha, listed == name ? &content : nullptr))
+            throw incomplete(*problem);
+        if (listed == name) text = std::move(content);
+    }
+    if (!text)
+        throw InputError((dir / name).string(), 0, 0,
+                         "is not among the files of the run that manifest.json lists; expected a "
+                         "run folder written by an ewhflex that writes " +
+                             name);
+    return *text;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+    // Built by appending: GCC 12 warns (-Wrestrict, a false positive) on "." + std::string.
+    std::string name = ".";
+    name += path.filename().string();
+    name += ".tmp-" + std::to_string(::getpid());
+    const std::filesystem::path temporary = path.parent_path() / name;
+    try {
+        write_durably(temporary, content);
+        if (::rename(temporary.c_str(), path.c_str()) != 0) io_failure(path, "replace");
+    } catch (...) {
+        ::unlink(temporary.c_str());
+        throw;
+    }
+    sync_folder(path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+}
+
 void write_folder_atomically(const std::filesystem::path& folder,
                              const std::vector<FolderFile>& files, const std::string& fingerprint) {
     const std::filesystem::path parent = folder.parent_path();

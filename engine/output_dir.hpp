@@ -71,6 +71,16 @@ void write_folder_atomically(const std::filesystem::path& folder,
 std::vector<FolderFile> read_committed_folder(const std::filesystem::path& dir,
                                               const std::string& fingerprint);
 
+// The text of the file `name` of the complete output folder `dir` (a run's battery.csv read
+// back by `ewhflex battery`): the folder's manifest present, every file it lists with its
+// SHA-256, and `name` among them. Throws InputError naming the folder or the file otherwise.
+std::string read_committed_file(const std::filesystem::path& dir, const std::string& name);
+
+// Writes `content` to `path` durably in one rename: a temporary .NAME.tmp-PID beside it
+// (a leftover remove_leftovers() knows), flushed, then renamed over `path`. A reader sees the
+// previous file or the whole new one, never a part.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
 // Removes what dead processes left in `dir` (staging folders, .NAME.tmp-PID files).
 void remove_leftovers(const std::filesystem::path& dir);
 

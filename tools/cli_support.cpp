@@ -31,7 +31,8 @@ std::string cli_error_message(const CLI::ParseError& e) {
                ": expected only the options of the command (ewhflex COMMAND --help)";
     if (dynamic_cast<const CLI::RequiredError*>(&e)) {
         if (what.find("subcommand") != std::string::npos)
-            return "command line: no command given: expected run, sweep or info (ewhflex --help)";
+            return "command line: no command given: expected run, sweep, battery or info (ewhflex "
+                   "--help)";
         const auto space = what.find(' ');
         return what.substr(0, space) + ": required option missing: expected " +
                what.substr(0, space) + " VALUE (ewhflex COMMAND --help)";
@@ -53,7 +54,7 @@ std::optional<std::string> unknown_command(const CLI::App& app, int argc, char**
         names.push_back(command->get_name());
     if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
     return "command line: unknown command " + quote_value(word) + did_you_mean(word, names) +
-           "; expected run, sweep or info (ewhflex --help)";
+           "; expected run, sweep, battery or info (ewhflex --help)";
 }
 
 std::optional<std::string> empty_equals_value(int argc, char** argv) {

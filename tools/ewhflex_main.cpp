@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 
+#include "battery_export.hpp"
 #include "cancel.hpp"
 #include "cli_support.hpp"
 #include "cluster.hpp"
@@ -380,6 +381,44 @@ int command_info(const RunOptions& o) {
     return 0;
 }
 
+struct BatteryOptions {
+    std::string dir;
+    std::string year;  // parsed by whole_option(), for its messages
+    std::string out;
+    bool quiet = false;
+};
+
+// The VBAT file names neither the run's own files nor a file of its folder: a stray CSV in a
+// run folder makes the folder incomplete for every reader that checks its manifest.
+void refuse_battery_out(const BatteryOptions& o) {
+    const std::filesystem::path out(o.out);
+    const std::filesystem::path parent = out.parent_path().empty() ? "." : out.parent_path();
+    std::error_code ec;
+    if (std::filesystem::equivalent(parent, o.dir, ec))
+        throw InputError("--out", 0, 0,
+                         quote_value(o.out) +
+                             " is inside the run folder; expected a file outside it (a file the "
+                             "run did not write makes the folder incomplete for its readers)");
+    refuse_outputs_that_cannot_be_replaced({out});
+}
+
+int command_battery(const BatteryOptions& o) {
+    const int year = int(*whole_option("--year", o.year, 1, 9999));
+    refuse_battery_out(o);
+    const std::vector<AreaMonthBattery> batteries = read_run_batteries(o.dir);
+    const std::string text =
+        vbat_year_csv(batteries, year, (std::filesystem::path(o.dir) / "battery.csv").string());
+    write_file_atomically(o.out, text);
+    if (!o.quiet) {
+        const auto lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
+        const std::size_t areas = (lines - 1) / VBAT_HOURS;  // below the header
+        std::cout << "wrote " << o.out << ": " << VBAT_HOURS << " hours of " << year << " for "
+                  << areas << (areas == 1 ? " area" : " areas")
+                  << (leap_year(year) ? " (a leap year: 29 February left out)" : "") << "\n";
+    }
+    return 0;
+}
+
 // Every command takes the data folder (data_location.hpp says where it is looked for otherwise).
 void add_data_dir_option(CLI::App& command, RunOptions& o) {
     command.add_option("--data-dir", o.data_dir,
@@ -444,6 +483,25 @@ int main(int argc, char** argv) {
                                         "threads, version, and the data folder in use");
     add_data_dir_option(*info, o);
 
+    BatteryOptions b;
+    CLI::App* battery = app.add_subcommand(
+        "battery",
+        "Write the virtual battery of a run (its battery.csv, docs/battery.md) as a year of\n"
+        "hours in the form of PNNL's VBAT: 8760 rows per area, hour_of_year 1..8760 and the\n"
+        "hour's timestamp on the run's clock, each day taking its month's battery hour by hour.\n"
+        "upper_power (u_up) and lower_power (u_down) in MW, upper_energy (e_up) and\n"
+        "lower_energy (e_down) in MWh, all magnitudes (a dispatch LP bounds the charging power\n"
+        "by [-lower_power, upper_power] and the stored energy by [-lower_energy,\n"
+        "upper_energy]), then base_power (MW) and alpha_per_h (leakage, 1/h). In a leap year\n"
+        "29 February is left out (8760 hours, every other date kept). The run must cover all\n"
+        "12 months.");
+    battery->add_option("dir", b.dir, "Folder of a finished run (ewhflex run --out DIR)")
+        ->required();
+    battery->add_option("--year", b.year, "Calendar year of the timestamps, 1..9999")->required();
+    battery->add_option("--out", b.out, "CSV file to write (replaced whole, never in part)")
+        ->required();
+    battery->add_flag("-q,--quiet", b.quiet, "No summary line");
+
     // Under mpirun every rank parses the same command line: rank 0 alone reports its errors.
     const bool reports = ewhflex::cluster::is_root();
     for (const auto& problem : {unknown_command(app, argc, argv), empty_equals_value(argc, argv)})
@@ -473,6 +531,7 @@ int main(int argc, char** argv) {
         if (*run) code = command_run(o, stop);
         if (*sweep) code = command_sweep(o, stop);
         if (*info) code = command_info(o);
+        if (*battery) code = command_battery(b);
     } catch (const Cancelled&) {
         if (cluster::is_root())
             std::fprintf(stderr,

@@ -63,3 +63,8 @@ add_test(NAME cli_dispatch_small
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_small.py $<TARGET_FILE:ewhflex>
                  ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(cli_dispatch_small PROPERTIES TIMEOUT 600 LABELS cli)
+
+# `ewhflex battery`: the VBAT year of hand-made run folders, and what it refuses (docs/battery.md).
+add_test(NAME cli_battery_export
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/battery_export.py $<TARGET_FILE:ewhflex>)
+set_tests_properties(cli_battery_export PROPERTIES TIMEOUT 120 LABELS cli)
