@@ -13,12 +13,13 @@ from . import _ewhflex
 from ._ewhflex import InputError
 from ._paths import DATA_DIR as _BUILT_DATA_DIR
 from ._result import Result, SweepResult
+from ._battery import battery_flat_bid
 from ._run import info, run, sweep
 from ._scenario import Scenario
 from . import plot  # noqa: F401 (ewhflex.plot.draw after import ewhflex)
 
-__all__ = ["InputError", "Result", "Scenario", "SweepResult", "data_dir", "info", "run",
-           "plot", "sweep"]
+__all__ = ["InputError", "Result", "Scenario", "SweepResult", "battery_flat_bid", "data_dir",
+           "info", "run", "plot", "sweep"]
 
 
 def data_dir():

@@ -17,10 +17,10 @@ from .plot._manifest import MANIFEST, listed_names, manifest_problem
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
 _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
           "candidate_passes": "1", "measured_day": "d", "criterion": None,
-          "stored_mwh_at_horizon": "MWh"}
+          "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
 _KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
-                "direction", "start_min", "window_min", "rebound_cap", "minute")
+                "direction", "start_min", "window_min", "rebound_cap", "minute", "hour")
 # Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
 _LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "product", "direction",
                   "criterion")
@@ -35,10 +35,13 @@ _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # The dispatches likewise (minute since the dispatch's start); products.csv is a group of its
 # own: it is over products, and its firm_lo_mw and rebound_peak_mw are those of each
 # product's binding start, not of every dispatch as in dispatch.csv.
+# battery.csv (docs/model.md §22) is a group of its own: over the hours of the measured day.
 _GROUP_OF_TABLE = {"events": "events", "activation": "events", "dispatch": "dispatch",
-                   "dispatch_minutes": "dispatch", "products": "products"}
+                   "dispatch_minutes": "dispatch", "products": "products",
+                   "battery": "battery"}
 _MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start",
                    "dispatch": "minute since the dispatch's start"}
+_HOUR_MEANING = "hour of the measured day"
 
 
 def _units(name):
@@ -105,10 +108,19 @@ def _table_dataset(df, keys, group):
         out = {"units": unit} if unit else {}
         if name == "minute":
             out["long_name"] = _MINUTE_MEANING[group]
+        if name == "hour":
+            out["long_name"] = _HOUR_MEANING
         return out
     return xr.Dataset(
         {c: (dims, _values(frame[c], shape), attrs(c)) for c in frame.columns},
         coords={d: (d, level, attrs(d)) for d, level in zip(dims, levels)})
+
+
+def _battery_leakage(ds):
+    """The battery's leakage over (area, month) alone: battery.csv repeats it in every hour."""
+    if "alpha_per_h" in ds and "hour" in ds["alpha_per_h"].dims:
+        ds["alpha_per_h"] = ds["alpha_per_h"].isel(hour=0, drop=True)
+    return ds
 
 
 def _check_path_argument(value, name):
@@ -214,7 +226,8 @@ class Result:
     def groups(self):
         """The Datasets the tables make, in order: "run" (profiles, flexibility,
         subaggregates, energy); with [activation], "events" (events, activation); with
-        [dispatch], "dispatch" (dispatch, dispatch_minutes) and "products" (products)."""
+        [dispatch], "dispatch" (dispatch, dispatch_minutes) and "products" (products); and
+        "battery" (battery.csv, over area, month and hour)."""
         out = []
         for t in self._data_tables():
             group = _GROUP_OF_TABLE.get(t, "run")
@@ -234,11 +247,13 @@ class Result:
         class; operating_condition ...), with units in the attributes and run.json in
         attrs["run_info"]. group="events" gives events.csv and activation.csv, whose minute
         counts from the event's start; group="dispatch" dispatch.csv and dispatch_minutes.csv
-        (minute since the dispatch's start, rebound_cap a dimension, NaN for free release) and
-        group="products" products.csv (over product and direction)."""
+        (minute since the dispatch's start, rebound_cap a dimension, NaN for free release),
+        group="products" products.csv (over product and direction) and group="battery"
+        battery.csv (over area, month and hour of the measured day; alpha_per_h, one per
+        area-month, over area and month)."""
         import xarray as xr
         parts = [_table_dataset(df, _key_columns(df), group) for df in self._frames_of(group)]
-        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
+        ds = _battery_leakage(xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts"))
         ds.attrs.update(self._dataset_attrs())
         ds.attrs["group"] = group
         return ds
@@ -307,6 +322,6 @@ class SweepResult(Result):
         for df in self._frames_of(group):
             df = df.drop(columns=self.axes)
             parts.append(_table_dataset(df, _key_columns(df), group))
-        ds = xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts")
+        ds = _battery_leakage(xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts"))
         ds.attrs["group"] = group
         return ds.assign_coords({axis: ("case", cases[axis].to_numpy()) for axis in self.axes})

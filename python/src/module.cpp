@@ -9,6 +9,7 @@
 #include "data_location.hpp"
 #include "input_error.hpp"
 #include "kernel_table.hpp"
+#include "py_battery.hpp"
 #include "py_run.hpp"
 #include "py_scenario.hpp"
 
@@ -73,4 +74,5 @@ PYBIND11_MODULE(_ewhflex, m) {
           "The data folder the engine uses (its --data-dir); call before the first run.");
     ewhflex::python::bind_scenario(m);
     ewhflex::python::bind_run(m);
+    ewhflex::python::bind_battery(m);
 }

@@ -1,0 +1,105 @@
+"""The battery of a run from Python (docs/battery.md): the DataFrame, the Dataset, and the
+flat-bid prediction of the engine against hand-solved cases."""
+
+import math
+
+import pandas as pd
+import pytest
+
+import ewhflex
+from battery_fixture import constant_hours, write_run_folder
+
+ALPHA = 0.05  # 1/h
+
+
+@pytest.fixture()
+def folder(tmp_path):
+    # Hour 18 of Sicily in February has a smaller up power limit: a window over it is bound by it.
+    feb = constant_hours(40.0, 30.0, 20.0, 12.0, 8.0)
+    feb[18] = (40.0, 5.0, 20.0, 12.0, 8.0)
+    return write_run_folder(tmp_path / "run", {
+        ("Sicily", 2): (ALPHA, feb),
+        ("Sicily", 8): (0.0, constant_hours(10.0, 6.0, 4.0, 3.0, 2.0)),
+        ("NA", 2): (ALPHA, constant_hours(1.0, 1.0, 1.0, 1.0, 1.0)),
+    })
+
+
+def hand_bid(u, e, alpha, window_min):
+    """Constant limits: the power limit, or the energy limit at the window's end."""
+    hours = window_min / 60
+    stored = (1 - math.exp(-alpha * hours)) / alpha if alpha > 0 else hours
+    return min(u, e / stored)
+
+
+def test_battery_dataframe_from_a_folder(folder):
+    r = ewhflex.Result.read(folder)
+    b = r.battery
+    assert len(b) == 3 * 24
+    assert b["area"].tolist()[-24:] == ["NA"] * 24  # a name, never missing
+    assert b.loc[(b.area == "Sicily") & (b.month == 2) & (b.hour == 18), "u_up_mw"].item() == 5.0
+
+
+def test_battery_dataset_dims_and_units(folder):
+    ds = ewhflex.Result.read(folder).to_xarray("battery")
+    assert ds.u_up_mw.dims == ("area", "month", "hour")
+    assert ds.alpha_per_h.dims == ("area", "month")
+    assert ds.u_up_mw.attrs["units"] == "MW" and ds.e_down_mwh.attrs["units"] == "MWh"
+    assert ds.alpha_per_h.attrs["units"] == "1/h" and ds.hour.attrs["units"] == "h"
+    assert ds.alpha_per_h.sel(area="Sicily", month=2).item() == ALPHA
+    assert math.isnan(ds.u_up_mw.sel(area="NA", month=8, hour=0).item())  # not in the table
+    assert "battery" in ewhflex.Result.read(folder).groups
+
+
+@pytest.mark.parametrize("window", [15, 60, 240])
+def test_flat_bid_of_constant_hours_is_hand_solved(folder, window):
+    r = ewhflex.Result.read(folder)
+    for direction, u, e in (("up", 6.0, 3.0), ("down", 4.0, 2.0)):
+        got = ewhflex.battery_flat_bid(r, "Sicily", 8, direction, 600, window)
+        assert got == pytest.approx(hand_bid(u, e, 0.0, window), rel=1e-12)
+    for direction in ("up", "down"):
+        got = ewhflex.battery_flat_bid(r.battery, "NA", 2, direction, 60, window)
+        assert got == pytest.approx(hand_bid(1.0, 1.0, ALPHA, window), rel=1e-12)
+
+
+def test_flat_bid_takes_each_direction_and_hour(folder):
+    r = ewhflex.Result.read(folder)
+    # 17:00 for 30 min stays before hour 18; for 90 min it meets hour 18's 5 MW up.
+    assert ewhflex.battery_flat_bid(r, "Sicily", 2, "up", 17 * 60, 30) == pytest.approx(
+        hand_bid(30.0, 12.0, ALPHA, 30), rel=1e-12)
+    assert ewhflex.battery_flat_bid(r, "Sicily", 2, "up", 17 * 60, 90) == 5.0
+    assert ewhflex.battery_flat_bid(r, "Sicily", 2, "down", 17 * 60, 90) == pytest.approx(
+        hand_bid(20.0, 8.0, ALPHA, 90), rel=1e-12)
+    # Past midnight the day repeats: 23:30 for an hour reads hours 23 and 0.
+    assert ewhflex.battery_flat_bid(r, "Sicily", 2, "up", 23 * 60 + 30, 60) == pytest.approx(
+        hand_bid(30.0, 12.0, ALPHA, 60), rel=1e-12)
+
+
+@pytest.mark.parametrize("argument, kwargs, expected", [
+    ("area=", {"area": 3}, "not an area name"),
+    ("area=", {"area": "Mars"}, "not an area of the battery"),
+    ("month=", {"month": 13}, "out of range"),
+    ("month=", {"month": 8.0}, "not a whole number"),
+    ("month=", {"area": "NA", "month": 8}, "has no month 8"),
+    ("direction=", {"direction": "sideways"}, "expected \"up\" or \"down\""),
+    ("start_min=", {"start_min": 1440}, "expected 0 to 1439"),
+    ("window_min=", {"window_min": 0}, "expected 1 to 1440"),
+    ("window_min=", {"window_min": True}, "not a whole number"),
+])
+def test_bad_arguments_name_the_argument(folder, argument, kwargs, expected):
+    args = {"area": "Sicily", "month": 2, "direction": "up", "start_min": 0, "window_min": 60}
+    args.update(kwargs)
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.battery_flat_bid(ewhflex.Result.read(folder), **args)
+    assert e.value.file == argument and expected in e.value.message, e.value
+
+
+def test_bad_battery_is_refused(folder):
+    b = ewhflex.Result.read(folder).battery
+    for battery, expected in ((42, "is not a battery"),
+                              (b.drop(columns="e_up_mwh"), "e_up_mwh"),
+                              (b[b.hour != 5], "no rows for hours 5"),
+                              (pd.concat([b, b.iloc[:1]]), "appears twice"),
+                              (b.assign(u_up_mw=-b.u_up_mw), "not below 0")):
+        with pytest.raises(ewhflex.InputError) as e:
+            ewhflex.battery_flat_bid(battery, "Sicily", 2, "up", 0, 60)
+        assert e.value.file == "battery=" and expected in e.value.message, e.value
