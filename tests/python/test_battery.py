@@ -2,12 +2,14 @@
 flat-bid prediction of the engine against hand-solved cases."""
 
 import math
+import os
 
 import pandas as pd
 import pytest
 
 import ewhflex
-from battery_fixture import constant_hours, write_run_folder
+import ewhflex.plot
+from battery_fixture import battery_text, constant_hours, write_run_folder
 
 ALPHA = 0.05  # 1/h
 
@@ -103,3 +105,42 @@ def test_bad_battery_is_refused(folder):
         with pytest.raises(ewhflex.InputError) as e:
             ewhflex.battery_flat_bid(battery, "Sicily", 2, "up", 0, 60)
         assert e.value.file == "battery=" and expected in e.value.message, e.value
+
+
+@pytest.fixture(scope="module")
+def dispatch_run(tmp_path_factory):
+    """A tiny run with dispatches; its battery.csv and battery_mw made by hand (battery_text)."""
+    from test_dispatch import SCENARIO
+    path = tmp_path_factory.mktemp("battery") / "dispatch.toml"
+    path.write_text(SCENARIO)
+    r = ewhflex.run(path)
+    sicily = [(p, 4.0 + h / 10, 3.0, 2.0 + h / 20, 1.5) for h, p in enumerate([20.0] * 24)]
+    files = dict(r.files)
+    files["battery.csv"] = battery_text({("Sicily", 8): (ALPHA, sicily)})
+    battery = ewhflex.Result({"battery.csv": files["battery.csv"]})
+    d = r.dispatch.copy()
+    d["battery_mw"] = [ewhflex.battery_flat_bid(battery, a, m, x, s, w) for a, m, x, s, w in
+                       zip(d.area, d.month, d.direction, d.start_min, d.window_min)]
+    files["dispatch.csv"] = d.to_csv(index=False, float_format="%.6f", na_rep="")
+    return ewhflex.Result(files)
+
+
+def test_the_battery_figures_are_drawn(dispatch_run, tmp_path):
+    files = ewhflex.plot.draw(dispatch_run, tmp_path, formats=["png"], only=["profiles"])
+    names = {os.path.basename(f) for f in files}
+    drawn = {"battery_envelope_Sicily.png", "battery_check_Sicily.png"}
+    assert drawn <= names
+    for name in drawn:
+        assert os.path.getsize(tmp_path / name) > 10000, name
+    index = (tmp_path / "index.md").read_text()
+    assert "energy band −e_down .. e_up" in index and "battery_check_Sicily" in index
+
+
+def test_without_dispatches_only_the_envelope_is_drawn(small_result, tmp_path):
+    files = dict(small_result.files)
+    files["battery.csv"] = battery_text({(area, month): (ALPHA, constant_hours(9, 3, 2, 1, 1))
+                                         for area in ("Sicily", "Italy") for month in (2, 8)})
+    drawn = {os.path.basename(f) for f in ewhflex.plot.draw(
+        ewhflex.Result(files), tmp_path, formats=["png"], only=["profiles"])}
+    assert {"battery_envelope_Sicily.png", "battery_envelope_Italy.png"} <= drawn
+    assert not any(n.startswith("battery_check") for n in drawn)

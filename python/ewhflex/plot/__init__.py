@@ -7,6 +7,8 @@
   year          (month sweeps) peak flexibility against month
   events        (with [activation]) activation events
   dispatch      (with [dispatch]) firm MW, dispatched response, product qualification
+  battery       (with battery.csv) the virtual battery's envelope, and its flat bid vs the
+                firm MW of the dispatches
   cli           the command line (tools/plot.py, python3 -m ewhflex.plot)
 
 draw(result_or_folder, out) is the one call most users need.

@@ -9,7 +9,7 @@ import os
 from ._common import FLEX_CSV, InputError, KIND_CSV, PROFILES_CSV, SUBAGG_CSV, area_slugs, \
     natural_key
 from ._read import load_flexibility, load_profiles, load_subaggregates
-from . import dispatch, events
+from . import battery, dispatch, events
 from ._save import Saver, write_index
 from .flexibility import plot_flex
 from .profiles import plot_profiles
@@ -99,5 +99,7 @@ def draw_run(plt, args, run, run_dir, fig_dir, note=None, preamble=()):
         events.draw(plt, saver, run_dir, {area: slug for _, area, slug in jobs})
     if dispatch.has_dispatch(run_dir):
         dispatch.draw(plt, saver, run_dir, {area: slug for _, area, slug in jobs})
+    if battery.has_battery(run_dir):
+        battery.draw(plt, saver, run_dir, {area: slug for _, area, slug in jobs})
     write_index(saver, fig_dir, run_dir, preamble)
     return saver

@@ -55,14 +55,15 @@ def _key(r):
             int(r["window_min"]), _cap(r["rebound_cap"]))
 
 
-def load(run_dir):
-    """-> dispatches[area] = list of dicts (one per row of dispatch.csv)."""
+def load(run_dir, extra=()):
+    """-> dispatches[area] = list of dicts (one per row of dispatch.csv), with the number
+    columns of `extra` too (the battery's battery_mw)."""
     out = defaultdict(list)
     for r in _rows(os.path.join(run_dir, DISPATCH_CSV)):
         d = dict(zip(("area", "month", "direction", "start_min", "window_min", "rebound_cap"),
                      _key(r)))
         for k in ("firm_mw", "firm_lo_mw", "firm_hi_mw", "open_loop_mw", "potential_mw",
-                  "rebound_peak_mw"):
+                  "rebound_peak_mw", *extra):
             d[k] = float(r[k])
         out[d["area"]].append(d)
     return out
@@ -137,7 +138,9 @@ def _clock(minute):
     return f"{minute // 60:02d}:{minute % 60:02d}"
 
 
-def plot_firm(plt, saver, area, slug, dispatches):
+def start_panels(plt, dispatches, draw_panel):
+    """A figure with a panel per month, window (and rebound cap) and direction, against the
+    start τ: draw_panel(ax, ds, x) draws the panel's dispatches ds (by start) at x (hours)."""
     groups = defaultdict(lambda: defaultdict(list))
     for d in dispatches:
         groups[(d["month"], d["window_min"], d["rebound_cap"])][d["direction"]].append(d)
@@ -147,15 +150,7 @@ def plot_firm(plt, saver, area, slug, dispatches):
         for col, direction in enumerate(DIRECTIONS):
             ax = axes[row][col]
             ds = sorted(groups[(month, window, cap)][direction], key=lambda d: d["start_min"])
-            x = [d["start_min"] / 60.0 for d in ds]
-            ax.fill_between(x, [d["firm_lo_mw"] for d in ds], [d["firm_hi_mw"] for d in ds],
-                            color="#1f77b4", alpha=0.25, linewidth=0, label="firm, 95 % interval")
-            ax.plot(x, [d["firm_mw"] for d in ds], color="#1f77b4", marker=".",
-                    label="firm MW (largest bid held)")
-            ax.plot(x, [d["open_loop_mw"] for d in ds], color="#ff7f0e", marker=".",
-                    linestyle="-.", label="open loop")
-            ax.plot(x, [d["potential_mw"] for d in ds], color="#2ca02c", linestyle="--",
-                    label="potential ΔP")
+            draw_panel(ax, ds, [d["start_min"] / 60.0 for d in ds])
             ax.axhline(0.0, color="#888888", linewidth=0.8)
             ax.set_xlim(0, 24)
             ax.set_xticks(range(0, 25, 3))
@@ -165,6 +160,24 @@ def plot_firm(plt, saver, area, slug, dispatches):
             ax.set_ylabel("Power [MW]")
             if row == 0:
                 ax.legend(loc="best", fontsize=8)
+    return fig
+
+
+def firm_band(ax, ds, x, label):
+    """The firm MW of dispatches ds at x with its 95 % interval."""
+    ax.fill_between(x, [d["firm_lo_mw"] for d in ds], [d["firm_hi_mw"] for d in ds],
+                    color="#1f77b4", alpha=0.25, linewidth=0, label="firm, 95 % interval")
+    ax.plot(x, [d["firm_mw"] for d in ds], color="#1f77b4", marker=".", label=label)
+
+
+def plot_firm(plt, saver, area, slug, dispatches):
+    def panel(ax, ds, x):
+        firm_band(ax, ds, x, "firm MW (largest bid held)")
+        ax.plot(x, [d["open_loop_mw"] for d in ds], color="#ff7f0e", marker=".",
+                linestyle="-.", label="open loop")
+        ax.plot(x, [d["potential_mw"] for d in ds], color="#2ca02c", linestyle="--",
+                label="potential ΔP")
+    fig = start_panels(plt, dispatches, panel)
     fig.suptitle(f"{area}: firm MW held by the priority controller vs open loop and potential")
     fig.tight_layout(rect=(0, 0, 1, SUPTITLE_TOP))
     saver.save(fig, f"dispatch_firm_{slug}", area,
