@@ -10,7 +10,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pandas python3-xarray
-  python3-netcdf4 python3-pytest python3-tqdm
+  python3-netcdf4 python3-pytest python3-tqdm python3-scipy
 )
 # Optional extras used by the test suite when present (qemu for the AVX2-only CPU test,
 # clang for the sanitizer/fuzz builds).

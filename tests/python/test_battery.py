@@ -144,3 +144,29 @@ def test_without_dispatches_only_the_envelope_is_drawn(small_result, tmp_path):
         ewhflex.Result(files), tmp_path, formats=["png"], only=["profiles"])}
     assert {"battery_envelope_Sicily.png", "battery_envelope_Italy.png"} <= drawn
     assert not any(n.startswith("battery_check") for n in drawn)
+
+
+def test_the_linear_program_of_docs_battery_md_runs(tmp_path):
+    """docs/battery.md's example as written, on a run folder "run" in its working folder."""
+    import re
+    import subprocess
+    import sys
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    text = open(os.path.join(repo, "docs", "battery.md"), encoding="utf-8").read()
+    example = re.search(r"<!-- battery example -->\n```python\n(.*?)```", text, re.S).group(1)
+    # An evening with less room to go up: limits that vary over the day.
+    hours = [(30.0, 25.0 - 10 * (17 <= h <= 21), 12.0, 40.0, 20.0 + h / 2) for h in range(24)]
+    write_run_folder(tmp_path / "run", {("Sicily", 8): (ALPHA, hours)})
+    done = subprocess.run([sys.executable, "-c", example], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    revenue = float(re.search(r"revenue against the base: (-?\d+) EUR", done.stdout).group(1))
+    assert revenue > 0  # shifting consumption from dear to cheap hours earns
+    lines = [ln for ln in done.stdout.splitlines() if " MW  state " in ln]
+    assert len(lines) == 24
+    moves = [float(ln.split()[1]) for ln in lines]
+    assert min(moves) < 0 < max(moves)
+    assert all(-12.0 - 1e-6 <= m <= 25.0 + 1e-6 for m in moves)
+    # The flat bid at the end: 12 MW down, the power limit (the energy limits of hours 18-20,
+    # 29..30 MWh, would hold over 15 MW for the 2 hours).
+    assert float(done.stdout.splitlines()[-1].split()[0]) == 12.0
