@@ -4,6 +4,9 @@ add_library(ewhflex_engine STATIC
   area_months.cpp
   area_profiles.cpp
   battery.cpp
+  battery_identification.cpp
+  battery_tables.cpp
+  battery_tally.cpp
   block_inputs.cpp
   $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   condition_list.cpp

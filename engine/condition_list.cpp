@@ -24,6 +24,7 @@ TypeConditions condition_list(const Scenario& s, const Inputs& in, const Subaggr
             }
             tc.stepped_.push_back(first + k);
         }
+        tc.setup.battery.push_back({tc.stepped(mi, BASE), switch_limits(s, sp)});
         for (const EventSpec& e : events)
             tc.setup.activation.events.push_back({tc.stepped(mi, BASE),
                                                   tc.stepped(mi, direction_kind(e.direction).held),

@@ -1,6 +1,7 @@
 // The integer tallies of a run, indexed by (type, month index, condition kind) in one flat
-// array. Sums of counts are exact, so tallies from replicas, heater-block pieces or processes
-// add element-wise in any order and give the same bits.
+// array, and the battery's counts of the base states (docs/model.md §22) by (type, month). Sums of
+// counts are exact, so tallies from replicas, heater-block pieces or processes add element-wise in
+// any order and give the same bits.
 #pragma once
 
 #include <cstdint>
@@ -16,13 +17,22 @@ class ConditionTallies {
   public:
     ConditionTallies() = default;
     ConditionTallies(std::size_t types, std::size_t months)
-        : types_(types), months_(months), tallies_(types * months * OPERATING_CONDITIONS) {}
+        : types_(types),
+          months_(months),
+          tallies_(types * months * OPERATING_CONDITIONS),
+          battery_(types * months) {}
 
     ConditionTally& operator()(std::size_t type, std::size_t month, int kind) {
         return tallies_[index(type, month, kind)];
     }
     const ConditionTally& operator()(std::size_t type, std::size_t month, int kind) const {
         return tallies_[index(type, month, kind)];
+    }
+    BatteryTally& battery(std::size_t type, std::size_t month) {
+        return battery_[type * months_ + month];
+    }
+    const BatteryTally& battery(std::size_t type, std::size_t month) const {
+        return battery_[type * months_ + month];
     }
     std::size_t types() const { return types_; }
     std::size_t months() const { return months_; }
@@ -39,6 +49,7 @@ class ConditionTallies {
             visit(t.episodes);
             visit(t.cold_episodes);
         }
+        for (BatteryTally& b : battery_) b.for_each_count(visit);
     }
 
   private:
@@ -47,6 +58,7 @@ class ConditionTallies {
     }
     std::size_t types_ = 0, months_ = 0;
     std::vector<ConditionTally> tallies_;
+    std::vector<BatteryTally> battery_;
 };
 
 // Duty of one (type, month, kind): mean thermostat state over heaters and measured days.

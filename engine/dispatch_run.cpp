@@ -251,9 +251,10 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
         const double heater_mw = cls.power_w * 1e-6;
         // rho V S_w in J/degC per real heater, as MWh/degC for the heaters one stands for.
         const double capacity_j_c = s.water_density * cls.capacity_l * s.water_specific_heat;
+        const SwitchLimits limits = switch_limits(s, sp);
         f.types.push_back({&m.fleets[t], weight, heater_mw,
-                           weight / heater_mw * capacity_j_c / 3.6e9,
-                           float(s.max_temp_c - sp.base_c), float(sp.t0min_c - sp.base_c)});
+                           weight / heater_mw * capacity_j_c / 3.6e9, limits.theta_max,
+                           limits.theta_lo});
     }
     return f;
 }

@@ -35,6 +35,7 @@ struct DispatchResult {
     double replica_mean_mw = 0.0;               // mean(G_r): smaller fleets pool less
     double open_loop_mw = 0.0;  // the set-point step's delivered MW for the same start, window
     double potential_mw = 0.0;  // Delta P of the steady profiles for the same start, window
+    double battery_mw = 0.0;    // the virtual battery's flat bid (docs/model.md §22)
     double rebound_peak_mw = 0.0, rebound_energy_mwh = 0.0;
     int recovery_min = 0;
     double net_energy_mwh = 0.0;

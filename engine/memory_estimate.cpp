@@ -55,6 +55,13 @@ std::optional<std::uint64_t> read_number(const std::filesystem::path& file) {
     return std::nullopt;
 }
 
+// The integer tallies of one type and one replica set: every condition's, and the battery's
+// counts of each month's base (docs/model.md §22).
+double tally_bytes(const Scenario& s) {
+    return conditions(s) * double(sizeof(ConditionTally)) +
+           double(s.months.size()) * double(sizeof(BatteryTally));
+}
+
 std::uint64_t saturated(double bytes) {
     return bytes >= 1.8e19 ? UINT64_MAX : std::uint64_t(bytes);
 }
@@ -63,8 +70,7 @@ std::uint64_t saturated(double bytes) {
 
 std::uint64_t estimated_cached_bytes(const Scenario& s, const Inputs& in) {
     const double replicas = replicas_used(s);
-    return saturated(types(in) * ((replicas + 1) * conditions(s) * sizeof(ConditionTally) +
-                                  event_tally_bytes(s)));
+    return saturated(types(in) * ((replicas + 1) * tally_bytes(s) + event_tally_bytes(s)));
 }
 
 std::uint64_t MemoryEstimate::total() const {
@@ -89,7 +95,6 @@ int event_types_in_flight(const Scenario& s, const Inputs& in, int threads) {
 
 MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int threads) {
     const double replicas = replicas_used(s);
-    const double tally = sizeof(ConditionTally);
     const double p = threads;
     MemoryEstimate e;
     e.parts.push_back({fmt::format("the program and its {} threads", threads), "fewer --threads",
@@ -100,7 +105,7 @@ MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int thre
                                    "replica sets",
                                    types(in), s.months.size(), replicas + 1),
                        "fewer run.replicas, months, zones or classes",
-                       (replicas + 1) * conditions(s) * tally * (2 * types(in) + 2 * p)});
+                       (replicas + 1) * tally_bytes(s) * (2 * types(in) + 2 * p)});
     // The area profiles of the full sample and the replicas, 1440 doubles per (area, month,
     // condition).
     e.parts.push_back({fmt::format("the profiles of {} areas x {} months x {} replica sets",

@@ -46,6 +46,13 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                            double(replica_n[std::size_t(rep)]) * s.measured_days);
     const Interval interval(replicas);
     r.area_months = area_months(s, full, parts, interval);
+    std::vector<HeaterSample> replica_samples;
+    for (int rep = 0; rep < replicas; ++rep)
+        replica_samples.push_back({tallies.replicas[std::size_t(rep)], parts[std::size_t(rep)],
+                                   double(replica_n[std::size_t(rep)]) * s.measured_days});
+    r.batteries = area_batteries(s, in, r.types, r.nominal_mw,
+                                 {r.tallies, full, double(s.heaters) * s.measured_days},
+                                 replica_samples, interval);
     if (!event_specs.empty()) r.events = event_sums.results(s.months, full, interval);
     const std::vector<DispatchSpec> dispatch_specs = scenario_dispatches(s, in.products);
     if (!dispatch_specs.empty()) {
@@ -53,6 +60,10 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             s,    in,    r.types, r.nominal_mw,    r.set_points,
             full, draws, kernel,  progress.cancel, progress.on_dispatch_done};
         r.dispatches = run_dispatches(context, dispatch_specs);
+        for (DispatchResult& d : r.dispatches)
+            d.battery_mw = battery_flat_bid(battery_of(r.batteries, d.area, d.month),
+                                            direction_kind(d.spec.direction).sign, d.spec.start_min,
+                                            d.spec.window_min);
         r.products = qualify_products(s, in.products, r.dispatches);
     }
     return r;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "area_months.hpp"
+#include "battery_identification.hpp"
 #include "condition_tallies.hpp"
 #include "dispatch_run.hpp"
 #include "event_results.hpp"
@@ -33,6 +34,7 @@ struct ModelRun {
     // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
     Eigen::MatrixXd nominal_mw;
     std::vector<AreaMonth> area_months;  // ordered by area, then month
+    std::vector<AreaBattery> batteries;  // docs/model.md §22, ordered by area, then month
     // Activation events, ordered by area, month, direction, start, window; empty without an
     // [activation] table.
     std::vector<EventResult> events;

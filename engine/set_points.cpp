@@ -21,6 +21,10 @@ SetPointTable::SetPointTable(const Scenario& s, const Inputs& in,
         }
 }
 
+SwitchLimits switch_limits(const Scenario& s, const SetPoints& sp) {
+    return {float(s.max_temp_c - sp.base_c), float(sp.t0min_c - sp.base_c)};
+}
+
 kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, double cold_c,
                                      const HourlyProfile& ambient_c, double setpoint_c) {
     // eq. (1) with V in litres and rho in kg/l; the coefficients are formed in double and

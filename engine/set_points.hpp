@@ -36,6 +36,14 @@ class SetPointTable {
     std::vector<SetPoints> points_;  // class-major
 };
 
+// The limits the priority controller switches within (docs/model.md §20), in the kernels'
+// theta = T - T_sp of the base set-point: the battery (§22) counts the heaters within them.
+struct SwitchLimits {
+    float theta_max;  // T_max - T_sp: switch on only below it
+    float theta_lo;   // T_0^min - T_sp: switch off only above it, the comfort limit
+};
+SwitchLimits switch_limits(const Scenario& s, const SetPoints& sp);
+
 // The constants of eq. (1)-(2) for one class, month (cold water, ambient) and set-point.
 kernels::StepParams make_step_params(const Scenario& s, const EwhClass& c, double cold_c,
                                      const HourlyProfile& ambient_c, double setpoint_c);

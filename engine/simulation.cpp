@@ -32,6 +32,25 @@ ReplicaTallies<EventTally> zero_event_tallies(const SimulationSetup& setup, int 
     return {std::size_t(replicas), events};
 }
 
+ReplicaTallies<BatteryTally> zero_battery_tallies(const SimulationSetup& setup, int replicas) {
+    if (setup.battery.empty()) return {};
+    return {std::size_t(replicas), std::vector<BatteryTally>(setup.battery.size())};
+}
+
+// The conditions in the order a kernel call takes them: the battery's first, in their order,
+// so that they share passes (conditions that count alike share them, minute_step.hpp).
+std::vector<std::size_t> battery_first(const SimulationSetup& setup) {
+    std::vector<std::size_t> order;
+    std::vector<bool> listed(setup.conditions.size(), false);
+    for (const BatteryCondition& b : setup.battery) {
+        order.push_back(b.condition);
+        listed[b.condition] = true;
+    }
+    for (std::size_t c = 0; c < setup.conditions.size(); ++c)
+        if (!listed[c]) order.push_back(c);
+    return order;
+}
+
 // What one worker thread reuses from block to block: nothing here outlives a block's result.
 struct Workspace {
     Workspace(int max_duration, const SimulationSetup& setup, int replicas)
@@ -40,9 +59,13 @@ struct Workspace {
           state(setup.conditions.size()),
           on_count(setup.conditions.size()),
           pass(setup.conditions.size()),
+          pass_order(battery_first(setup)),
           tally(std::size_t(replicas), std::vector<ConditionTally>(setup.conditions.size())),
           events(setup.activation, setup.conditions),
-          event_tally(zero_event_tallies(setup, replicas)) {}
+          event_tally(zero_event_tallies(setup, replicas)),
+          battery_counts(setup.battery.size()),
+          switch_counts(setup.battery.size()),
+          battery_tally(zero_battery_tallies(setup, replicas)) {}
     FlowRows flows;
     FlowRows tomorrow;  // the next day's flows, for events that run past midnight
     kernels::HouseholdBlock households{};
@@ -50,10 +73,45 @@ struct Workspace {
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::array<std::int32_t, MINUTES_PER_DAY>> on_count;
     std::vector<kernels::BlockCondition> pass;  // every condition, stepped in one kernel call
+    std::vector<std::size_t> pass_order;        // the condition of each entry of `pass`
     ReplicaTallies<ConditionTally> tally;
     BlockEvents events;
     ReplicaTallies<EventTally> event_tally;
+    std::vector<BlockBatteryCounts> battery_counts;    // per battery condition of the setup
+    std::vector<kernels::SwitchCounts> switch_counts;  // where the kernels count into them
+    ReplicaTallies<BatteryTally> battery_tally;
 };
+
+// A measured day in pieces: the base states kept at the event starts, the battery's heat
+// sums formed at every hour's start (call boundaries do not change bits).
+void step_day_in_pieces(const SimulationSetup& setup, const kernels::Kernel& kernel,
+                        const BlockId& id, Workspace& w) {
+    const int conditions = int(setup.conditions.size());
+    const bool battery = !setup.battery.empty();
+    const std::vector<int>& snapshots = w.events.snapshot_minutes();
+    auto next_snapshot = snapshots.begin();
+    int from = 0;
+    for (int minute = 0; minute < MINUTES_PER_DAY; ++minute) {
+        const bool snapshot = next_snapshot != snapshots.end() && *next_snapshot == minute;
+        const bool hour_start = battery && minute % 60 == 0;
+        if (!snapshot && !hour_start) continue;
+        if (minute > from)
+            kernel.step_block(w.households, w.flows.data(), {from, minute}, w.pass.data(),
+                              conditions);
+        from = minute;
+        if (hour_start)
+            for (std::size_t b = 0; b < setup.battery.size(); ++b)
+                w.battery_counts[b].count_hour_start(minute / 60,
+                                                     w.state[setup.battery[b].condition],
+                                                     id.active_heaters, setup.battery[b].limits);
+        if (snapshot) {
+            w.events.snapshot(minute, w.state);
+            ++next_snapshot;
+        }
+    }
+    kernel.step_block(w.households, w.flows.data(), {from, MINUTES_PER_DAY}, w.pass.data(),
+                      conditions);
+}
 
 void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                     const kernels::Kernel& kernel, const BlockId& id, int replica, Workspace& w) {
@@ -64,33 +122,34 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
     const std::size_t conditions = setup.conditions.size();
     const int days = s.warmup_days + s.measured_days;
     const bool events = !setup.activation.events.empty();
+    const bool battery = !setup.battery.empty();
     if (events) w.events.start_block(id, kernel.philox_batch);
+    for (std::size_t b = 0; b < setup.battery.size(); ++b) {
+        w.battery_counts[b].clear();
+        w.switch_counts[b] = w.battery_counts[b].switch_counts(setup.battery[b].limits);
+    }
     bool flows_ready = false;  // today's flows were made for yesterday's events
     for (int day = 0; day < days; ++day) {
         if (!flows_ready) w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
         flows_ready = false;
         const bool measured = day >= s.warmup_days;
-        for (std::size_t c = 0; c < conditions; ++c)
-            w.pass[c] = {&setup.conditions[c], &w.state[c],
-                         measured ? w.on_count[c].data() : nullptr};
-        if (!(measured && events)) {
+        for (std::size_t p = 0; p < conditions; ++p) {
+            const std::size_t c = w.pass_order[p];
+            w.pass[p] = {&setup.conditions[c], &w.state[c],
+                         measured ? w.on_count[c].data() : nullptr,
+                         measured && p < setup.battery.size() ? &w.switch_counts[p] : nullptr};
+        }
+        if (!(measured && (events || battery))) {
             kernel.step_block(w.households, w.flows.data(), {0, MINUTES_PER_DAY}, w.pass.data(),
                               int(conditions));
             w.flows.next_day();
             continue;
         }
-        // The day in pieces, keeping the base states at the event starts (call boundaries do
-        // not change bits), then the events on today's and tomorrow's flows.
-        int from = 0;
-        for (int minute : w.events.snapshot_minutes()) {
-            if (minute > from)
-                kernel.step_block(w.households, w.flows.data(), {from, minute}, w.pass.data(),
-                                  int(conditions));
-            w.events.snapshot(minute, w.state);
-            from = minute;
+        step_day_in_pieces(setup, kernel, id, w);
+        if (!events) {
+            w.flows.next_day();
+            continue;
         }
-        kernel.step_block(w.households, w.flows.data(), {from, MINUTES_PER_DAY}, w.pass.data(),
-                          int(conditions));
         w.tomorrow = w.flows;
         w.tomorrow.next_day();
         w.tomorrow.add_day(draws, id, std::uint32_t(day + 1), kernel.philox_batch);
@@ -107,6 +166,8 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
             t.cold_episodes += std::int64_t(w.state[c].cold_episodes[i]);
         }
     }
+    for (std::size_t b = 0; b < w.battery_counts.size(); ++b)
+        w.battery_counts[b].add_to(w.battery_tally(std::size_t(replica), b));
 }
 
 }  // namespace
@@ -146,10 +207,12 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
         throw std::logic_error("simulate: not every heater block was simulated");
     SimulationResult result{{},
                             {std::size_t(replicas), std::vector<ConditionTally>(conditions)},
-                            zero_event_tallies(setup, replicas)};
+                            zero_event_tallies(setup, replicas),
+                            zero_battery_tallies(setup, replicas)};
     for (const Workspace& w : workspaces) {
         result.replica.add(w.tally);
         result.event_replica.add(w.event_tally);
+        result.battery_replica.add(w.battery_tally);
     }
     for (std::size_t c = 0; c < conditions; ++c) result.total.push_back(result.replica.total(c));
     return result;

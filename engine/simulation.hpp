@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "activation.hpp"
+#include "battery_tally.hpp"
 #include "draw_model.hpp"
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
@@ -18,10 +19,17 @@
 
 namespace ewhflex {
 
+// A condition whose heater states the battery counts (docs/model.md §22): a month's base.
+struct BatteryCondition {
+    std::size_t condition;  // index into SimulationSetup::conditions
+    SwitchLimits limits;
+};
+
 struct SimulationSetup {
     std::uint32_t type_id;
     std::vector<kernels::StepParams> conditions;  // the distinct (month, set-point) pairs
     ActivationSetup activation{};                 // no events: none stepped
+    std::vector<BatteryCondition> battery{};      // none: nothing counted for a battery
 };
 
 // Integer tallies of one condition: sums of 0/1 thermostat states and of episode counts are
@@ -36,11 +44,13 @@ struct ConditionTally {
 };
 
 // A simulation's tallies: the full sample's per condition, and per replica (replica_tallies.hpp)
-// those of every condition and of every event of the setup (empty without events).
+// those of every condition, of every event and of every battery condition of the setup (empty
+// without them).
 struct SimulationResult {
     std::vector<ConditionTally> total;  // per condition of the setup
     ReplicaTallies<ConditionTally> replica;
     ReplicaTallies<EventTally> event_replica{};
+    ReplicaTallies<BatteryTally> battery_replica{};
 };
 
 // Heater blocks of BLOCK_HEATERS heaters (the last may be partial) that make the N heaters.

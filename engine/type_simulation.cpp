@@ -15,13 +15,18 @@ TypeTallies simulate_type(const Scenario& s, const Inputs& in, const Subaggregat
         ConditionTallies(1, months),
         std::vector<ConditionTallies>(result.replica.replicas(), ConditionTallies(1, months)),
         std::move(result.event_replica)};
-    for (std::size_t mi = 0; mi < months; ++mi)
+    for (std::size_t mi = 0; mi < months; ++mi) {
         for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
             const std::size_t condition = tc.stepped(mi, k);
             out.total(0, mi, k) = result.total[condition];
             for (std::size_t rep = 0; rep < result.replica.replicas(); ++rep)
                 out.replicas[rep](0, mi, k) = result.replica(rep, condition);
         }
+        // The battery counts one base per month, in month order (condition_list.cpp).
+        out.total.battery(0, mi) = result.battery_replica.total(mi);
+        for (std::size_t rep = 0; rep < result.battery_replica.replicas(); ++rep)
+            out.replicas[rep].battery(0, mi) = result.battery_replica(rep, mi);
+    }
     return out;
 }
 

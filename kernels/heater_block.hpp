@@ -55,13 +55,25 @@ struct MinuteRange {
     int end = MINUTES_PER_DAY;
 };
 
+// What the virtual battery (docs/model.md §22) counts of a measured condition in each minute,
+// from the states at the minute's start: the heaters with theta < theta_max (that may still
+// be switched on) and the heaters on with theta <= theta_lo (that may not be switched off).
+struct SwitchCounts {
+    float theta_max;
+    float theta_lo;
+    std::int32_t* chargeable;  // [minute of the call's day], added to
+    std::int32_t* sheddable;
+};
+
 // One operating condition of a block in a kernel call: its constants, its state and, in
-// measured minutes, where the number of heaters on during each minute is added. A null
-// on_count is warm-up: nothing is counted, episodes neither.
+// measured minutes, where the number of heaters on during each minute is added (and, for the
+// battery, its switching counts). A null on_count is warm-up: nothing is counted, episodes
+// neither.
 struct BlockCondition {
     const StepParams* params;
     ThermalBlock* state;
     std::int32_t* on_count;
+    const SwitchCounts* switch_counts = nullptr;  // measured minutes only; null: none
 };
 
 // A condition whose set-point changes during a call, heater by heater (an activation event's

@@ -117,8 +117,9 @@ inline unsigned active_lane_bits(const HouseholdBlock& hh, int first_heater) {
 // Steps CONDS conditions x HEATER_GROUPS lane groups of heaters through a range of minutes,
 // keeping their state in registers from the first minute to the last. Each minute's flows
 // and episode starts are read once and serve all CONDS conditions: the starts depend on the
-// flows only, so one branch decides for every condition.
-template <class F, int CONDS, int HEATER_GROUPS, bool Measure>
+// flows only, so one branch decides for every condition. With Switching, every condition also
+// counts the heaters within its switching limits (the battery of docs/model.md §22).
+template <class F, int CONDS, int HEATER_GROUPS, bool Measure, bool Switching>
 inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                              const BlockCondition* cond, int first_heater) {
     constexpr int W = LANES<F>;
@@ -127,9 +128,14 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
     unsigned active_bits[HEATER_GROUPS];
     StepConstants<F> constants[CONDS];
     std::int32_t* on_count[CONDS];
+    F theta_max[CONDS], theta_lo[CONDS];
     for (int c = 0; c < CONDS; ++c) {
         constants[c] = step_constants<F>(*cond[c].params);
         on_count[c] = cond[c].on_count;
+        if constexpr (Switching) {
+            theta_max[c] = F(cond[c].switch_counts->theta_max);
+            theta_lo[c] = F(cond[c].switch_counts->theta_lo);
+        }
     }
     for (int j = 0; j < HEATER_GROUPS; ++j) {
         const int h = first_heater + j * W;
@@ -171,14 +177,25 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
             }
 #pragma GCC unroll 4
             for (int c = 0; c < CONDS; ++c) {
-                int on_now = 0;
+                int on_now = 0, chargeable = 0, sheddable = 0;
 #pragma GCC unroll 4
                 for (int j = 0; j < HEATER_GROUPS; ++j) {
                     if constexpr (Measure)
                         on_now += std::popcount(lane_bits(g[c][j].on) & active_bits[j]);
+                    if constexpr (Switching) {
+                        const Mask<F> below_max = g[c][j].theta_c < theta_max[c];
+                        const Mask<F> comfort =
+                            mask_and(g[c][j].on, g[c][j].theta_c <= theta_lo[c]);
+                        chargeable += std::popcount(lane_bits(below_max) & active_bits[j]);
+                        sheddable += std::popcount(lane_bits(comfort) & active_bits[j]);
+                    }
                     heat_and_switch<F>(constants[c], g[c][j], flow[j]);
                 }
                 if constexpr (Measure) on_count[c][m] += on_now;
+                if constexpr (Switching) {
+                    cond[c].switch_counts->chargeable[m] += chargeable;
+                    cond[c].switch_counts->sheddable[m] += sheddable;
+                }
             }
         }
     }
@@ -194,25 +211,34 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
 }
 
 // CONDS conditions over the whole block, CONDS x HEATER_GROUPS lane groups at a time.
-template <class F, int CONDS, int HEATER_GROUPS, bool Measure>
+template <class F, int CONDS, int HEATER_GROUPS, bool Measure, bool Switching>
 inline void step_conditions(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                             const BlockCondition* cond) {
     constexpr int STRIDE = LANES<F> * HEATER_GROUPS;
     static_assert(BLOCK_HEATERS % STRIDE == 0, "a block must hold whole lane groups");
     for (int h = 0; h < BLOCK_HEATERS; h += STRIDE) {
         if (h >= hh.active_heaters) break;  // padding lanes of a partial block stay untouched
-        step_lane_groups<F, CONDS, HEATER_GROUPS, Measure>(hh, flow_rows, range, cond, h);
+        step_lane_groups<F, CONDS, HEATER_GROUPS, Measure, Switching>(hh, flow_rows, range, cond,
+                                                                      h);
     }
 }
 
+// What a kernel call counts of a condition: nothing (warm-up), the heaters on, or also the
+// battery's switching counts.
+enum class Counting { nothing, on, on_and_switching };
+inline Counting counting(const BlockCondition& c) {
+    if (c.on_count == nullptr) return Counting::nothing;
+    return c.switch_counts == nullptr ? Counting::on : Counting::on_and_switching;
+}
+
 // How many of the conditions from `first` on can share a pass: a power of two up to
-// `most`, all measured or all warm-up.
+// `most`, all counting the same.
 inline int conditions_per_pass(const BlockCondition* cond, int first, int count, int most) {
     int n = 1;
     while (n < most && first + 2 * n <= count) {
         bool same = true;
         for (int c = first + n; c < first + 2 * n; ++c)
-            same = same && (cond[c].on_count != nullptr) == (cond[first].on_count != nullptr);
+            same = same && counting(cond[c]) == counting(cond[first]);
         if (!same) break;
         n *= 2;
     }
@@ -220,20 +246,25 @@ inline int conditions_per_pass(const BlockCondition* cond, int first, int count,
 }
 
 // One pass of n (a power of two, at most GROUPS) conditions.
-template <class F, int GROUPS, bool Measure>
+template <class F, int GROUPS, bool Measure, bool Switching>
 inline void step_pass(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                       const BlockCondition* cond, int n) {
     if constexpr (GROUPS >= 4)
-        if (n == 4) return step_conditions<F, 4, GROUPS / 4, Measure>(hh, flow_rows, range, cond);
+        if (n == 4)
+            return step_conditions<F, 4, GROUPS / 4, Measure, Switching>(hh, flow_rows, range,
+                                                                         cond);
     if constexpr (GROUPS >= 2)
-        if (n == 2) return step_conditions<F, 2, GROUPS / 2, Measure>(hh, flow_rows, range, cond);
-    step_conditions<F, 1, GROUPS, Measure>(hh, flow_rows, range, cond);
+        if (n == 2)
+            return step_conditions<F, 2, GROUPS / 2, Measure, Switching>(hh, flow_rows, range,
+                                                                         cond);
+    step_conditions<F, 1, GROUPS, Measure, Switching>(hh, flow_rows, range, cond);
 }
 
 // Every condition of a block, GROUPS lane groups in registers at a time: up to GROUPS
 // conditions per pass over the flows, GROUPS / conditions lane groups of heaters each. This
 // is the function every kernel TU instantiates; the scalar reference is F = float,
-// GROUPS = 1, one condition and one heater at a time.
+// GROUPS = 1, one condition and one heater at a time. Conditions that count alike share
+// passes, so a caller that wants many in one pass lists them together.
 template <class F, int GROUPS>
 inline void step_block(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                        const BlockCondition* cond, int count) {
@@ -241,10 +272,17 @@ inline void step_block(const HouseholdBlock& hh, const float* flow_rows, MinuteR
     for (int first = 0; first < count;) {
         const int n = conditions_per_pass(cond, first, count, GROUPS);
         const BlockCondition* c = cond + first;
-        if (c->on_count != nullptr)
-            step_pass<F, GROUPS, true>(hh, flow_rows, range, c, n);
-        else
-            step_pass<F, GROUPS, false>(hh, flow_rows, range, c, n);
+        switch (counting(*c)) {
+            case Counting::nothing:
+                step_pass<F, GROUPS, false, false>(hh, flow_rows, range, c, n);
+                break;
+            case Counting::on:
+                step_pass<F, GROUPS, true, false>(hh, flow_rows, range, c, n);
+                break;
+            case Counting::on_and_switching:
+                step_pass<F, GROUPS, true, true>(hh, flow_rows, range, c, n);
+                break;
+        }
         first += n;
     }
 }

@@ -25,6 +25,7 @@ add_executable(ewhflex_tests
   test_text_helpers.cpp
   test_output_tables.cpp
   test_hardening.cpp
+  test_battery.cpp
   test_dispatch.cpp
   test_events.cpp
   test_sweep_schedule.cpp

@@ -53,7 +53,18 @@ void expect_identical(const ModelRun& a, const ModelRun& b) {
                 EXPECT_EQ(a.tallies(t, m, oc).episodes, b.tallies(t, m, oc).episodes);
                 EXPECT_EQ(a.tallies(t, m, oc).cold_episodes, b.tallies(t, m, oc).cold_episodes);
             }
+            const BatteryTally &p = a.tallies.battery(t, m), &q = b.tallies.battery(t, m);
+            EXPECT_EQ(p.chargeable, q.chargeable);
+            EXPECT_EQ(p.sheddable, q.sheddable);
+            EXPECT_EQ(p.room_below_max, q.room_below_max);
+            EXPECT_EQ(p.heat_above_lo, q.heat_above_lo);
         }
+    ASSERT_EQ(a.batteries.size(), b.batteries.size());
+    for (std::size_t i = 0; i < a.batteries.size(); ++i)
+        for (auto part : {&AreaBattery::value, &AreaBattery::lo, &AreaBattery::hi})
+            EXPECT_EQ(std::memcmp(&(a.batteries[i].*part), &(b.batteries[i].*part), sizeof(Battery)),
+                      0)
+                << "battery of area-month " << i;
     EXPECT_TRUE(a.nominal_mw == b.nominal_mw);
     ASSERT_EQ(a.area_months.size(), b.area_months.size());
     for (std::size_t i = 0; i < a.area_months.size(); ++i) {

@@ -1,0 +1,272 @@
+// The virtual battery of docs/model.md §22: its tallies against brute-force counts over a
+// small fleet's base states minute by minute, its identification against sums formed by hand
+// from those states, its flat-bid prediction against hand-solved cases, and the energy
+// identity dx/dt = u - alpha x of the controlled fleet.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "battery.hpp"
+#include "battery_identification.hpp"
+#include "condition_kinds.hpp"
+#include "dispatch_run.hpp"
+#include "model_run.hpp"
+#include "test_support.hpp"
+#include "type_simulation.hpp"
+
+namespace ewhflex {
+namespace {
+
+using kernels::BLOCK_HEATERS;
+using kernels::HOURS_PER_DAY;
+using kernels::MINUTES_PER_DAY;
+
+const kernels::Kernel& reference_kernel() {
+    return kernels::select_kernel("reference");
+}
+
+// Sicily in August, 200 heaters a type (three full blocks and one of 8), three replicas.
+Scenario small_sicily() {
+    Scenario s = test::small_paper_scenario(200, 2000, {8});
+    s.areas = {"Sicily"};
+    s.replicas = 3;
+    return s;
+}
+
+// The battery counts of every type, formed from the type fleets' base states (type_fleet.hpp,
+// a path of its own) at the start of every minute of the measured day: for the full sample,
+// and for each replica (replica + 1).
+struct BruteForce {
+    std::vector<std::vector<BatteryTally>> tallies;  // [type][0: full, r + 1: replica r]
+};
+
+BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run) {
+    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
+    const DrawModel draws(s, in.hot_water_share_percent);
+    const DispatchContext c{s,      in,    run.types,          run.nominal_mw, run.set_points,
+                            steady, draws, reference_kernel(), nullptr,        {}};
+    MonthFleets m = month_fleets(c, 0, 0);
+    BruteForce out;
+    const int replicas = replicas_used(s);
+    for (std::size_t t = 0; t < run.types.size(); ++t) {
+        const SwitchLimits limits = switch_limits(s, run.set_points.at(run.types[t].ewh_class, 0));
+        std::vector<BatteryTally> tallies(std::size_t(replicas) + 1);
+        TypeFleet& fleet = m.fleets[t];
+        for (int minute = 0; minute < MINUTES_PER_DAY; ++minute) {
+            fleet.advance_to(minute, reference_kernel());
+            for (const FleetBlock& b : fleet.blocks()) {
+                double room = 0.0, above = 0.0;  // the block's sums, in lane order
+                for (int lane = 0; lane < b.households.active_heaters; ++lane) {
+                    const float theta = b.state.theta_c[lane];
+                    const bool on = b.state.on[lane] == 1.0f;
+                    for (BatteryTally* tally :
+                         {&tallies[0], &tallies[std::size_t(b.replica) + 1]}) {
+                        tally->chargeable[minute] += theta < limits.theta_max;
+                        tally->sheddable[minute] += on && theta <= limits.theta_lo;
+                    }
+                    room += std::max(0.0f, limits.theta_max - theta);
+                    above += std::max(0.0f, theta - limits.theta_lo);
+                }
+                if (minute % 60 != 0) continue;
+                for (BatteryTally* tally : {&tallies[0], &tallies[std::size_t(b.replica) + 1]}) {
+                    tally->room_below_max[minute / 60] += std::llround(room * 1e6);
+                    tally->heat_above_lo[minute / 60] += std::llround(above * 1e6);
+                }
+            }
+        }
+        out.tallies.push_back(std::move(tallies));
+    }
+    return out;
+}
+
+void expect_same(const BatteryTally& a, const BatteryTally& b) {
+    EXPECT_EQ(a.chargeable, b.chargeable);
+    EXPECT_EQ(a.sheddable, b.sheddable);
+    EXPECT_EQ(a.room_below_max, b.room_below_max);
+    EXPECT_EQ(a.heat_above_lo, b.heat_above_lo);
+}
+
+TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) {
+    const Scenario s = small_sicily();
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    const BruteForce brute = brute_force(s, in, run);
+    ASSERT_EQ(brute.tallies.size(), run.types.size());
+    for (std::size_t t = 0; t < run.types.size(); ++t) {
+        SCOPED_TRACE(testing::Message() << "type " << t);
+        expect_same(run.tallies.battery(t, 0), brute.tallies[t][0]);
+        const TypeTallies alone = simulate_type(s, in, run.types[t], run.set_points, {},
+                                                DrawModel(s, in.hot_water_share_percent),
+                                                reference_kernel(), {0, heater_blocks(s)}, nullptr);
+        ASSERT_EQ(alone.replicas.size(), 3u);
+        for (std::size_t r = 0; r < alone.replicas.size(); ++r) {
+            SCOPED_TRACE(testing::Message() << "replica " << r);
+            expect_same(alone.replicas[r].battery(0, 0), brute.tallies[t][r + 1]);
+        }
+        // Not vacuous: some heaters may be switched each way, some heat is stored.
+        const BatteryTally& b = brute.tallies[t][0];
+        EXPECT_GT(*std::max_element(b.chargeable.begin(), b.chargeable.end()), 0);
+        EXPECT_GT(*std::max_element(b.heat_above_lo.begin(), b.heat_above_lo.end()), 0);
+    }
+}
+
+TEST(BatteryTally, EventsInTheRunDoNotChangeTheBatteryCounts) {
+    const Scenario plain = small_sicily();
+    const Scenario with = test::with_events(plain, 17 * 60 + 30, 60, 120);
+    const ModelRun a = run_model(plain, load_inputs(plain), reference_kernel());
+    const ModelRun b = run_model(with, load_inputs(with), reference_kernel());
+    for (std::size_t t = 0; t < a.types.size(); ++t)
+        expect_same(a.tallies.battery(t, 0), b.tallies.battery(t, 0));
+}
+
+TEST(BatteryIdentification, HourlyFiguresAreTheStatesSumsInMwAndMwh) {
+    const Scenario s = small_sicily();
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    const BruteForce brute = brute_force(s, in, run);
+    ASSERT_EQ(run.batteries.size(), 1u);
+    const Battery& b = run.batteries[0].value;
+    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
+    const std::span<const double> base = steady(0, 0, BASE);
+    const double n = double(s.heaters);
+    double conductance = 0.0, capacity = 0.0;
+    for (std::size_t t = 0; t < run.types.size(); ++t) {
+        const EwhClass& c = in.classes[run.types[t].ewh_class];
+        const double real = run.nominal_mw(0, Eigen::Index(t)) / (c.power_w * 1e-6);
+        conductance += real / c.shell_resistance_c_per_w;
+        capacity += real * s.water_density * c.capacity_l * s.water_specific_heat;
+    }
+    EXPECT_NEAR(b.alpha_per_h, 3600.0 * conductance / capacity, 1e-12);
+    EXPECT_GT(b.alpha_per_h, 0.005);  // a day's standing loss is a few per cent of the heat
+    for (int h = 0; h < HOURS_PER_DAY; ++h) {
+        SCOPED_TRACE(testing::Message() << "hour " << h);
+        double up = INFINITY, down = INFINITY, mean = 0.0, e_up = 0.0, e_down = 0.0;
+        for (int m = h * 60; m < h * 60 + 60; ++m) {
+            double charge = 0.0, shed = 0.0;
+            for (std::size_t t = 0; t < run.types.size(); ++t) {
+                const double mw = run.nominal_mw(0, Eigen::Index(t)) / n;
+                charge += mw * double(brute.tallies[t][0].chargeable[m]);
+                shed += mw * double(brute.tallies[t][0].sheddable[m]);
+            }
+            up = std::min(up, charge - base[std::size_t(m)]);
+            down = std::min(down, base[std::size_t(m)] - shed);
+            mean += base[std::size_t(m)] / 60.0;
+        }
+        for (std::size_t t = 0; t < run.types.size(); ++t) {
+            const EwhClass& c = in.classes[run.types[t].ewh_class];
+            const double real_per_heater =
+                run.nominal_mw(0, Eigen::Index(t)) / (c.power_w * 1e-6) / n;
+            const double mwh_per_k =
+                real_per_heater * s.water_density * c.capacity_l * s.water_specific_heat / 3.6e9;
+            e_up += mwh_per_k * double(brute.tallies[t][0].room_below_max[h]) * 1e-6;
+            e_down += mwh_per_k * double(brute.tallies[t][0].heat_above_lo[h]) * 1e-6;
+        }
+        const BatteryHour& got = b.hours[std::size_t(h)];
+        EXPECT_NEAR(got.p_base_mw, mean, 1e-9 * std::max(1.0, mean));
+        EXPECT_NEAR(got.u_up_mw, up, 1e-9 * std::max(1.0, up));
+        EXPECT_NEAR(got.u_down_mw, down, 1e-9 * std::max(1.0, std::abs(down)));
+        EXPECT_NEAR(got.e_up_mwh, e_up, 1e-9 * e_up);
+        EXPECT_NEAR(got.e_down_mwh, e_down, 1e-9 * e_down);
+        EXPECT_GT(got.e_up_mwh, 0.0);
+        EXPECT_GT(got.u_up_mw, 0.0);
+        // The intervals hold the figures and have a width with three replicas.
+        const BatteryHour& lo = run.batteries[0].lo.hours[std::size_t(h)];
+        const BatteryHour& hi = run.batteries[0].hi.hours[std::size_t(h)];
+        for (auto f : {&BatteryHour::p_base_mw, &BatteryHour::u_up_mw, &BatteryHour::u_down_mw,
+                       &BatteryHour::e_up_mwh, &BatteryHour::e_down_mwh}) {
+            EXPECT_LE(lo.*f, got.*f);
+            EXPECT_GE(hi.*f, got.*f);
+            EXPECT_NEAR(got.*f - lo.*f, hi.*f - got.*f, 1e-9 * std::max(1.0, std::abs(got.*f)));
+        }
+        EXPECT_LT(lo.e_up_mwh, hi.e_up_mwh);
+    }
+}
+
+// A battery whose every hour is the same.
+Battery flat_battery(double u_up, double u_down, double e_up, double e_down, double alpha) {
+    Battery b;
+    for (BatteryHour& h : b.hours) h = {0.0, u_up, u_down, e_up, e_down};
+    b.alpha_per_h = alpha;
+    return b;
+}
+
+TEST(BatteryFlatBid, EnergyBoundBidOfAnHourSolvedByHand) {
+    // b (1 - e^{-0.1}) / 0.1 = 5 MWh after the hour: b = 0.5 / (1 - e^{-0.1}).
+    const Battery b = flat_battery(10.0, 3.0, 5.0, 50.0, 0.1);
+    EXPECT_NEAR(battery_flat_bid(b, +1, 120, 60), 0.5 / (1.0 - std::exp(-0.1)), 1e-12);
+    // Down: the power limit binds (3 MW; 50 MWh would allow far more).
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, -1, 120, 60), 3.0);
+    // Two hours: the energy after 120 minutes binds.
+    EXPECT_NEAR(battery_flat_bid(b, +1, 120, 120), 0.5 / (1.0 - std::exp(-0.2)), 1e-12);
+    // Without leakage the stored energy is b D.
+    EXPECT_NEAR(battery_flat_bid(flat_battery(10.0, 3.0, 5.0, 50.0, 0.0), +1, 0, 30), 10.0, 1e-12);
+    EXPECT_NEAR(battery_flat_bid(flat_battery(20.0, 3.0, 5.0, 50.0, 0.0), +1, 0, 30), 10.0, 1e-12);
+}
+
+TEST(BatteryFlatBid, EveryHourTheWindowTouchesCountsAndTheDayRepeatsPastMidnight) {
+    Battery b = flat_battery(10.0, 10.0, 1e6, 1e6, 0.01);
+    b.hours[3].u_up_mw = 4.0;
+    b.hours[0].u_down_mw = 2.0;
+    // [02:00, 03:00) does not touch hour 3; [02:01, 03:01) does, by one minute.
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, +1, 120, 60), 10.0);
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, +1, 121, 60), 4.0);
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, +1, 180, 1), 4.0);
+    // 23:30 for an hour runs into hour 0 of the (repeated) day.
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, -1, 23 * 60 + 30, 60), 2.0);
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, -1, 23 * 60, 60), 10.0);
+    // The energy at the window's last minute is that of the hour that holds it: a window
+    // ending at 04:00 is judged by hour 4's energy too.
+    b.hours[4].e_up_mwh = 1.0;
+    EXPECT_NEAR(battery_flat_bid(b, +1, 200, 40), 1.0 * 0.01 / -std::expm1(-0.01 * 40.0 / 60.0),
+                1e-9);
+    EXPECT_DOUBLE_EQ(battery_flat_bid(b, +1, 200, 39), 4.0);
+}
+
+TEST(BatteryFlatBid, NeverNegative) {
+    EXPECT_EQ(battery_flat_bid(flat_battery(-1.0, 5.0, 1.0, 1.0, 0.01), +1, 0, 60), 0.0);
+    EXPECT_EQ(battery_flat_bid(flat_battery(5.0, 5.0, 1.0, -1.0, 0.01), -1, 0, 60), 0.0);
+}
+
+// The controlled fleet's heat above base, x(t) = sum of C (T_dispatch - T_base), follows
+// dx/dt = u - alpha x, u = P_dispatch - P_base, minute by minute (docs/model.md §22): the
+// shell loss is linear in T and a draw takes the same mixed energy from a hotter tank.
+TEST(BatteryEnergyIdentity, TheControlledFleetsHeatFollowsTheBatteryEquation) {
+    const Scenario s = small_sicily();
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
+    const DrawModel draws(s, in.hot_water_share_percent);
+    const DispatchContext c{s,      in,    run.types,          run.nominal_mw, run.set_points,
+                            steady, draws, reference_kernel(), nullptr,        {}};
+    MonthFleets m = month_fleets(c, 0, 0);
+    const int start = 3 * 60;
+    for (TypeFleet& f : m.fleets) f.advance_to(start, reference_kernel());
+    const ControlledFleet fleet = area_fleet(c, m, 0, 0, -1, s.heaters);
+    const double alpha = run.batteries[0].value.alpha_per_h;
+    const double bid = 0.5 * battery_flat_bid(run.batteries[0].value, +1, start, 30);
+    ASSERT_GT(bid, 0.0);
+    double x = 0.0;  // the battery's own state, stepped minute by minute
+    double worst = 0.0, largest = 0.0;
+    for (int length = 1; length <= 30; ++length) {
+        const std::vector<double> zero(std::size_t(length), 0.0);
+        const std::vector<double> base =
+            run_pass(fleet, {+1, 0, length, -1.0, zero}, {CandidateTrace::base()}, false,
+                     reference_kernel())[0]
+                .power_mw;
+        const PassPlan plan{+1, length, length, -1.0, base};
+        const std::vector<CandidateTrace> t =
+            run_pass(fleet, plan, {CandidateTrace::base(), CandidateTrace::at(bid)}, false,
+                     reference_kernel());
+        const double u = t[1].power_mw.back() - t[0].power_mw.back();
+        x = x * std::exp(-alpha / 60.0) + u / 60.0;
+        const double simulated = t[1].heat_mwh - t[0].heat_mwh;
+        worst = std::max(worst, std::abs(simulated - x));
+        largest = std::max(largest, std::abs(x));
+    }
+    EXPECT_GT(largest, bid * 0.4);  // half an hour at the bid stores about bid / 2 MWh
+    EXPECT_LT(worst, 1e-4 * largest) << "largest x " << largest << " MWh";
+}
+
+}  // namespace
+}  // namespace ewhflex
