@@ -5,7 +5,10 @@ add_library(ewhflex_engine STATIC
   area_profiles.cpp
   battery.cpp
   battery_export.cpp
-  battery_table.cpp
+  battery_identification.cpp
+  battery_readback.cpp
+  battery_tables.cpp
+  battery_tally.cpp
   block_inputs.cpp
   $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   condition_list.cpp

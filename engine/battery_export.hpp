@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "battery_table.hpp"
+#include "battery_readback.hpp"
 
 namespace ewhflex {
 

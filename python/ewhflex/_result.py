@@ -17,7 +17,9 @@ from .plot._manifest import MANIFEST, listed_names, manifest_problem
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
 _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
           "candidate_passes": "1", "measured_day": "d", "criterion": None,
-          "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h"}
+          "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h",
+          "dispatches": "1", "ratios": "1", "mean_ratio": "1", "min_ratio": "1",
+          "max_ratio": "1"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
 _KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
                 "direction", "start_min", "window_min", "rebound_cap", "minute", "hour")
@@ -35,10 +37,11 @@ _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # The dispatches likewise (minute since the dispatch's start); products.csv is a group of its
 # own: it is over products, and its firm_lo_mw and rebound_peak_mw are those of each
 # product's binding start, not of every dispatch as in dispatch.csv.
-# battery.csv (docs/model.md §22) is a group of its own: over the hours of the measured day.
+# battery.csv (docs/model.md §22) is a group of its own, over the hours of the measured day,
+# with battery_check.csv (over direction and window): the battery, not the run's profiles.
 _GROUP_OF_TABLE = {"events": "events", "activation": "events", "dispatch": "dispatch",
                    "dispatch_minutes": "dispatch", "products": "products",
-                   "battery": "battery"}
+                   "battery": "battery", "battery_check": "battery"}
 _MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start",
                    "dispatch": "minute since the dispatch's start"}
 _HOUR_MEANING = "hour of the measured day"

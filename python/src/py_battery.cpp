@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "battery_table.hpp"
+#include "battery_readback.hpp"
 #include "input_error.hpp"
 #include "py_arguments.hpp"
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`ewhflex battery DIR --year YEAR --out FILE` on hand-made run folders (docs/battery.md).
 
-    python3 tests/cli/battery_export.py BUILD/bin/ewhflex
+    python3 tests/cli/battery_export.py BUILD/bin/ewhflex DATA_DIR
 
 Each folder holds a battery.csv whose every value names its area, month and hour, and the
 manifest.json a run writes last. Checked: 8760 rows per area in a common and in a leap year,
@@ -10,8 +10,9 @@ value that of its month's row for its hour of day (a January hour takes month 1)
 unchanged (MW and MWh as battery.csv has them); and refused with exit 2 and a message naming
 the file or option: months missing (named), a folder without manifest, a battery.csv edited
 after the run, one the manifest does not list, a bad value (its line), --out inside the run
-folder, a bad --year. A refused export leaves an existing --out as it was. Python 3 standard
-library only.
+folder, a bad --year. A refused export leaves an existing --out as it was. Then the same on
+real runs of a few heaters: all 12 months of Sicily exported value for value, and a run of
+two months refused naming the ten it lacks. Python 3 standard library only.
 """
 
 from __future__ import annotations
@@ -104,6 +105,33 @@ def refused(exe: str, folder: Path, out: Path, *expected: str, year="2025") -> N
     print("refused:", p.stderr.strip())
 
 
+def check_real_runs(exe: str, data: str, tmp: Path) -> None:
+    def run(out: Path, months: str) -> None:
+        p = subprocess.run([exe, "run", "--areas", "Sicily", "--months", months, "--heaters",
+                            "64", "--no-plots", "-q", "--data-dir", data, "--out", str(out)],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+    run(tmp / "year", ",".join(map(str, range(1, 13))))
+    with open(tmp / "year" / "battery.csv", newline="") as f:
+        battery = {(r["month"], r["hour"]): r for r in csv.DictReader(f)}
+    out = tmp / "year.csv"
+    p = export(exe, tmp / "year", out, 2025)
+    assert p.returncode == 0, p.stderr
+    with open(out, newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 8760
+    for r in rows:
+        month, hour = int(r["timestamp"][5:7]), int(r["timestamp"][11:13])
+        b = battery[str(month), str(hour)]
+        for vbat, column in (("upper_power", "u_up_mw"), ("lower_power", "u_down_mw"),
+                             ("upper_energy", "e_up_mwh"), ("lower_energy", "e_down_mwh"),
+                             ("base_power", "p_base_mw"), ("alpha_per_h", "alpha_per_h")):
+            assert float(r[vbat]) == float(b[column]), (r, column, b[column])
+    run(tmp / "two", "2,8")
+    refused(exe, tmp / "two", tmp / "two.csv", "1 (January), 3 (March)", "12 (December)")
+    print("real runs: 12 months exported, 2 months refused")
+
+
 def main() -> int:
     exe = sys.argv[1]
     with tempfile.TemporaryDirectory() as d:
@@ -138,6 +166,7 @@ def main() -> int:
         assert not (good / "vbat.csv").exists()
         assert sorted(p.name for p in tmp.iterdir() if p.name.startswith(".")) == [], \
             "a temporary file was left"
+        check_real_runs(exe, sys.argv[2], tmp)
     print("ok")
     return 0
 

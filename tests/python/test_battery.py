@@ -9,7 +9,7 @@ import pytest
 
 import ewhflex
 import ewhflex.plot
-from battery_fixture import battery_text, constant_hours, write_run_folder
+from battery_fixture import constant_hours, write_run_folder
 
 ALPHA = 0.05  # 1/h
 
@@ -109,20 +109,33 @@ def test_bad_battery_is_refused(folder):
 
 @pytest.fixture(scope="module")
 def dispatch_run(tmp_path_factory):
-    """A tiny run with dispatches; its battery.csv and battery_mw made by hand (battery_text)."""
+    """A tiny run with dispatches: battery.csv, and battery_mw in dispatch.csv."""
     from test_dispatch import SCENARIO
     path = tmp_path_factory.mktemp("battery") / "dispatch.toml"
     path.write_text(SCENARIO)
-    r = ewhflex.run(path)
-    sicily = [(p, 4.0 + h / 10, 3.0, 2.0 + h / 20, 1.5) for h, p in enumerate([20.0] * 24)]
-    files = dict(r.files)
-    files["battery.csv"] = battery_text({("Sicily", 8): (ALPHA, sicily)})
-    battery = ewhflex.Result({"battery.csv": files["battery.csv"]})
-    d = r.dispatch.copy()
-    d["battery_mw"] = [ewhflex.battery_flat_bid(battery, a, m, x, s, w) for a, m, x, s, w in
-                       zip(d.area, d.month, d.direction, d.start_min, d.window_min)]
-    files["dispatch.csv"] = d.to_csv(index=False, float_format="%.6f", na_rep="")
-    return ewhflex.Result(files)
+    return ewhflex.run(path)
+
+
+def test_the_prediction_from_python_is_the_runs_battery_mw(dispatch_run):
+    """battery_flat_bid on battery.csv (6 decimals) gives dispatch.csv's battery_mw (the
+    engine's, from the unrounded battery) to the rounding of the table."""
+    d = dispatch_run.dispatch
+    assert len(d) > 10 and (d.battery_mw > 0).any()
+    for row in d.itertuples():
+        got = ewhflex.battery_flat_bid(dispatch_run, row.area, row.month, row.direction,
+                                       row.start_min, row.window_min)
+        assert got == pytest.approx(row.battery_mw, rel=1e-5, abs=2e-6), row
+
+
+def test_a_real_runs_battery_as_dataframe_and_dataset(small_result):
+    b = small_result.battery
+    assert len(b) == 2 * 2 * 24 and set(b.area) == {"Sicily", "Italy"}
+    assert (b[["u_up_mw", "u_down_mw", "e_up_mwh", "e_down_mwh"]] >= 0).all().all()
+    ds = small_result.to_xarray("battery")
+    assert ds.u_down_mw.dims == ("area", "month", "hour") and ds.alpha_per_h.dims == (
+        "area", "month")
+    row = b.iloc[30]
+    assert ds.e_up_mwh.sel(area=row.area, month=row.month, hour=row.hour).item() == row.e_up_mwh
 
 
 def test_the_battery_figures_are_drawn(dispatch_run, tmp_path):
@@ -137,11 +150,8 @@ def test_the_battery_figures_are_drawn(dispatch_run, tmp_path):
 
 
 def test_without_dispatches_only_the_envelope_is_drawn(small_result, tmp_path):
-    files = dict(small_result.files)
-    files["battery.csv"] = battery_text({(area, month): (ALPHA, constant_hours(9, 3, 2, 1, 1))
-                                         for area in ("Sicily", "Italy") for month in (2, 8)})
     drawn = {os.path.basename(f) for f in ewhflex.plot.draw(
-        ewhflex.Result(files), tmp_path, formats=["png"], only=["profiles"])}
+        small_result, tmp_path, formats=["png"], only=["profiles"])}
     assert {"battery_envelope_Sicily.png", "battery_envelope_Italy.png"} <= drawn
     assert not any(n.startswith("battery_check") for n in drawn)
 

@@ -16,7 +16,7 @@ import ewhflex
 from conftest import run_cli
 
 ACTIVATION = os.path.join(ewhflex.data_dir(), "scenarios", "activation.toml")
-TABLES = ("profiles", "flexibility", "subaggregates", "energy", "events", "activation")
+TABLES = ("profiles", "flexibility", "subaggregates", "energy", "events", "activation", "battery")
 
 
 def tiny(scenario=None):
@@ -98,7 +98,8 @@ def test_write_lists_its_files_and_writes_the_cli_manifest(activation_result, ac
                                                           tmp_path):
     names = activation_result.write(tmp_path, figures=False)
     assert names == [f"{t}.csv" for t in TABLES[:4]] + ["run.json", "events.csv",
-                                                        "activation.csv", "manifest.json"]
+                                                        "activation.csv", "battery.csv",
+                                                        "manifest.json"]
     mine = json.loads((tmp_path / "manifest.json").read_text())
     cli = json.loads((activation_cli / "manifest.json").read_text())
     assert mine["fingerprint"] == cli["fingerprint"] != ""
@@ -329,7 +330,7 @@ def test_an_area_named_nan_stays_a_name(tmp_path):
 
 def test_an_activation_run_has_a_dataset_per_group(activation_result):
     r = activation_result
-    assert r.groups == ["run", "events"]
+    assert r.groups == ["run", "events", "battery"]
     run = r.to_xarray()
     assert run.base_mw.dims == ("area", "month", "minute") and run.sizes["minute"] == 1440
     events = r.to_xarray("events")
@@ -361,7 +362,7 @@ def test_an_event_sweep_has_a_dataset_per_group(activation_toml, tmp_path):
     sweep = tmp_path / "sweep.toml"
     sweep.write_text(f'scenario = "{activation_toml}"\n[axes]\n"run.seed" = [1, 2]\n')
     s = ewhflex.sweep(sweep)
-    assert s.groups == ["run", "events"]
+    assert s.groups == ["run", "events", "battery"]
     events = s.to_xarray("events")
     assert events.delta_mw.dims[0] == "case" and events.recovery_min.dims[0] == "case"
     assert events["run.seed"].values.tolist() == [1, 2]
@@ -386,6 +387,11 @@ UNITS = {
                           tsp_min_c="degC", duty_base="1", duty_max="1", duty_min="1",
                           cold_share_base="1", cold_share_max="1", cold_share_min="1"),
     "energy": dict(daily_energy_mwh="MWh", cold_episode_share="1"),
+    "battery": dict(p_base_mw="MW", u_up_mw="MW", u_down_mw="MW", e_up_mwh="MWh",
+                    e_down_mwh="MWh", alpha_per_h="1/h", p_base_lo_mw="MW", p_base_hi_mw="MW",
+                    u_up_lo_mw="MW", u_up_hi_mw="MW", u_down_lo_mw="MW", u_down_hi_mw="MW",
+                    e_up_lo_mwh="MWh", e_up_hi_mwh="MWh", e_down_lo_mwh="MWh",
+                    e_down_hi_mwh="MWh"),
     "events": dict(potential_mw="MW", delivered_mw="MW", delivered_lo_mw="MW",
                    delivered_hi_mw="MW", delivered_mean_mw="MW", window_energy_mwh="MWh",
                    rebound_peak_mw="MW", rebound_energy_mwh="MWh", recovery_min="min",
@@ -393,7 +399,8 @@ UNITS = {
                    delivered_corrected_mw="MW"),
     "activation": dict(base_mw="MW", event_mw="MW", delta_mw="MW", delta_se_mw="MW"),
 }
-COORDINATE_UNITS = {"minute": "min", "window": "min", "start": "min"}
+GROUP_OF = {"events": "events", "activation": "events", "battery": "battery"}
+COORDINATE_UNITS = {"minute": "min", "window": "min", "start": "min", "hour": "h"}
 
 
 def test_every_column_has_its_unit(activation_result):
@@ -403,7 +410,7 @@ def test_every_column_has_its_unit(activation_result):
         df = r.table(table)
         keys = [c for c in df.columns if c not in units]
         assert keys == list(df.columns[:len(keys)]), table  # every value column is listed
-        ds = datasets["events" if table in ("events", "activation") else "run"]
+        ds = datasets[GROUP_OF.get(table, "run")]
         for column, unit in units.items():
             assert ds[column].attrs.get("units") == unit, (table, column)
     for ds in datasets.values():

@@ -38,7 +38,8 @@ def test_figures_of_a_result_and_of_a_folder(small_result, cli_dir, tmp_path):
     files = ewhflex.plot.draw(small_result, tmp_path / "figs", formats=["png"])
     names = sorted(os.path.basename(f) for f in files)
     assert names == sorted(f"{kind}_{area}.png" for area in ("Sicily", "Italy")
-                           for kind in ("flex_up", "flex_down", "profiles", "setpoints"))
+                           for kind in ("flex_up", "flex_down", "profiles", "setpoints",
+                                        "battery_envelope"))
     assert all(os.path.getsize(f) > 10000 for f in files)
     assert (tmp_path / "figs" / "index.md").exists()
     # the CLI's entry point on a folder, one worker: the same figure files

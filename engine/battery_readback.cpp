@@ -1,4 +1,4 @@
-#include "battery_table.hpp"
+#include "battery_readback.hpp"
 
 #include <fmt/format.h>
 
