@@ -156,27 +156,43 @@ def test_without_dispatches_only_the_envelope_is_drawn(small_result, tmp_path):
     assert not any(n.startswith("battery_check") for n in drawn)
 
 
-def test_the_linear_program_of_docs_battery_md_runs(tmp_path):
-    """docs/battery.md's example as written, on a run folder "run" in its working folder."""
+def run_docs_example(cwd):
+    """docs/battery.md's example as written, in `cwd` (which holds the run folder "run")."""
     import re
     import subprocess
     import sys
     repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     text = open(os.path.join(repo, "docs", "battery.md"), encoding="utf-8").read()
     example = re.search(r"<!-- battery example -->\n```python\n(.*?)```", text, re.S).group(1)
+    done = subprocess.run([sys.executable, "-c", example], cwd=cwd, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    revenue = float(lines[0].split(":")[1].split()[0])
+    moves = [float(ln.split()[1]) for ln in lines if " MW  state " in ln]
+    assert len(moves) == 24
+    return revenue, moves, float(lines[-1].split()[0])
+
+
+def test_the_linear_program_of_docs_battery_md_on_a_hand_made_battery(tmp_path):
     # An evening with less room to go up: limits that vary over the day.
     hours = [(30.0, 25.0 - 10 * (17 <= h <= 21), 12.0, 40.0, 20.0 + h / 2) for h in range(24)]
     write_run_folder(tmp_path / "run", {("Sicily", 8): (ALPHA, hours)})
-    done = subprocess.run([sys.executable, "-c", example], cwd=tmp_path, capture_output=True,
-                          text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    revenue = float(re.search(r"revenue against the base: (-?\d+) EUR", done.stdout).group(1))
+    revenue, moves, bid = run_docs_example(tmp_path)
     assert revenue > 0  # shifting consumption from dear to cheap hours earns
-    lines = [ln for ln in done.stdout.splitlines() if " MW  state " in ln]
-    assert len(lines) == 24
-    moves = [float(ln.split()[1]) for ln in lines]
     assert min(moves) < 0 < max(moves)
-    assert all(-12.0 - 1e-6 <= m <= 25.0 + 1e-6 for m in moves)
-    # The flat bid at the end: 12 MW down, the power limit (the energy limits of hours 18-20,
-    # 29..30 MWh, would hold over 15 MW for the 2 hours).
-    assert float(done.stdout.splitlines()[-1].split()[0]) == 12.0
+    assert all(-12.0 - 1e-6 <= m <= hours[h][1] + 1e-6 for h, m in enumerate(moves))
+    # 12 MW down, the power limit (the energy limits of hours 18-20, 29..30 MWh, would hold
+    # over 15 MW for the 2 hours).
+    assert bid == 12.0
+
+
+def test_the_linear_program_of_docs_battery_md_on_a_run(cli_dir, tmp_path):
+    os.symlink(cli_dir, tmp_path / "run")
+    revenue, moves, bid = run_docs_example(tmp_path)
+    r = ewhflex.Result.read(cli_dir)
+    day = r.battery[(r.battery.area == "Sicily") & (r.battery.month == 8)].sort_values("hour")
+    assert revenue > 0
+    for m, up, down in zip(moves, day.u_up_mw, day.u_down_mw):
+        assert -down - 0.01 <= m <= up + 0.01  # printed to 2 decimals
+    assert bid == pytest.approx(ewhflex.battery_flat_bid(r, "Sicily", 8, "down", 1080, 120))
