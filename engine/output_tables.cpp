@@ -79,6 +79,15 @@ const std::vector<OutputTable>& output_tables() {
          "seconds, SHA-256 of every input file",
          false, [](const TableContext& c) { return run_json(c.scenario, c.inputs, c.run, c.info); },
          [](const Scenario&, const Inputs& in) { return 2500 + 200 * in.classes.size(); }, 1},
+        {"battery.csv",
+         "area,month,hour,p_base_mw,u_up_mw,u_down_mw,e_up_mwh,e_down_mwh,alpha_per_h,"
+         "p_base_lo_mw,p_base_hi_mw,u_up_lo_mw,u_up_hi_mw,u_down_lo_mw,u_down_hi_mw,e_up_lo_mwh,"
+         "e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh",
+         "the virtual battery per hour of the measured day (docs/model.md §22): base power, "
+         "power limits (smallest over the hour), energy limits at the hour's start, leakage, "
+         "each with its 95 % interval",
+         true, [](const TableContext& c) { return battery_rows(c.scenario, c.run); },
+         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 200},
         {"events.csv",
          "area,month,direction,start_min,window_min,potential_mw,delivered_mw,delivered_lo_mw,"
          "delivered_hi_mw,delivered_mean_mw,window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,"
@@ -132,15 +141,6 @@ const std::vector<OutputTable>& output_tables() {
                      s.dispatch_products.size() * 2 * 96 * 1440);
          },
          75, has_dispatch},
-        {"battery.csv",
-         "area,month,hour,p_base_mw,u_up_mw,u_down_mw,e_up_mwh,e_down_mwh,alpha_per_h,"
-         "p_base_lo_mw,p_base_hi_mw,u_up_lo_mw,u_up_hi_mw,u_down_lo_mw,u_down_hi_mw,e_up_lo_mwh,"
-         "e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh",
-         "the virtual battery per hour of the measured day (docs/model.md §22): base power, "
-         "power limits (smallest over the hour), energy limits at the hour's start, leakage, "
-         "each with its 95 % interval",
-         true, [](const TableContext& c) { return battery_rows(c.scenario, c.run); },
-         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 200},
         {"battery_check.csv",
          "area,month,direction,window_min,dispatches,ratios,mean_ratio,min_ratio,max_ratio,"
          "over_promise_share",

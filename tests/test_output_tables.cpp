@@ -83,7 +83,7 @@ TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
         const Inputs in = load_inputs(s);
         const ModelRun r = run_model(s, in, kernels::select_kernel(""));
         EXPECT_EQ(output_tables_for(s).size(),
-                  output_tables().size() - (s.activation ? 0 : 2) - (s.dispatch ? 0 : 3));
+                  output_tables().size() - (s.activation ? 0 : 2) - (s.dispatch ? 0 : 4));
         for (const OutputTable* table : output_tables_for(s)) {
             const OutputTable& t = *table;
             if (t.columns.empty()) continue;
@@ -137,6 +137,7 @@ TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
         {"firm_replica_mean_mw", [](const D& d) { return d.replica_mean_mw; }},
         {"measured_day", [](const D& d) { return double(d.measured_day); }},
         {"candidate_passes", [](const D& d) { return double(d.candidate_passes); }},
+        {"battery_mw", [](const D& d) { return d.battery_mw; }},
     };
     for (std::size_t i = 0; i < r.dispatches.size(); ++i) {
         const D& d = r.dispatches[i];
@@ -177,6 +178,64 @@ TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
 
 // events.csv and activation.csv hold each field of the results under the column of its
 // name: a writer with two columns swapped, or a difference of the wrong sign, fails here.
+TEST(OutputTables, BatteryTablesHoldEachFigureUnderItsColumn) {
+    const Scenario s = with_dispatch();
+    const Inputs in = load_inputs(s);
+    const ModelRun r = run_model(s, in, kernels::select_kernel(""));
+    const TableContext context{s, in, r, {1, 1, "reference", 0.0}};
+    auto rows = cells_by_column(table_text(output_table("battery.csv"), context));
+    ASSERT_EQ(r.batteries.size(), 1u);
+    ASSERT_EQ(rows["area"].size(), 24u);
+    using H = BatteryHour;
+    const std::vector<std::pair<std::string, double H::*>> fields{
+        {"p_base_mw", &H::p_base_mw}, {"u_up_mw", &H::u_up_mw},   {"u_down_mw", &H::u_down_mw},
+        {"e_up_mwh", &H::e_up_mwh},   {"e_down_mwh", &H::e_down_mwh}};
+    const AreaBattery& b = r.batteries[0];
+    for (std::size_t h = 0; h < 24; ++h) {
+        EXPECT_EQ(rows["area"][h], "Sicily");
+        EXPECT_EQ(rows["month"][h], "8");
+        EXPECT_EQ(rows["hour"][h], std::to_string(h));
+        EXPECT_NEAR(test::csv_number(rows["alpha_per_h"][h]), b.value.alpha_per_h, 5e-9);
+        for (const auto& [name, field] : fields) {
+            const std::string stem = name.substr(0, name.rfind('_'));
+            const std::string unit = name.substr(name.rfind('_'));
+            expect_written(rows[name][h], b.value.hours[h].*field, name);
+            expect_written(rows[stem + "_lo" + unit][h], b.lo.hours[h].*field, stem + "_lo");
+            expect_written(rows[stem + "_hi" + unit][h], b.hi.hours[h].*field, stem + "_hi");
+        }
+    }
+    // The check: one row per direction and window, over the run's dispatches of it.
+    auto check = cells_by_column(table_text(output_table("battery_check.csv"), context));
+    ASSERT_FALSE(check["area"].empty());
+    for (std::size_t i = 0; i < check["area"].size(); ++i) {
+        const int window = std::stoi(check["window_min"][i]);
+        int dispatches = 0, ratios = 0, over = 0;
+        double sum = 0.0, lowest = INFINITY, highest = -INFINITY;
+        for (const DispatchResult& d : r.dispatches) {
+            if (direction_kind(d.spec.direction).name != check["direction"][i] ||
+                d.spec.window_min != window)
+                continue;
+            ++dispatches;
+            over += d.battery_mw > d.firm_lo_mw;
+            if (d.firm_mw <= 0.0) continue;
+            ++ratios;
+            sum += d.battery_mw / d.firm_mw;
+            lowest = std::min(lowest, d.battery_mw / d.firm_mw);
+            highest = std::max(highest, d.battery_mw / d.firm_mw);
+        }
+        SCOPED_TRACE(check["direction"][i] + " " + check["window_min"][i]);
+        ASSERT_GT(dispatches, 0);
+        EXPECT_EQ(check["dispatches"][i], std::to_string(dispatches));
+        EXPECT_EQ(check["ratios"][i], std::to_string(ratios));
+        ASSERT_GT(ratios, 0);
+        expect_written(check["mean_ratio"][i], sum / ratios, "mean_ratio");
+        expect_written(check["min_ratio"][i], lowest, "min_ratio");
+        expect_written(check["max_ratio"][i], highest, "max_ratio");
+        expect_written(check["over_promise_share"][i], double(over) / dispatches,
+                       "over_promise_share");
+    }
+}
+
 TEST(OutputTables, EventTablesHoldEachResultUnderItsColumn) {
     const Scenario s = with_events();
     const Inputs& in = test::paper_inputs();

@@ -17,9 +17,11 @@ from .plot._manifest import MANIFEST, listed_names, manifest_problem
 _UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
 _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
           "candidate_passes": "1", "measured_day": "d", "criterion": None,
-          "stored_mwh_at_horizon": "MWh"}
+          "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h",
+          "dispatches": "1", "ratios": "1", "mean_ratio": "1", "min_ratio": "1",
+          "max_ratio": "1"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
-_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
+_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "hour", "operating_condition", "product",
                 "direction", "start_min", "window_min", "rebound_cap", "minute")
 # Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
 _LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "product", "direction",
@@ -34,9 +36,11 @@ _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # profiles.csv, and activation.csv's base_mw is the baseline of each event, not the profile.
 # The dispatches likewise (minute since the dispatch's start); products.csv is a group of its
 # own: it is over products, and its firm_lo_mw and rebound_peak_mw are those of each
-# product's binding start, not of every dispatch as in dispatch.csv.
+# product's binding start, not of every dispatch as in dispatch.csv. The virtual battery
+# (docs/model.md §22) is over hours of the day, and its check over directions and windows.
 _GROUP_OF_TABLE = {"events": "events", "activation": "events", "dispatch": "dispatch",
-                   "dispatch_minutes": "dispatch", "products": "products"}
+                   "dispatch_minutes": "dispatch", "products": "products",
+                   "battery": "battery", "battery_check": "battery"}
 _MINUTE_MEANING = {"run": "minute of the day", "events": "minute since the event's start",
                    "dispatch": "minute since the dispatch's start"}
 
@@ -213,8 +217,9 @@ class Result:
     @property
     def groups(self):
         """The Datasets the tables make, in order: "run" (profiles, flexibility,
-        subaggregates, energy); with [activation], "events" (events, activation); with
-        [dispatch], "dispatch" (dispatch, dispatch_minutes) and "products" (products)."""
+        subaggregates, energy); "battery" (battery, and with [dispatch] battery_check);
+        with [activation], "events" (events, activation); with [dispatch], "dispatch"
+        (dispatch, dispatch_minutes) and "products" (products)."""
         out = []
         for t in self._data_tables():
             group = _GROUP_OF_TABLE.get(t, "run")

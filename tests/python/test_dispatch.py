@@ -42,13 +42,17 @@ UNITS = {
                      potential_mw="MW", rebound_peak_mw="MW", rebound_energy_mwh="MWh",
                      recovery_min="min", net_energy_mwh="MWh", stored_mwh_at_horizon="MWh",
                      cold_share_base="1", cold_share_dispatch="1", horizon_min="min",
-                     firm_replica_mean_mw="MW", measured_day="d", candidate_passes="1"),
+                     firm_replica_mean_mw="MW", measured_day="d", candidate_passes="1",
+                     battery_mw="MW"),
     "dispatch_minutes": dict(base_mw="MW", dispatched_mw="MW", delta_mw="MW",
                              delta_se_mw="MW"),
     "products": dict(qualified_mw="MW", firm_lo_mw="MW", binding_start_min="min",
                      criterion=None, rebound_peak_mw="MW"),
+    "battery_check": dict(dispatches="1", ratios="1", mean_ratio="1", min_ratio="1",
+                          max_ratio="1", over_promise_share="1"),
 }
-GROUP = {"dispatch": "dispatch", "dispatch_minutes": "dispatch", "products": "products"}
+GROUP = {"dispatch": "dispatch", "dispatch_minutes": "dispatch", "products": "products",
+         "battery_check": "battery"}
 
 
 @pytest.fixture(scope="module")
@@ -106,8 +110,8 @@ def test_free_release_is_nan_and_the_products_name_their_criterion(dispatch_resu
 
 def test_every_dispatch_column_has_its_unit(dispatch_result):
     r = dispatch_result
-    assert r.groups == ["run", "dispatch", "products"]
-    datasets = {g: r.to_xarray(g) for g in ("dispatch", "products")}
+    assert r.groups == ["run", "battery", "dispatch", "products"]
+    datasets = {g: r.to_xarray(g) for g in ("dispatch", "products", "battery")}
     for table, units in UNITS.items():
         df = r.table(table)
         keys = [c for c in df.columns if c not in units]
@@ -202,7 +206,7 @@ def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
                      '"dispatch.products" = ["uvam_evening"]\n'
                      '[axes]\n"dispatch.horizon_min" = [30, 60]\n')
     s = ewhflex.sweep(sweep, out=tmp_path / "out")
-    assert s.groups == ["run", "dispatch", "products"]
+    assert s.groups == ["run", "battery", "dispatch", "products"]
     for table in TABLES:
         df = s.table(table)
         assert list(df.columns[:2]) == ["case", "dispatch.horizon_min"]

@@ -16,7 +16,8 @@ import ewhflex
 from conftest import run_cli
 
 ACTIVATION = os.path.join(ewhflex.data_dir(), "scenarios", "activation.toml")
-TABLES = ("profiles", "flexibility", "subaggregates", "energy", "events", "activation")
+TABLES = ("profiles", "flexibility", "subaggregates", "energy", "battery", "events",
+          "activation")
 
 
 def tiny(scenario=None):
@@ -97,7 +98,7 @@ def test_write_refuses_to_overwrite_an_input_with_the_cli_message(tmp_path):
 def test_write_lists_its_files_and_writes_the_cli_manifest(activation_result, activation_cli,
                                                           tmp_path):
     names = activation_result.write(tmp_path, figures=False)
-    assert names == [f"{t}.csv" for t in TABLES[:4]] + ["run.json", "events.csv",
+    assert names == [f"{t}.csv" for t in TABLES[:4]] + ["run.json", "battery.csv", "events.csv",
                                                         "activation.csv", "manifest.json"]
     mine = json.loads((tmp_path / "manifest.json").read_text())
     cli = json.loads((activation_cli / "manifest.json").read_text())
@@ -329,7 +330,7 @@ def test_an_area_named_nan_stays_a_name(tmp_path):
 
 def test_an_activation_run_has_a_dataset_per_group(activation_result):
     r = activation_result
-    assert r.groups == ["run", "events"]
+    assert r.groups == ["run", "battery", "events"]
     run = r.to_xarray()
     assert run.base_mw.dims == ("area", "month", "minute") and run.sizes["minute"] == 1440
     events = r.to_xarray("events")
@@ -361,7 +362,7 @@ def test_an_event_sweep_has_a_dataset_per_group(activation_toml, tmp_path):
     sweep = tmp_path / "sweep.toml"
     sweep.write_text(f'scenario = "{activation_toml}"\n[axes]\n"run.seed" = [1, 2]\n')
     s = ewhflex.sweep(sweep)
-    assert s.groups == ["run", "events"]
+    assert s.groups == ["run", "battery", "events"]
     events = s.to_xarray("events")
     assert events.delta_mw.dims[0] == "case" and events.recovery_min.dims[0] == "case"
     assert events["run.seed"].values.tolist() == [1, 2]
