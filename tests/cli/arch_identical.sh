@@ -15,8 +15,8 @@ for arch in "${kernels[@]}"; do
         grep -q "does not support" "$tmp/err" && { echo "skipped $arch: $(cat "$tmp/err")"; continue; }
         cat "$tmp/err"; exit 1
     fi
-    for f in profiles flexibility subaggregates energy; do
-        cmp "$tmp/reference/$f.csv" "$tmp/$arch/$f.csv"
+    for f in "$tmp/reference"/*.csv; do
+        cmp "$f" "$tmp/$arch/$(basename "$f")"
     done
     echo "$arch: byte-identical to the reference"
 done
