@@ -21,8 +21,8 @@ _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
           "dispatches": "1", "ratios": "1", "mean_ratio": "1", "min_ratio": "1",
           "max_ratio": "1"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
-_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "operating_condition", "product",
-                "direction", "start_min", "window_min", "rebound_cap", "minute", "hour")
+_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "hour", "operating_condition", "product",
+                "direction", "start_min", "window_min", "rebound_cap", "minute")
 # Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
 _LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "product", "direction",
                   "criterion")
@@ -36,9 +36,8 @@ _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # profiles.csv, and activation.csv's base_mw is the baseline of each event, not the profile.
 # The dispatches likewise (minute since the dispatch's start); products.csv is a group of its
 # own: it is over products, and its firm_lo_mw and rebound_peak_mw are those of each
-# product's binding start, not of every dispatch as in dispatch.csv.
-# battery.csv (docs/model.md §22) is a group of its own, over the hours of the measured day,
-# with battery_check.csv (over direction and window): the battery, not the run's profiles.
+# product's binding start, not of every dispatch as in dispatch.csv. The virtual battery
+# (docs/model.md §22) is over hours of the day, and its check over directions and windows.
 _GROUP_OF_TABLE = {"events": "events", "activation": "events", "dispatch": "dispatch",
                    "dispatch_minutes": "dispatch", "products": "products",
                    "battery": "battery", "battery_check": "battery"}
@@ -228,9 +227,9 @@ class Result:
     @property
     def groups(self):
         """The Datasets the tables make, in order: "run" (profiles, flexibility,
-        subaggregates, energy); with [activation], "events" (events, activation); with
-        [dispatch], "dispatch" (dispatch, dispatch_minutes) and "products" (products); and
-        "battery" (battery.csv, over area, month and hour)."""
+        subaggregates, energy); "battery" (battery, and with [dispatch] battery_check);
+        with [activation], "events" (events, activation); with [dispatch], "dispatch"
+        (dispatch, dispatch_minutes) and "products" (products)."""
         out = []
         for t in self._data_tables():
             group = _GROUP_OF_TABLE.get(t, "run")
@@ -252,8 +251,8 @@ class Result:
         counts from the event's start; group="dispatch" dispatch.csv and dispatch_minutes.csv
         (minute since the dispatch's start, rebound_cap a dimension, NaN for free release),
         group="products" products.csv (over product and direction) and group="battery"
-        battery.csv (over area, month and hour of the measured day; alpha_per_h, one per
-        area-month, over area and month)."""
+        battery.csv (over area, month and hour of the measured day; alpha_per_h, repeated in
+        every hour of the table, over area and month alone)."""
         import xarray as xr
         parts = [_table_dataset(df, _key_columns(df), group) for df in self._frames_of(group)]
         ds = _battery_leakage(xr.merge(parts, compat="no_conflicts", combine_attrs="no_conflicts"))

@@ -53,8 +53,6 @@ UNITS = {
 }
 GROUP = {"dispatch": "dispatch", "dispatch_minutes": "dispatch", "products": "products",
          "battery_check": "battery"}
-# The groups in the order of their first table (battery.csv is written after the dispatches).
-GROUPS = ["run", "dispatch", "battery", "products"]
 
 
 @pytest.fixture(scope="module")
@@ -112,7 +110,7 @@ def test_free_release_is_nan_and_the_products_name_their_criterion(dispatch_resu
 
 def test_every_dispatch_column_has_its_unit(dispatch_result):
     r = dispatch_result
-    assert r.groups == GROUPS
+    assert r.groups == ["run", "battery", "dispatch", "products"]
     datasets = {g: r.to_xarray(g) for g in ("dispatch", "products", "battery")}
     for table, units in UNITS.items():
         df = r.table(table)
@@ -208,7 +206,7 @@ def test_a_dispatch_sweep_has_the_combined_tables(dispatch_toml, tmp_path):
                      '"dispatch.products" = ["uvam_evening"]\n'
                      '[axes]\n"dispatch.horizon_min" = [30, 60]\n')
     s = ewhflex.sweep(sweep, out=tmp_path / "out")
-    assert s.groups == GROUPS
+    assert s.groups == ["run", "battery", "dispatch", "products"]
     for table in TABLES:
         df = s.table(table)
         assert list(df.columns[:2]) == ["case", "dispatch.horizon_min"]
