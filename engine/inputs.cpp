@@ -180,7 +180,7 @@ const Area& Inputs::area(const std::string& name) const {
     throw std::out_of_range("no area " + name);
 }
 
-Inputs load_inputs(const Scenario& s) {
+Inputs read_inputs(const Scenario& s) {
     Inputs in;
     auto read = [&](const char* role, const std::filesystem::path& p) {
         CsvTable t = CsvTable::read(p);
@@ -195,7 +195,21 @@ Inputs load_inputs(const Scenario& s) {
     in.products = scenario_products(s);
     for (const Product& p : in.products)
         in.checksums.push_back({"product", p.file.string(), sha256_file_hex(p.file)});
+    return in;
+}
 
+std::string inputs_key(const Scenario& s) {
+    // scenario_products() resolves a product's name against the scenario's folder (or the
+    // data folder, the same for the whole process).
+    const std::string products = s.dispatch ? fmt::format("{}\n{}", s.file.parent_path().string(),
+                                                          fmt::join(s.dispatch_products, "\n"))
+                                            : std::string();
+    return fmt::format("{}\n{}\n{}\n{}\n{}\n{}", s.classes_csv.string(), s.areas_csv.string(),
+                       s.ambient_csv.string(), s.cold_water_csv.string(),
+                       s.hot_water_share_csv.string(), products);
+}
+
+void check_inputs(const Scenario& s, const Inputs& in) {
     std::vector<std::string> area_names;
     for (const Area& a : in.areas) area_names.push_back(a.name);
     for (const std::string& name : s.areas) {
@@ -236,6 +250,11 @@ Inputs load_inputs(const Scenario& s) {
     // eq. (5) must stay within the draw slots of the random streams; checked here, with the
     // other input checks, rather than when the simulation starts.
     const DrawModel check(s, in.hot_water_share_percent);
+}
+
+Inputs load_inputs(const Scenario& s) {
+    Inputs in = read_inputs(s);
+    check_inputs(s, in);
     return in;
 }
 

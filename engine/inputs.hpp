@@ -49,8 +49,19 @@ struct Inputs {
     const Area& area(const std::string& name) const;
 };
 
-// Loads every table of the scenario and checks it against the scenario: the selected areas
-// exist, their zones have ambient data, T* lies between cold water and T_max.
+// Reads every table the scenario names (its data files and dispatch products), each checked
+// on its own.
+Inputs read_inputs(const Scenario& scenario);
+
+// The files read_inputs() reads for the scenario, as one string: scenarios with the same key
+// read the same Inputs (a sweep reads them once for all its cases that share the key).
+std::string inputs_key(const Scenario& scenario);
+
+// Checks the scenario against its tables: the selected areas exist, their zones have ambient
+// data, T* lies between cold water and T_max.
+void check_inputs(const Scenario& scenario, const Inputs& in);
+
+// read_inputs(), then check_inputs().
 Inputs load_inputs(const Scenario& scenario);
 
 }  // namespace ewhflex

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <tuple>
 
 #include "cluster.hpp"
@@ -70,13 +72,13 @@ std::string display(const toml::node& value) {
     return "?";
 }
 
-// The label of `dotted` in the resolved scenario (the value that runs).
-std::string resolved_label(const Scenario& s, const std::string& dotted,
+// The label of `dotted` in the resolved parameters (resolved_parameters_json: the value that
+// runs).
+std::string resolved_label(const nlohmann::json& resolved, const std::string& dotted,
                            const std::string& as_written) {
     const auto dot = dotted.find('.');
     const std::string table = dotted.substr(0, dot), key = dotted.substr(dot + 1);
     if (table == "data") return as_written;  // the file as the sweep names it
-    const auto resolved = nlohmann::json::parse(resolved_parameters_json(s));
     if (!resolved.contains(table) || !resolved[table].contains(key)) return as_written;
     return label(resolved[table][key]);
 }
@@ -103,21 +105,6 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
     return std::size_t(total);
 }
 
-namespace {
-
-// The inputs of a case: those of an earlier case read from the same bytes, or `in`. What
-// load_inputs() reads depends on the files alone (the scenario only checks it).
-std::shared_ptr<const Inputs> shared_inputs(
-    Inputs in, std::map<std::string, std::shared_ptr<const Inputs>>& loaded) {
-    std::string key;
-    for (const auto& c : in.checksums) key += c.role + " " + c.path + " " + c.sha256 + "\n";
-    auto& shared = loaded[key];
-    if (!shared) shared = std::make_shared<const Inputs>(std::move(in));
-    return shared;
-}
-
-}  // namespace
-
 std::string case_values(const Sweep& sweep, const SweepCase& c) {
     std::vector<std::string> pairs;
     for (std::size_t a = 0; a < sweep.axes.size(); ++a)
@@ -125,7 +112,90 @@ std::string case_values(const Sweep& sweep, const SweepCase& c) {
     return fmt::format("{}", fmt::join(pairs, ", "));
 }
 
-Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust) {
+// What builds any case of the sweep: its size grows with the axes, not with the cases.
+struct Sweep::Plan {
+    using InputsOf = std::function<std::shared_ptr<const Inputs>(const Scenario&)>;
+    struct Override {
+        std::string table, key;
+        NodePtr value;
+    };
+    struct Axis {
+        std::string dotted, table, key;
+        std::vector<NodePtr> values;
+        std::vector<std::string> display;  // as written in the sweep file
+        std::vector<SweepSource> at;
+    };
+
+    std::string name;  // the sweep file, for messages
+    std::filesystem::path base_path;
+    // Each case parses the base's text again rather than copying one table: a copy has no
+    // source positions, and an error in the base must name its line and column.
+    std::string base_text;
+    std::vector<Override> set;
+    std::map<std::string, SweepSource> set_at;
+    std::vector<Axis> axes;
+    std::function<void(Scenario&)> adjust;
+    // The inputs of every case by inputs_key(), read while load_sweep() builds the cases and
+    // only looked up afterwards: a case built later reads no file.
+    std::map<std::string, std::shared_ptr<const Inputs>> inputs;
+
+    // Case `index`, its inputs from `inputs_of`; an InputError names the case.
+    SweepCase build(std::size_t index, const InputsOf& inputs_of) const {
+        toml::table table = parse_toml_text(base_text, base_path);
+        for (const Override& o : set) assign_override(table, o.table, o.key, *o.value);
+        std::vector<std::size_t> pick(axes.size());
+        for (std::size_t a = axes.size(), rest = index; a-- > 0;) {
+            pick[a] = rest % axes[a].values.size();
+            rest /= axes[a].values.size();
+        }
+        for (std::size_t a = 0; a < axes.size(); ++a)
+            assign_override(table, axes[a].table, axes[a].key, *axes[a].values[pick[a]]);
+        SweepCase c{int(index), {}, {}, {}, {}};
+        try {
+            c.scenario = scenario_from_table(table, base_path);
+            adjust(c.scenario);
+            c.inputs = inputs_of(c.scenario);
+            check_inputs(c.scenario, *c.inputs);
+        } catch (const InputError& e) {
+            throw in_case(e, index, pick);
+        }
+        const auto resolved = nlohmann::json::parse(resolved_parameters_json(c.scenario));
+        for (std::size_t a = 0; a < axes.size(); ++a)
+            c.values.push_back(resolved_label(resolved, axes[a].dotted, axes[a].display[pick[a]]));
+        c.fingerprint = run_fingerprint(c.scenario, *c.inputs);
+        return c;
+    }
+
+    // A value the sweep file set is reported at its line there; anything else where it is
+    // (the base scenario, a data file, an option), with the case named.
+    InputError in_case(const InputError& e, std::size_t index,
+                       const std::vector<std::size_t>& pick) const {
+        std::map<std::string, SweepSource> where = set_at;
+        std::vector<std::string> which;  // "key = value" of each axis
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+            where[axes[a].dotted] = axes[a].at[pick[a]];
+            which.push_back(axes[a].dotted + " = " + printable(axes[a].display[pick[a]]));
+        }
+        const std::string context = fmt::format("case {} ({})", index, fmt::join(which, ", "));
+        if (const auto it = where.find(e.key()); it != where.end())
+            return InputError(name, it->second.line, it->second.column,
+                              context + ": " + e.message(), e.key());
+        return InputError(e.file(), e.line(), e.column(),
+                          e.message() + " (in " + context + " of " + name + ")", e.key());
+    }
+};
+
+SweepCase Sweep::build(std::size_t index) const {
+    return plan_->build(index, [this](const Scenario& s) {
+        const auto it = plan_->inputs.find(inputs_key(s));
+        if (it == plan_->inputs.end())
+            throw std::logic_error("sweep case built with data files that load_sweep did not read");
+        return it->second;
+    });
+}
+
+Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust,
+                 const std::function<void(const SweepCase&)>& checked) {
     const std::string name = file.string();
     if (auto problem = regular_file_problem(file))
         throw InputError(name, 0, 0, *problem == "not found" ? "sweep file not found" : *problem);
@@ -142,126 +212,100 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
     const auto base_name = root["scenario"].value<std::string>();
     if (!base_name)
         throw InputError(name, 0, 0, "expected scenario = \"BASE.toml\" (the base scenario file)");
-    const std::filesystem::path base_path = (dir / *base_name).lexically_normal();
-    if (auto problem = regular_file_problem(base_path))
+    auto plan = std::make_shared<Sweep::Plan>();
+    plan->name = name;
+    plan->adjust = adjust;
+    plan->base_path = (dir / *base_name).lexically_normal();
+    if (auto problem = regular_file_problem(plan->base_path))
         throw InputError(name, int(root["scenario"].node()->source().begin.line),
                          int(root["scenario"].node()->source().begin.column),
                          "scenario = " + quote_value(*base_name) + ": " +
                              (*problem == "not found" ? "file not found" : *problem) +
-                             " (resolved to " + printable(base_path.string()) + ")");
-    // Each case parses the base's text again rather than copying one table: a copy has no
-    // source positions, and an error in the base must name its line and column.
-    const std::string base_text = read_file(base_path);
-    parse_toml_text(base_text, base_path);  // a syntax error stops the sweep here, once
+                             " (resolved to " + printable(plan->base_path.string()) + ")");
+    plan->base_text = read_file(plan->base_path);
+    parse_toml_text(plan->base_text, plan->base_path);  // a syntax error stops the sweep here, once
 
-    std::map<std::string, SweepSource> set_at;
-    std::vector<std::tuple<std::string, std::string, NodePtr>> set_values;
     if (const toml::table* set = root["set"].as_table())
         for (const auto& [key, value] : *set) {
             const auto [table, k] = split_override_key(std::string(key.str()), value, name);
-            set_values.emplace_back(table, k, resolve_override(table, value, dir));
-            set_at[table + "." + k] = {int(value.source().begin.line),
-                                       int(value.source().begin.column)};
+            plan->set.push_back({table, k, resolve_override(table, value, dir)});
+            plan->set_at[table + "." + k] = {int(value.source().begin.line),
+                                             int(value.source().begin.column)};
         }
 
     Sweep sweep;
     sweep.file = file;
-    sweep.inputs = {file, base_path};
-    std::vector<std::vector<NodePtr>> axis_values;
-    std::vector<std::vector<std::string>> axis_display;  // as written in the sweep file
-    std::vector<std::vector<SweepSource>> axis_at;
-    std::vector<std::pair<std::string, std::string>> axis_keys;
+    sweep.inputs = {file, plan->base_path};
     std::vector<std::size_t> lengths;
     if (const toml::table* axes = root["axes"].as_table())
         for (const auto& [key, value] : *axes) {
-            const std::string dotted(key.str());
-            axis_keys.push_back(split_override_key(dotted, value, name));
+            Sweep::Plan::Axis axis;
+            axis.dotted = std::string(key.str());
+            std::tie(axis.table, axis.key) = split_override_key(axis.dotted, value, name);
             const toml::array* values = value.as_array();
             if (!values || values->empty())
                 throw InputError(
                     name, int(value.source().begin.line), int(value.source().begin.column),
-                    "axis " + quote_value(dotted) + " must be a non-empty array of values");
-            sweep.axes.push_back(dotted);
+                    "axis " + quote_value(axis.dotted) + " must be a non-empty array of values");
+            sweep.axes.push_back(axis.dotted);
             lengths.push_back(values->size());
+            plan->axes.push_back(std::move(axis));
         }
-    const std::size_t total = count_cases(lengths, name);  // before anything is expanded
-    if (const toml::table* axes = root["axes"].as_table())
+    sweep.cases_ = count_cases(lengths, name);  // before any value is resolved
+    if (const toml::table* axes = root["axes"].as_table()) {
+        std::size_t a = 0;
         for (const auto& [key, value] : *axes) {
-            axis_values.emplace_back();
-            axis_display.emplace_back();
-            axis_at.emplace_back();
+            Sweep::Plan::Axis& axis = plan->axes[a++];
             for (const toml::node& v : *value.as_array()) {
-                axis_values.back().push_back(
-                    resolve_override(axis_keys[axis_values.size() - 1].first, v, dir));
-                axis_display.back().push_back(display(v));
-                axis_at.back().push_back(
-                    {int(v.source().begin.line), int(v.source().begin.column)});
+                axis.values.push_back(resolve_override(axis.table, v, dir));
+                axis.display.push_back(display(v));
+                axis.at.push_back({int(v.source().begin.line), int(v.source().begin.column)});
             }
         }
+    }
 
-    std::string definition = fmt::format("axes={}\n", fmt::join(sweep.axes, ";"));
-    std::map<std::string, std::shared_ptr<const Inputs>> loaded;
-    for (std::size_t index = 0; index < total; ++index) {
-        toml::table table = parse_toml_text(base_text, base_path);
-        for (const auto& [t, k, value] : set_values) assign_override(table, t, k, *value);
-        SweepCase c{int(index), {}, {}, {}, {}};
-        std::size_t rest = index;
-        std::vector<std::size_t> pick(axis_values.size());
-        for (std::size_t a = axis_values.size(); a-- > 0;) {
-            pick[a] = rest % axis_values[a].size();
-            rest /= axis_values[a].size();
-        }
-        std::map<std::string, SweepSource> where = set_at;
-        std::vector<std::string> which;  // "key = value" of each axis
-        for (std::size_t a = 0; a < axis_values.size(); ++a) {
-            assign_override(table, axis_keys[a].first, axis_keys[a].second,
-                            *axis_values[a][pick[a]]);
-            where[sweep.axes[a]] = axis_at[a][pick[a]];
-            which.push_back(sweep.axes[a] + " = " + printable(axis_display[a][pick[a]]));
-        }
-        try {
-            c.scenario = scenario_from_table(table, base_path);
-            adjust(c.scenario);
-            c.inputs = shared_inputs(load_inputs(c.scenario), loaded);
-        } catch (const InputError& e) {
-            const std::string context = fmt::format("case {} ({})", index, fmt::join(which, ", "));
-            // A value the sweep file set is reported at its line there; anything else where it
-            // is (the base scenario, a data file, an option), with the case named.
-            if (const auto it = where.find(e.key()); it != where.end())
-                throw InputError(name, it->second.line, it->second.column,
-                                 context + ": " + e.message(), e.key());
-            throw InputError(e.file(), e.line(), e.column(),
-                             e.message() + " (in " + context + " of " + name + ")", e.key());
-        }
-        for (std::size_t a = 0; a < axis_values.size(); ++a)
-            c.values.push_back(resolved_label(c.scenario, sweep.axes[a], axis_display[a][pick[a]]));
+    // Every case is built once here, so that a bad one is refused before anything runs, and
+    // dropped: what is kept of it is its part of the definition's hash and of the estimates.
+    Sha256 definition;
+    definition.update(fmt::format("axes={}\n", fmt::join(sweep.axes, ";")));
+    std::map<std::string, std::shared_ptr<const Inputs>> read;
+    const auto read_once = [&read](const Scenario& s) {
+        auto& shared = read[inputs_key(s)];
+        if (!shared) shared = std::make_shared<const Inputs>(read_inputs(s));
+        return shared;
+    };
+    for (std::size_t index = 0; index < sweep.cases_; ++index) {
+        const SweepCase c = plan->build(index, read_once);
         for (const auto& checksum : c.inputs->checksums)
             if (std::find(sweep.inputs.begin(), sweep.inputs.end(), checksum.path) ==
                 sweep.inputs.end())
                 sweep.inputs.emplace_back(checksum.path);
-        c.fingerprint = run_fingerprint(c.scenario, *c.inputs);
-        definition += c.fingerprint + "\n";
+        definition.update(c.fingerprint + "\n");
         sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, *c.inputs);
-        // Where each key was set serves the messages of the checks above, which the case has
-        // passed; kept for 10^4 cases it would be most of a sweep's memory.
-        c.scenario.sources.clear();
-        sweep.cases.push_back(std::move(c));
+        if (checked) checked(c);
     }
-    sweep.definition_sha256 = sha256_hex(definition);
+    plan->inputs = std::move(read);
+    sweep.plan_ = std::move(plan);
+    sweep.definition_sha256 = definition.hex();
     return sweep;
 }
 
 namespace {
 
-std::vector<std::filesystem::path> sweep_output_paths(const Sweep& sweep,
-                                                      const std::filesystem::path& out_dir) {
-    std::vector<std::filesystem::path> paths = run_output_paths(out_dir);
-    for (const char* name : {"cases.csv", "sweep.json"}) paths.push_back(out_dir / name);
-    for (const SweepCase& c : sweep.cases) {
-        const auto more = run_output_paths(out_dir / "cases" / case_folder(c.index));
-        paths.insert(paths.end(), more.begin(), more.end());
-    }
-    return paths;
+// The guards of output_guard.hpp over the sweep's own files, then over each case folder's
+// (one folder's paths at a time: those of 10^4 folders at once would be most of the memory).
+void refuse_bad_outputs(const Sweep& sweep, const std::filesystem::path& out_dir) {
+    std::vector<std::filesystem::path> own = run_output_paths(out_dir);
+    for (const char* name : {"cases.csv", "sweep.json"}) own.push_back(out_dir / name);
+    const auto case_paths = [&](std::size_t index) {
+        return run_output_paths(out_dir / "cases" / case_folder(int(index)));
+    };
+    refuse_outputs_that_are_inputs(own, sweep.inputs);
+    for (std::size_t i = 0; i < sweep.size(); ++i)
+        refuse_outputs_that_are_inputs(case_paths(i), sweep.inputs);
+    refuse_outputs_that_cannot_be_replaced(own);
+    for (std::size_t i = 0; i < sweep.size(); ++i)
+        refuse_outputs_that_cannot_be_replaced(case_paths(i));
 }
 
 // A case folder is replaced whole when its case runs, so no input may lie in one.
@@ -289,7 +333,7 @@ void own_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
     definition["sweep"] = sweep.file.string();
     definition["definition_sha256"] = sweep.definition_sha256;
     definition["axes"] = sweep.axes;
-    definition["cases"] = sweep.cases.size();
+    definition["cases"] = sweep.size();
     std::error_code ec;
     if (std::filesystem::exists(std::filesystem::symlink_status(definition_file, ec))) {
         const auto previous = nlohmann::json::parse(read_file(definition_file), nullptr, false);
@@ -303,22 +347,6 @@ void own_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
     owned->stage("sweep.json",
                  definition.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     owned->commit(sweep.definition_sha256);
-}
-
-// Rank 0: the cases whose folder does not hold their finished, matching results; the others
-// are reported as skipped.
-std::vector<int> cases_to_run(const Sweep& sweep, const std::filesystem::path& out_dir,
-                              const SweepProgress& progress, int& done) {
-    std::vector<int> todo;
-    for (const SweepCase& c : sweep.cases) {
-        if (!OutputDir::incomplete(out_dir / "cases" / case_folder(c.index), c.fingerprint)) {
-            if (progress.on_case_done)
-                progress.on_case_done(c, true, ++done, int(sweep.cases.size()));
-        } else {
-            todo.push_back(c.index);
-        }
-    }
-    return todo;
 }
 
 // Runs one case and writes its folder in one durable commit (write_run_files).
@@ -370,8 +398,8 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
     for (const std::string& axis : sweep.axes) (columns += ',') += csv_cell(axis);
     // Every case writes the same tables: [activation]'s presence is not a sweep axis.
     std::vector<const OutputTable*> tables;
-    if (!sweep.cases.empty())
-        for (const OutputTable* t : output_tables_for(sweep.cases.front().scenario))
+    if (sweep.size() > 0)
+        for (const OutputTable* t : output_tables_for(sweep.build(0).scenario))
             if (t->combined) tables.push_back(t);
     std::vector<StagedFile> written;  // cases.csv, then the combined tables
     written.reserve(tables.size() + 1);
@@ -381,7 +409,8 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
         written.emplace_back(top.open_staged(std::string(t->name)));
         written.back().append(columns + "," + std::string(t->columns) + "\n");
     }
-    for (const SweepCase& c : sweep.cases) {
+    for (std::size_t index = 0; index < sweep.size(); ++index) {
+        const SweepCase c = sweep.build(index);
         std::string prefix = std::to_string(c.index);
         for (const std::string& v : c.values) (prefix += ',') += csv_cell(v);
         written.front().append(prefix + "\n");
@@ -415,31 +444,41 @@ std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::pa
     // The checks of the folder are agreed by every rank: a refused folder is one message.
     std::optional<OutputDir> owned;
     run_checked_on_every_rank([&] {
-        const std::vector<std::filesystem::path> outputs = sweep_output_paths(sweep, out_dir);
-        refuse_outputs_that_are_inputs(outputs, sweep.inputs);
-        refuse_outputs_that_cannot_be_replaced(outputs);
+        refuse_bad_outputs(sweep, out_dir);
         refuse_inputs_in_case_folders(sweep, out_dir);
         if (cluster::is_root()) {
             own_sweep_folder(sweep, out_dir, owned);
             remove_leftovers(out_dir / "cases");  // staging folders of dead processes
         }
     });
+    // Rank 0 reports the cases of every rank, one at a time, whichever of its threads finds
+    // or finishes them (sweep_schedule.hpp).
+    std::mutex reporting;
     int done = 0;
-    std::vector<int> todo;
-    if (owned) todo = cases_to_run(sweep, out_dir, progress, done);
+    const auto report = [&](const SweepCase& c, bool skipped) {
+        std::lock_guard lock(reporting);
+        progress.on_case_done(c, skipped, ++done, int(sweep.size()));
+    };
     // Each rank keeps its own cache of simulations shared between the cases it runs.
     SimulationCache cache;
     CaseWork work;
+    work.cases = int(sweep.size());
     work.stop = progress.cancel;
+    // A case whose folder holds its finished, matching results is reported as skipped.
+    work.to_run = [&](int index) {
+        const SweepCase c = sweep.build(std::size_t(index));
+        if (OutputDir::incomplete(out_dir / "cases" / case_folder(index), c.fingerprint))
+            return true;
+        if (progress.on_case_done) report(c, true);
+        return false;
+    };
     work.run = [&](int index) {
-        run_case(sweep, sweep.cases[std::size_t(index)], out_dir, kernel, threads, progress, cache);
+        run_case(sweep, sweep.build(std::size_t(index)), out_dir, kernel, threads, progress, cache);
     };
     work.on_done = [&](int index, int) {
-        if (progress.on_case_done)
-            progress.on_case_done(sweep.cases[std::size_t(index)], false, ++done,
-                                  int(sweep.cases.size()));
+        if (progress.on_case_done) report(sweep.build(std::size_t(index)), false);
     };
-    run_cases(todo, work);
+    run_cases(work);
     if (!owned) return {};
     std::vector<std::string> written{"sweep.json"};  // committed before the cases ran
     const auto names = write_combined_tables(sweep, *owned);

@@ -22,27 +22,45 @@ namespace ewhflex {
 // (documented in docs/robustness.md).
 inline constexpr std::uint64_t MAX_SWEEP_CASES = 10000;
 
+// One case, built from the sweep's plan when it is needed and dropped after (Sweep::build).
 struct SweepCase {
     int index;  // 0-based, in Cartesian order (last axis fastest)
     // One label per axis: the value that runs (after the command-line overrides), shortest
     // round-trip numbers; data files as written in the sweep file.
     std::vector<std::string> values;
     Scenario scenario;
-    // Shared by the cases whose data files have the same bytes, so that a sweep's memory does
-    // not grow with its case count.
+    // Shared by the cases that read the same data files (inputs_key), read once.
     std::shared_ptr<const Inputs> inputs;
     // SHA-256 of everything the case's results depend on: the engine version, every resolved
     // parameter (so the command-line overrides too) and the bytes of every input file.
     std::string fingerprint;
 };
 
-struct Sweep {
+// A sweep holds what builds its cases (the base scenario's text, the [set] overrides, the
+// axis values and the inputs read for them), never the cases themselves: its memory grows with
+// the axes' lengths and the distinct data files, not with the number of cases
+// (docs/performance.md, "Sweeps at scale").
+class Sweep {
+  public:
     std::filesystem::path file;
-    std::vector<std::string> axes;  // dotted scenario keys, e.g. "room.cooled_share"
-    std::vector<SweepCase> cases;
+    std::vector<std::string> axes;              // dotted scenario keys, e.g. "room.cooled_share"
     std::string definition_sha256;              // of the axes and every case's fingerprint
     std::vector<std::filesystem::path> inputs;  // the sweep, its base scenario, every data file
     std::uint64_t estimated_output_bytes = 0;   // the case folders and the combined tables
+
+    std::size_t size() const { return cases_; }  // the number of cases
+
+    // Case `index` (< size()), built anew: the same case every time, since load_sweep() has
+    // built and checked each one and read the data files they name. Safe to call from several
+    // threads at once.
+    SweepCase build(std::size_t index) const;
+
+  private:
+    struct Plan;
+    friend Sweep load_sweep(const std::filesystem::path&, const std::function<void(Scenario&)>&,
+                            const std::function<void(const SweepCase&)>&);
+    std::shared_ptr<const Plan> plan_;
+    std::size_t cases_ = 0;
 };
 
 // The number of cases of axes of these lengths (their product), or an InputError naming
@@ -53,8 +71,11 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
 // The case's axis values for messages: "run.months = 2, room.cooled_share = 0.5".
 std::string case_values(const Sweep& sweep, const SweepCase& c);
 
-// `adjust` applies command-line overrides to every case before validation.
-Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust);
+// `adjust` applies command-line overrides to every case before validation. Every case is
+// built and checked (and shown to `checked`, when set) before this returns, so that a bad
+// case is refused before anything is simulated; none is kept.
+Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust,
+                 const std::function<void(const SweepCase&)>& checked = {});
 
 struct SweepProgress {
     // Under mpirun called on rank 0 only, for the cases of every rank.

@@ -34,15 +34,17 @@ bool stopped(const CaseWork& work) {
 // Rank 0: a thread of its own runs cases; this thread hands out the others and reports every
 // finished case. Requests are polled (with a short sleep) rather than waited for, because MPI
 // implementations spin while they wait and would take a core from the cases.
-void hand_out_cases(const std::vector<int>& todo, const CaseWork& work) {
+void hand_out_cases(const CaseWork& work) {
     std::mutex mutex;
-    std::size_t next = 0;
+    int next = 0;
     std::vector<int> finished_here;
     bool here_over = false;
     std::exception_ptr error;
     const auto take = [&]() -> std::int64_t {
         std::lock_guard lock(mutex);
-        return next < todo.size() && !stopped(work) ? todo[next++] : NO_CASE;
+        while (next < work.cases && !stopped(work))
+            if (const int c = next++; work.to_run(c)) return c;
+        return NO_CASE;
     };
     std::thread here([&] {
         try {
@@ -86,17 +88,18 @@ void hand_out_cases(const std::vector<int>& todo, const CaseWork& work) {
 
 }  // namespace
 
-void run_cases(const std::vector<int>& todo, const CaseWork& work) {
+void run_cases(const CaseWork& work) {
     if (cluster::size() == 1) {
-        for (int c : todo) {
+        for (int c = 0; c < work.cases; ++c) {
             throw_if_cancelled(work.stop);
+            if (!work.to_run(c)) continue;
             work.run(c);
             work.on_done(c, 0);
         }
         return;
     }
     if (cluster::is_root())
-        hand_out_cases(todo, work);
+        hand_out_cases(work);
     else
         ask_for_cases(work);
 }

@@ -7,11 +7,15 @@
 
 #include <atomic>
 #include <functional>
-#include <vector>
 
 namespace ewhflex {
 
 struct CaseWork {
+    int cases = 0;  // cases 0 .. cases - 1, handed out in this order
+    // On rank 0 only, one call at a time: whether case `index` has still to run (false: it is
+    // finished, and reported as such by to_run itself). Asked when the case's turn comes, so
+    // that nothing is kept per case.
+    std::function<bool(int index)> to_run;
     std::function<void(int index)> run;  // runs and writes one case, on any rank
     // On rank 0 only, one call at a time: case `index` was finished by rank `rank`.
     std::function<void(int index, int rank)> on_done;
@@ -20,8 +24,7 @@ struct CaseWork {
     const std::atomic<bool>* stop = nullptr;
 };
 
-// Every rank of the job calls it. `todo`, the cases to run in the order to hand them out, is
-// read on rank 0 only.
-void run_cases(const std::vector<int>& todo, const CaseWork& work);
+// Every rank of the job calls it.
+void run_cases(const CaseWork& work);
 
 }  // namespace ewhflex

@@ -711,8 +711,8 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                            "\"run.areas\" = [\"Sicily\"]\n\"activation.horizon_min\" = 60\n"
                            "[axes]\n\"activation.windows_min\" = [[30], [60, 120]]\n";
     const Sweep sw = load_sweep(dir.write("ok.toml", ok), [](Scenario&) {});
-    ASSERT_EQ(sw.cases.size(), 2u);
-    EXPECT_EQ(sw.cases[1].scenario.activation_windows_min, (std::vector<int>{60, 120}));
+    ASSERT_EQ(sw.size(), 2u);
+    EXPECT_EQ(sw.build(1).scenario.activation_windows_min, (std::vector<int>{60, 120}));
     run_sweep(sw, dir.path() / "out", kernels::select_kernel(""), 2, {});
     const std::string events = read_file(dir.path() / "out" / "events.csv");
     EXPECT_EQ(events.substr(0, events.find('\n')),

@@ -188,21 +188,21 @@ TEST(SweepHardening, FingerprintCoversEveryInputByteAndLabelsShowWhatRan) {
                     "\"data.areas\" = \"areas.csv\"\n[axes]\n\"run.seed\" = [1, 2]\n"
                     "\"room.cooled_share\" = [0.1, 0.30000000000000004]\n");
     const Sweep before = load_sweep(sweep_file, [](Scenario&) {});
-    EXPECT_EQ(before.cases[2].values[0],
+    EXPECT_EQ(before.build(2).values[0],
               "0.30000000000000004");  // axes in key order  // shortest round trip
     std::string areas = read_file(dir.path() / "areas.csv");
     areas.replace(areas.find("934.76"), 6, "934.77");  // installed_mw of Sicily
     std::ofstream(dir.path() / "areas.csv", std::ios::trunc) << areas;
     const Sweep after = load_sweep(sweep_file, [](Scenario&) {});
     EXPECT_NE(before.definition_sha256, after.definition_sha256);
-    EXPECT_NE(before.cases[0].fingerprint, after.cases[0].fingerprint);
+    EXPECT_NE(before.build(0).fingerprint, after.build(0).fingerprint);
     EXPECT_NE(std::find(before.inputs.begin(), before.inputs.end(),
                         (dir.path() / "areas.csv").lexically_normal()),
               before.inputs.end());
 
     const Sweep overridden = load_sweep(sweep_file, [](Scenario& s) { s.seed = 5; });
-    EXPECT_EQ(overridden.cases[0].values[1], "5");  // the seed that ran, not the axis's 1
-    EXPECT_NE(overridden.cases[0].fingerprint, before.cases[0].fingerprint);
+    EXPECT_EQ(overridden.build(0).values[1], "5");  // the seed that ran, not the axis's 1
+    EXPECT_NE(overridden.build(0).fingerprint, before.build(0).fingerprint);
 }
 
 TEST(SweepHardening, CountsCasesWithoutOverflowAndNamesTheSweepLine) {
@@ -384,8 +384,8 @@ TEST(Activation, StartStepZeroBesideStartMinUsesTheList) {
                                 "\"activation.start_min\" = [1020]\n[axes]\n"
                                 "\"activation.start_step_min\" = [0]\n\"run.seed\" = [1, 2]\n"),
         [](Scenario&) {});
-    ASSERT_EQ(sweep.cases.size(), 2u);
-    EXPECT_EQ(sweep.cases[1].scenario.activation_starts(), (std::vector<int>{1020}));
+    ASSERT_EQ(sweep.size(), 2u);
+    EXPECT_EQ(sweep.build(1).scenario.activation_starts(), (std::vector<int>{1020}));
 }
 
 // Issue 20 class 11: messages name what is at fault, and stay bounded.

@@ -377,11 +377,11 @@ TEST(ScenarioParams, EveryParameterIsASweepAxis) {
         SCOPED_TRACE(p.name());
         Sweep sweep;
         ASSERT_NO_THROW(sweep = load_sweep(file, [](Scenario&) {}));
-        ASSERT_EQ(sweep.cases.size(), 2u);
-        EXPECT_EQ(param_value_json(p, sweep.cases[0].scenario), param_value_json(p, paper));
-        EXPECT_EQ(param_value_json(p, sweep.cases[1].scenario), param_value_json(p, alt));
-        EXPECT_NE(parameters_key(sweep.cases[0].scenario, *sweep.cases[0].inputs, false),
-                  parameters_key(sweep.cases[1].scenario, *sweep.cases[1].inputs, false));
+        ASSERT_EQ(sweep.size(), 2u);
+        EXPECT_EQ(param_value_json(p, sweep.build(0).scenario), param_value_json(p, paper));
+        EXPECT_EQ(param_value_json(p, sweep.build(1).scenario), param_value_json(p, alt));
+        EXPECT_NE(parameters_key(sweep.build(0).scenario, *sweep.build(0).inputs, false),
+                  parameters_key(sweep.build(1).scenario, *sweep.build(1).inputs, false));
     }
 }
 

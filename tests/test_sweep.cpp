@@ -1,7 +1,10 @@
 // Sweeps (engine/sweep.hpp): Cartesian expansion of the axes, overrides, paths relative to the
 // sweep file, bad definitions, resume after an interruption with identical bytes, refusal to
-// mix definitions, and reuse of simulations between cases that differ only in areas.
+// mix definitions, reuse of simulations between cases that differ only in areas, and cases
+// built when needed from a plan whose memory does not grow with the case count.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <fstream>
@@ -41,19 +44,21 @@ TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     ASSERT_EQ(sw.axes.size(), 2u);
     EXPECT_EQ(sw.axes[0], "data.hot_water_share");  // axes in key order
     EXPECT_EQ(sw.axes[1], "room.cooled_share");
-    ASSERT_EQ(sw.cases.size(), 6u);
-    for (const SweepCase& c : sw.cases) {
+    ASSERT_EQ(sw.size(), 6u);
+    for (std::size_t i = 0; i < sw.size(); ++i) {
+        const SweepCase c = sw.build(i);
+        EXPECT_EQ(c.index, int(i));
         EXPECT_EQ(c.scenario.heaters, 128);  // [set] reaches every case
         EXPECT_EQ(c.scenario.warmup_days, 1);
     }
     // last axis fastest
-    EXPECT_DOUBLE_EQ(sw.cases[0].scenario.cooled_share, 0.1);
-    EXPECT_DOUBLE_EQ(sw.cases[1].scenario.cooled_share, 0.2);
-    EXPECT_DOUBLE_EQ(sw.cases[3].scenario.cooled_share, 0.1);
-    EXPECT_EQ(sw.cases[0].scenario.hot_water_share_csv,
+    EXPECT_DOUBLE_EQ(sw.build(0).scenario.cooled_share, 0.1);
+    EXPECT_DOUBLE_EQ(sw.build(1).scenario.cooled_share, 0.2);
+    EXPECT_DOUBLE_EQ(sw.build(3).scenario.cooled_share, 0.1);
+    EXPECT_EQ(sw.build(0).scenario.hot_water_share_csv,
               (dir.path() / "profile.csv").lexically_normal());
-    EXPECT_EQ(sw.cases[4].values[0], data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv");
-    EXPECT_EQ(sw.cases[0].values[0], "profile.csv");  // shown as written
+    EXPECT_EQ(sw.build(4).values[0], data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv");
+    EXPECT_EQ(sw.build(0).values[0], "profile.csv");  // shown as written
 }
 
 TEST(Sweep, RejectsUnknownParametersEmptyAxesAndBadCaseValues) {
@@ -219,7 +224,7 @@ TEST(SweepCaseFolder, AnInputInsideACaseFolderIsRefused) {
     EXPECT_TRUE(std::filesystem::exists(out / "cases" / "0001" / "mine.csv"));
 }
 
-// Cases whose data files have the same bytes share one copy of their inputs.
+// Cases that name the same data files share one copy of their inputs.
 TEST(Sweep, CasesShareTheInputsOfTheSameFiles) {
     test::TempDir dir;
     const Sweep sw = load_sweep(
@@ -227,11 +232,59 @@ TEST(Sweep, CasesShareTheInputsOfTheSameFiles) {
                              data_dir().path.string() + "/hot_water/en12831_3.csv\", \"" +
                              data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv\"]\n"),
         NO_OVERRIDES);
-    ASSERT_EQ(sw.cases.size(), 6u);
+    ASSERT_EQ(sw.size(), 6u);
     // data.hot_water_share is the first axis, run.seed the fastest
-    EXPECT_EQ(sw.cases[0].inputs.get(), sw.cases[2].inputs.get());  // another seed
-    EXPECT_NE(sw.cases[0].inputs.get(), sw.cases[3].inputs.get());  // another profile
-    EXPECT_EQ(sw.cases[3].inputs.get(), sw.cases[5].inputs.get());
+    EXPECT_EQ(sw.build(0).inputs.get(), sw.build(2).inputs.get());  // another seed
+    EXPECT_NE(sw.build(0).inputs.get(), sw.build(3).inputs.get());  // another profile
+    EXPECT_EQ(sw.build(3).inputs.get(), sw.build(5).inputs.get());
+}
+
+// After load_sweep() a case is built from the plan and the inputs read then: no data file is
+// read again, so a case built later is the one that was checked, whatever the file holds now.
+TEST(Sweep, CasesBuiltAfterLoadingReadNoDataFileAgain) {
+    test::TempDir dir;
+    std::filesystem::copy(data_dir().path.string() + "/hot_water/en12831_3.csv",
+                          dir.path() / "profile.csv");
+    const Sweep sw = load_sweep(
+        write_sweep(dir, "\"data.hot_water_share\" = [\"profile.csv\"]\n\"run.seed\" = [1, 2]\n"),
+        NO_OVERRIDES);
+    const std::string fingerprint = sw.build(1).fingerprint;
+    std::filesystem::copy(data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv",
+                          dir.path() / "profile.csv",
+                          std::filesystem::copy_options::overwrite_existing);
+    const SweepCase later = sw.build(1);
+    EXPECT_EQ(later.fingerprint, fingerprint);
+    EXPECT_EQ(later.scenario.seed, 2u);
+}
+
+// The bytes the heap holds (glibc), or 0 when the allocator does not say (a sanitizer's).
+std::size_t heap_in_use() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
+}
+
+// What a loaded sweep holds grows with its axes, not with its cases (docs/performance.md,
+// "Sweeps at scale"): 10^4 cases hold no more than 200 cases of as many axis values but one
+// (the expanded cases held about 5 KB each).
+TEST(Sweep, ItsMemoryDoesNotGrowWithTheCaseCount) {
+    test::TempDir dir;
+    const auto held = [&](int first_axis, int second_axis) {
+        std::string axes = "\"run.seed\" = [";
+        for (int i = 1; i <= first_axis; ++i) axes += (i > 1 ? ", " : "") + std::to_string(i);
+        axes += "]\n\"room.cooled_share\" = [";
+        for (int i = 1; i <= second_axis; ++i)
+            axes += (i > 1 ? ", " : "") + fmt::format("{}", i / 1000.0);
+        const std::filesystem::path file = write_sweep(dir, axes + "]\n");
+        const std::size_t before = heap_in_use();
+        const Sweep sw = load_sweep(file, NO_OVERRIDES);
+        EXPECT_EQ(sw.size(), std::size_t(first_axis) * std::size_t(second_axis));
+        return heap_in_use() - before;
+    };
+    held(2, 2);  // whatever the first load allocates for good (the data folder)
+    if (heap_in_use() == 0) GTEST_SKIP() << "the allocator does not report the heap in use";
+    const std::size_t small = held(100, 2), large = held(100, 100);
+    EXPECT_LT(large, small + 64 * 1024)
+        << "10^4 cases hold " << large << " B, 200 cases " << small << " B";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The sweep's case schedule in a single process (engine/sweep_schedule.hpp): the cases run in
-// the order given, each reported once as finished by rank 0, and a stop ends the schedule
-// between cases with Cancelled. Under mpirun it is tested by tests/cli/mpi_sweep.sh.
+// The sweep's case schedule in a single process (engine/sweep_schedule.hpp): the cases still
+// to run run in order, each asked about once when its turn comes and reported once as finished
+// by rank 0, and a stop ends the schedule between cases with Cancelled. Under mpirun it is tested
+// by tests/cli/mpi_sweep.sh.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,16 +13,25 @@
 namespace ewhflex {
 namespace {
 
-TEST(SweepSchedule, OneProcessRunsTheCasesInOrderAndReportsEach) {
-    std::vector<int> ran, reported;
+TEST(SweepSchedule, OneProcessRunsTheCasesStillToRunInOrderAndReportsEach) {
+    std::vector<int> asked, ran, reported;
     CaseWork work;
-    work.run = [&](int c) { ran.push_back(c); };
+    work.cases = 5;
+    work.to_run = [&](int c) {
+        asked.push_back(c);
+        return c != 1 && c != 3;  // finished by an earlier run
+    };
+    work.run = [&](int c) {
+        EXPECT_EQ(asked.back(), c);  // asked when its turn comes, not all up front
+        ran.push_back(c);
+    };
     work.on_done = [&](int c, int rank) {
         EXPECT_EQ(rank, 0);
         reported.push_back(c);
     };
-    run_cases({4, 0, 2}, work);
-    EXPECT_EQ(ran, (std::vector<int>{4, 0, 2}));
+    run_cases(work);
+    EXPECT_EQ(asked, (std::vector<int>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(ran, (std::vector<int>{0, 2, 4}));
     EXPECT_EQ(reported, ran);
 }
 
@@ -33,10 +43,12 @@ TEST(SweepSchedule, AStopEndsTheScheduleBetweenCases) {
         ran.push_back(c);
         stop = true;  // e.g. SIGTERM while the first case runs
     };
+    work.cases = 3;
+    work.to_run = [](int) { return true; };
     work.on_done = [](int, int) {};
     work.stop = &stop;
-    EXPECT_THROW(run_cases({1, 2, 3}, work), Cancelled);
-    EXPECT_EQ(ran, (std::vector<int>{1}));
+    EXPECT_THROW(run_cases(work), Cancelled);
+    EXPECT_EQ(ran, (std::vector<int>{0}));
 }
 
 }  // namespace

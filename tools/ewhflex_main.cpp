@@ -155,19 +155,30 @@ void start_figures(const RunOptions& o, const std::filesystem::path& dir,
     figures.emplace(plotter.path, plotter.found_by, dir, o.quiet, std::move(options));
 }
 
-// One case runs at a time, and the sweep's cache keeps every case's simulations.
-MemoryEstimate sweep_memory_estimate(const Sweep& sweep, int threads) {
-    MemoryEstimate largest;
-    double cached = 0.0;
-    for (const SweepCase& c : sweep.cases) {
-        MemoryEstimate e = run_memory_estimate(c.scenario, *c.inputs, threads);
-        if (largest.parts.empty() || e.total() > largest.total()) largest = std::move(e);
-        cached += double(estimated_cached_bytes(c.scenario, *c.inputs));
+// One case runs at a time, and the sweep's cache keeps every case's simulations: gathered
+// case by case while load_sweep() checks them, since the sweep keeps no case.
+class SweepMemoryEstimate {
+  public:
+    explicit SweepMemoryEstimate(int threads) : threads_(threads) {}
+    void add(const SweepCase& c) {
+        MemoryEstimate e = run_memory_estimate(c.scenario, *c.inputs, threads_);
+        if (largest_.parts.empty() || e.total() > largest_.total()) largest_ = std::move(e);
+        cached_ += double(estimated_cached_bytes(c.scenario, *c.inputs));
+        ++cases_;
     }
-    largest.parts.push_back({fmt::format("the cached simulations of {} cases", sweep.cases.size()),
-                             "fewer cases (shorter axes)", cached});
-    return largest;
-}
+    MemoryEstimate estimate() const {
+        MemoryEstimate e = largest_;
+        e.parts.push_back({fmt::format("the cached simulations of {} cases", cases_),
+                           "fewer cases (shorter axes)", cached_});
+        return e;
+    }
+
+  private:
+    int threads_;
+    MemoryEstimate largest_;
+    double cached_ = 0.0;
+    std::size_t cases_ = 0;
+};
 
 // Figures that could not be drawn are the run's error (exit 2 when the user can fix it, e.g.
 // no matplotlib, else 1); the tables are complete and say so.
@@ -266,11 +277,13 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
     run_checked_on_every_rank([&] {
         set_data_dir_option(o.data_dir);
         kernel = &kernels::select_kernel(o.arch);
-        loaded = load_sweep(o.scenario, [&o](Scenario& s) { apply_overrides(o, s); });
         threads = thread_counts(o);
+        SweepMemoryEstimate memory(threads.running);
+        loaded = load_sweep(
+            o.scenario, [&o](Scenario& s) { apply_overrides(o, s); },
+            [&memory](const SweepCase& c) { memory.add(c); });
         limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads.requested));
-        check_memory(sweep_memory_estimate(*loaded, threads.running), loaded->file.string(),
-                     "this sweep");
+        check_memory(memory.estimate(), loaded->file.string(), "this sweep");
         check_figures_folder(o);
         // Sweep-level figures only (per-case figures on demand: tools/plot.py OUT --per-case),
         // drawn by rank 0.
@@ -285,7 +298,7 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
         std::fprintf(stderr,
                      "ewhflex sweep: %zu cases over %zu axes, %s of output, kernel %s, %d "
                      "threads%s\n",
-                     sweep.cases.size(), sweep.axes.size(),
+                     sweep.size(), sweep.axes.size(),
                      megabytes(sweep.estimated_output_bytes).c_str(),
                      std::string(kernel->name).c_str(), threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "");
@@ -311,7 +324,7 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
             if (quiet) return;
             std::lock_guard lock(print_mutex);
             std::fprintf(stderr, "\r\033[Kcase %d/%zu running: simulations %d/%d, %.1f s elapsed",
-                         c.index + 1, sweep.cases.size(), done, total,
+                         c.index + 1, sweep.size(), done, total,
                          ProgressPrinter::seconds_since(start));
         };
     // Under mpirun a rank that dies ends the job: Open MPI sends SIGTERM to the other ranks.
@@ -330,7 +343,7 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
                 "skips the finished cases and reruns the others.\n",
                 ranks > 1 ? ": a rank of the job ended or the job was stopped" : "",
                 ranks == 1 && stop_signal() ? (" by " + signal_name(stop_signal())).c_str() : "",
-                finished, sweep.cases.size(), o.out.c_str());
+                finished, sweep.size(), o.out.c_str());
         return EXIT_INTERNAL;
     }
     if (!cluster::is_root()) return 0;
