@@ -435,6 +435,34 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
     return write_run_files(top, written, sweep.inputs, sweep.definition_sha256);
 }
 
+// The case last built for the schedule, handed on rather than built again: to_run() builds
+// it, run() and on_done() take it when it is theirs (under mpirun another case may have taken
+// the place, and they build it anew). One case, whatever the case count.
+class LastCase {
+  public:
+    explicit LastCase(const Sweep& sweep) : sweep_(sweep) {}
+    void keep(SweepCase c) {
+        std::lock_guard lock(mutex_);
+        last_ = std::move(c);
+    }
+    SweepCase take(int index) {
+        {
+            std::lock_guard lock(mutex_);
+            if (last_ && last_->index == index) {
+                SweepCase c = std::move(*last_);
+                last_.reset();
+                return c;
+            }
+        }
+        return sweep_.build(std::size_t(index));
+    }
+
+  private:
+    const Sweep& sweep_;
+    std::mutex mutex_;
+    std::optional<SweepCase> last_;
+};
+
 }  // namespace
 
 std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
@@ -465,18 +493,23 @@ std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::pa
     work.cases = int(sweep.size());
     work.stop = progress.cancel;
     // A case whose folder holds its finished, matching results is reported as skipped.
+    LastCase last(sweep);
     work.to_run = [&](int index) {
-        const SweepCase c = sweep.build(std::size_t(index));
-        if (OutputDir::incomplete(out_dir / "cases" / case_folder(index), c.fingerprint))
+        SweepCase c = sweep.build(std::size_t(index));
+        if (OutputDir::incomplete(out_dir / "cases" / case_folder(index), c.fingerprint)) {
+            last.keep(std::move(c));
             return true;
+        }
         if (progress.on_case_done) report(c, true);
         return false;
     };
     work.run = [&](int index) {
-        run_case(sweep, sweep.build(std::size_t(index)), out_dir, kernel, threads, progress, cache);
+        SweepCase c = last.take(index);
+        run_case(sweep, c, out_dir, kernel, threads, progress, cache);
+        last.keep(std::move(c));
     };
     work.on_done = [&](int index, int) {
-        if (progress.on_case_done) report(sweep.build(std::size_t(index)), false);
+        if (progress.on_case_done) report(last.take(index), false);
     };
     run_cases(work);
     if (!owned) return {};

@@ -18,7 +18,7 @@
 
 namespace ewhflex {
 
-// A sweep may have at most this many cases; a larger one is refused before it is expanded
+// A sweep may have at most this many cases; a larger one is refused before any case is built
 // (documented in docs/robustness.md).
 inline constexpr std::uint64_t MAX_SWEEP_CASES = 10000;
 
