@@ -34,7 +34,8 @@ add_executable(ewhflex_tests
   test_event_windows.cpp
   test_event_tables.cpp
   test_round_trips.cpp
-  test_limits.cpp)
+  test_limits.cpp
+  test_guards.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off; the data folder is found as the program finds it
 # (engine/data_location.hpp): BUILD/bin/../data.

@@ -1165,6 +1165,9 @@ def special_commands_and_activation(binary, w):
     problems = []
     rc, text = _run(binary, w, ["runn", str(w.scenario), "--out", "o"])
     _expect(rc, text, 2, ["unknown command 'runn'", "did you mean 'run'"], problems, "[runn] ")
+    rc, text = _run(binary, w, ["runn"])  # the unknown command alone on the line
+    _expect(rc, text, 2, ["unknown command 'runn'", "did you mean 'run'"], problems,
+            "[runn alone] ")
     os.symlink("missing-target", w.root / "dangling")
     rc, text = _run(binary, w, _run_args(w, w.root / "dangling"))
     _expect(rc, text, 2, ["dangling", "dangling symbolic link", "missing-target"], problems,

@@ -65,4 +65,11 @@ wait "$run" && fail "a killed run reported success"
 for _ in $(seq 50); do grep -q "^told:" "$tmp/log4" && break; sleep 0.1; done
 grep -qx "told: <end of input>" "$tmp/log4" || fail "plotter not ended: $(cat "$tmp/log4")"
 [[ ! -e $tmp/killed/figures ]] || fail "figures drawn for a killed run"
+# 5. A figures folder reached through a symbolic link is checked through the link: the run
+#    draws into the folder it names.
+mkdir -p "$tmp/linked" "$tmp/elsewhere"
+ln -s "$tmp/elsewhere" "$tmp/linked/figures"
+PLOT_LOG=$tmp/log5 EWHFLEX_PLOTTER=$tmp/record.py "$bin" run -q "${small[@]}" --out "$tmp/linked" \
+    2> "$tmp/err5" || fail "a figures link to a folder refused: $(cat "$tmp/err5")"
+grep -q "^told: draw" "$tmp/log5" || fail "plotter not told to draw: $(cat "$tmp/log5")"
 echo "figures: ok"

@@ -43,6 +43,26 @@ for sig in TERM INT HUP; do
     echo "signals: SIG$sig during a run cleans up and exits $status"
 done
 
+# The process dies by the signal itself, as a parent's waitpid() sees it (a shell stops its
+# loop on a child killed by SIGINT), not by exit(128 + signal), which $? cannot tell apart.
+python=$(command -v /usr/bin/python3 || command -v python3)
+"$python" - "$bin" "$tmp/by-signal" "${long[@]}" <<'PY' || fail "SIGTERM: not ended by the signal"
+import os, signal, subprocess, sys, time
+binary, out, *args = sys.argv[1:]
+p = subprocess.Popen([binary, "run", *args, "--out", out], stdin=subprocess.DEVNULL,
+                     stderr=subprocess.DEVNULL)
+for _ in range(200):
+    if os.path.exists(os.path.join(out, ".ewhflex.lock")):
+        break
+    time.sleep(0.05)
+time.sleep(0.3)
+p.send_signal(signal.SIGTERM)
+rc = p.wait()
+if rc != -signal.SIGTERM:
+    sys.exit(f"ended with returncode {rc}, expected {-signal.SIGTERM} (killed by SIGTERM)")
+PY
+echo "signals: a stopped run ends by its signal (waitpid sees SIGTERM)"
+
 # A sweep stopped by SIGTERM: no lock or staging anywhere under its folder.
 cat > "$tmp/sweep.toml" <<TOML
 scenario = "$data/scenarios/paper.toml"

@@ -178,6 +178,29 @@ def test_a_stray_table_is_refused(written):
     assert e.file == str(written / "old.csv") and "not listed" in e.message
 
 
+def test_a_folder_read_and_written_again_keeps_its_fingerprint(written, tmp_path):
+    again = tmp_path / "again"
+    ewhflex.Result.read(written).write(again, figures=False)
+    fingerprint = json.loads((written / "manifest.json").read_text())["fingerprint"]
+    assert fingerprint
+    assert json.loads((again / "manifest.json").read_text())["fingerprint"] == fingerprint
+
+
+def test_a_stray_json_file_is_refused_like_a_stray_table(written):
+    (written / "old_run.json").write_text("{}\n")
+    e = read_error(written)
+    assert e.file == str(written / "old_run.json") and "not listed" in e.message
+
+
+def test_an_incomplete_read_takes_the_run_files_not_the_manifest(written, activation_result):
+    with open(written / "energy.csv", "a") as f:
+        f.write("\n")
+    with pytest.warns(UserWarning, match="energy.csv"):
+        again = ewhflex.Result.read(written, incomplete=True)
+    assert set(again.files) == set(activation_result.files)
+    assert "manifest.json" not in again.files
+
+
 def test_a_table_the_manifest_lists_but_is_gone_is_refused(written):
     (written / "activation.csv").unlink()
     assert read_error(written).file == str(written / "activation.csv")
@@ -303,6 +326,13 @@ def test_other_wrong_types_are_input_errors_naming_the_argument(call, name):
     with pytest.raises(ewhflex.InputError) as e:
         call()
     assert e.value.file == name
+
+
+@pytest.mark.parametrize("value", [1, 0, "yes", None])
+def test_write_takes_figures_as_a_bool_only(activation_result, tmp_path, value):
+    with pytest.raises(ewhflex.InputError) as e:
+        activation_result.write(tmp_path / "out", figures=value)
+    assert e.value.file == "figures=" and not (tmp_path / "out").exists()
 
 
 def test_one_month_or_area_is_a_list_of_one(activation_result):
