@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <optional>
 #include <tuple>
 
 #include "inputs.hpp"
@@ -40,12 +41,21 @@ TEST(Guards, AProcessLimitIsTheRoomAboveWhatIsMapped) {
         struct rlimit old {};
         ASSERT_EQ(::getrlimit(resource, &old), 0);
         const std::uint64_t used = mapped_bytes(field);
-        if (old.rlim_max != RLIM_INFINITY && old.rlim_max < used + ROOM) continue;
-        struct rlimit tight = old;
-        tight.rlim_cur = used + ROOM;
-        ASSERT_EQ(::setrlimit(resource, &tight), 0);
-        const auto limit = memory_limit();
-        ASSERT_EQ(::setrlimit(resource, &old), 0);
+        if (old.rlim_max != RLIM_INFINITY && old.rlim_max < used + ROOM)
+            GTEST_SKIP() << name << ": the hard limit leaves less room than the test needs";
+        std::optional<MemoryLimit> limit;
+        {
+            // Restored however the call ends: the rest of the suite runs without the limit.
+            const struct Restore {
+                int resource;
+                struct rlimit old;
+                ~Restore() { ::setrlimit(resource, &old); }
+            } restore{resource, old};
+            struct rlimit tight = old;
+            tight.rlim_cur = used + ROOM;
+            ASSERT_EQ(::setrlimit(resource, &tight), 0);
+            limit = memory_limit();
+        }
         ASSERT_TRUE(limit.has_value());
         EXPECT_EQ(limit->name, name);
         EXPECT_LE(limit->bytes, ROOM) << name;  // what is mapped is not room
