@@ -1,0 +1,173 @@
+// The dispatch's priority controller (docs/model.md §20) against an activation event, per
+// heater-minute, on the same fleet: Sicily in August (every zone and class of the area),
+// N heaters per type, a 60-minute window from 03:00, one thread. The event condition is the
+// open-loop step as the dispatch itself steps it (TypeFleet::on_counts: every heater switched
+// to max-OC at the start through step_transition, then the held condition through
+// step_block), from the same base states and the same sparse flows. The two differ only by
+// the controller, which is the cost the issue's target ("a candidate pass at most 3x an event
+// condition") is about; event_day in bench_kernels is a run's event path on dense rows.
+#include <benchmark/benchmark.h>
+#include <tbb/task_arena.h>
+
+#include <map>
+#include <memory>
+
+#include "dispatch_run.hpp"
+#include "model_run.hpp"
+#include "simulation.hpp"
+
+namespace {
+
+using namespace ewhflex;
+
+constexpr int START_MIN = 3 * 60, WINDOW_MIN = 60;
+
+Scenario sicily_august(long heaters) {
+    Scenario s = load_scenario(default_scenario_path());
+    s.heaters = heaters;
+    s.t0min_profiles = 2000;
+    s.months = {8};
+    s.areas = {"Sicily"};
+    return s;
+}
+
+// The area's fleet at 03:00 of the measured day. The nominal MW and set points are a small
+// run's (they do not depend on N); the fleets are N heaters per type.
+struct SicilyFleet {
+    explicit SicilyFleet(long heaters)
+        : small(sicily_august(640)),
+          s(sicily_august(heaters)),
+          in(load_inputs(s)),
+          kernel(kernels::select_kernel("")),
+          run(run_model(small, in, kernel)),
+          steady(run.nominal_mw, run.tallies, double(small.heaters) * small.measured_days),
+          draws(s, in.hot_water_share_percent),
+          context{s,      in,    run.types, run.nominal_mw, run.set_points,
+                  steady, draws, kernel,    nullptr,        {}},
+          month(month_fleets(context, 0, 0)) {
+        for (TypeFleet& f : month.fleets) f.advance_to(START_MIN, kernel);
+        fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
+        const std::vector<double> zero(WINDOW_MIN, 0.0);
+        const PassPlan plan{+1, 0, WINDOW_MIN, -1.0, zero};
+        base = run_pass(fleet, plan, {CandidateTrace::base()}, false, kernel)[0].power_mw;
+    }
+    long heaters() const {
+        long n = 0;
+        for (const FleetType& t : fleet.types)
+            for (const FleetBlock& b : t.fleet->blocks()) n += b.households.active_heaters;
+        return n;
+    }
+    static SicilyFleet& get(long heaters) {
+        static std::map<long, std::unique_ptr<SicilyFleet>> fleets;
+        std::unique_ptr<SicilyFleet>& f = fleets[heaters];
+        if (!f) f = std::make_unique<SicilyFleet>(heaters);
+        return *f;
+    }
+
+    Scenario small, s;
+    Inputs in;
+    const kernels::Kernel& kernel;
+    ModelRun run;
+    AreaProfiles steady;
+    DrawModel draws;
+    DispatchContext context;
+    MonthFleets month;
+    ControlledFleet fleet;
+    std::vector<double> base;
+};
+
+void per_heater_minute(benchmark::State& state, double heater_minutes, const std::string& label) {
+    state.counters["ns_per_heater_minute"] =
+        benchmark::Counter(double(state.iterations()) * heater_minutes,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetLabel(label);
+}
+
+// One candidate bid over the window (direction up or down), stepped to the window's end even
+// if it fails (a failing bid stops earlier and costs less). The bid is half the power limit
+// of the first minute, so that the controller switches every minute.
+void BM_candidate_pass(benchmark::State& state) {
+    SicilyFleet& f = SicilyFleet::get(state.range(0));
+    const int sign = int(state.range(1));
+    const PassPlan plan{sign, WINDOW_MIN, WINDOW_MIN, -1.0, f.base};
+    tbb::task_arena one(1);
+    double bid = 0.0;
+    one.execute([&] {
+        PassPlan first = plan;
+        first.length = 1;
+        bid =
+            0.5 *
+            run_pass(f.fleet, first, {CandidateTrace::at(0.0)}, true, f.kernel)[0].limit_mw.front();
+    });
+    int held = 0;
+    for (auto _ : state)
+        one.execute([&] {
+            const auto t = run_pass(f.fleet, plan, {CandidateTrace::at(bid)}, false, f.kernel);
+            held = t[0].failed_at;
+            benchmark::DoNotOptimize(t.data());
+        });
+    per_heater_minute(state, double(f.heaters()) * WINDOW_MIN,
+                      std::string(f.kernel.name) + (held < 0 ? ", held" : ", failed"));
+}
+
+// The open-loop step of the same fleet, start and window: one event condition.
+void BM_event_condition(benchmark::State& state) {
+    SicilyFleet& f = SicilyFleet::get(state.range(0));
+    const int sign = int(state.range(1));
+    tbb::task_arena one(1);
+    for (auto _ : state)
+        one.execute([&] {
+            for (std::size_t t = 0; t < f.month.fleets.size(); ++t) {
+                const kernels::StepParams& held =
+                    sign > 0 ? *f.month.held_up[t] : *f.month.held_down[t];
+                benchmark::DoNotOptimize(f.month.fleets[t].on_counts(held, WINDOW_MIN, WINDOW_MIN,
+                                                                     replicas_used(f.s), f.kernel));
+            }
+        });
+    long heaters = 0;
+    for (const TypeFleet& t : f.month.fleets)
+        for (const FleetBlock& b : t.blocks()) heaters += b.households.active_heaters;
+    per_heater_minute(state, double(heaters) * WINDOW_MIN, std::string(f.kernel.name));
+}
+
+// A small dispatch run (N = 640 a type, R = 10, up and down, windows of 1 and 4 hours from
+// 03:00 and 18:00, 2-hour horizon) on every thread: wall time and the whole fleet's candidate
+// passes per dispatch.
+void BM_dispatch_run(benchmark::State& state) {
+    Scenario s = sicily_august(640);
+    s.dispatch = true;
+    s.dispatch_directions = {"up", "down"};
+    s.dispatch_start_min = {START_MIN, 18 * 60};
+    s.dispatch_windows_min = {60, 240};
+    s.dispatch_horizon_min = 120;
+    const Inputs in = load_inputs(s);
+    const kernels::Kernel& kernel = kernels::select_kernel("");
+    double passes = 0.0, dispatches = 0.0;
+    for (auto _ : state) {
+        const ModelRun r = run_model(s, in, kernel);
+        for (const DispatchResult& d : r.dispatches) passes += d.candidate_passes;
+        dispatches += double(r.dispatches.size());
+    }
+    state.counters["candidate_passes_per_dispatch"] = passes / dispatches;
+    state.SetLabel(std::string(kernel.name));
+}
+
+}  // namespace
+
+BENCHMARK(BM_candidate_pass)
+    ->ArgNames({"N", "sign"})
+    ->Args({2000, 1})
+    ->Args({2000, -1})
+    ->Args({10000, 1})
+    ->Args({10000, -1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_event_condition)
+    ->ArgNames({"N", "sign"})
+    ->Args({2000, 1})
+    ->Args({2000, -1})
+    ->Args({10000, 1})
+    ->Args({10000, -1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dispatch_run)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+BENCHMARK_MAIN();
