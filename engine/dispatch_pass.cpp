@@ -119,14 +119,19 @@ struct Stats {
     }
 };
 
-// A heater of the crossing bin, in the controller's priority order.
-struct Contender {
-    float theta;
-    std::uint32_t type;
-    long heater;
-    std::uint32_t block;  // index into the pass's blocks
-    int lane;
-};
+// A heater of the crossing bin as one integer whose order is the controller's priority
+// order: theta's order (reversed to switch off, hottest first) above the heater's position
+// in the pass's blocks, which follow type, then heater index. theta + 0 turns -0 into +0, which
+// the float comparison of the rule treats as equal.
+inline std::uint64_t priority_key(int action, float theta, std::size_t block, int lane) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(theta + 0.0f);
+    const std::uint32_t ordered = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+    const std::uint64_t rank = action > 0 ? ordered : ~ordered;
+    return rank << 32 | std::uint64_t(block) << 6 | std::uint64_t(lane);
+}
+inline std::size_t key_block(std::uint64_t key) {
+    return std::size_t((key & 0xffffffffu) >> 6);
+}
 
 // One candidate's state through the pass and the controller's decision of the current minute.
 struct Working {
@@ -211,7 +216,7 @@ class Pass {
         std::vector<std::int32_t> on = std::vector<std::int32_t>(MINUTES_PER_DAY, 0);
         std::vector<kernels::BlockCondition> conditions;
         std::vector<Stats> stats;
-        std::vector<std::vector<Contender>> contenders;
+        std::vector<std::vector<std::uint64_t>> contenders;
     };
     ThreadScratch& scratch() {
         ThreadScratch& s = scratch_.local();
@@ -336,9 +341,7 @@ class Pass {
                     for (int i = 0; i < ref.block->households.active_heaters; ++i)
                         if (bins_.of(st.theta_c[i]) == w.crossing &&
                             switchable(w.action, st.theta_c[i], st.on[i] > 0.5f, type))
-                            s.contenders[c].push_back({st.theta_c[i], std::uint32_t(ref.type),
-                                                       ref.block->first_heater + i,
-                                                       std::uint32_t(b), i});
+                            s.contenders[c].push_back(priority_key(w.action, st.theta_c[i], b, i));
                 }
             });
         }
@@ -350,37 +353,71 @@ class Pass {
         }
     }
 
+    // The crossing bin's heaters switched in priority order: a radix selection on their keys,
+    // 256 buckets of the highest bits in which they differ, each bucket before the crossing one
+    // switched whole as walk_bins does, then the crossing bucket's heaters taken alone, until a
+    // few are left to switch one by one. A minute costs a few passes over the bin, not a sort.
     void switch_crossing(Working& w, std::size_t c) {
-        std::vector<Contender> all;
+        std::vector<std::uint64_t>& keys = keys_;
+        keys.clear();
         for (ThreadScratch& s : scratch_) {
             if (s.contenders.empty()) continue;
-            all.insert(all.end(), s.contenders[c].begin(), s.contenders[c].end());
+            keys.insert(keys.end(), s.contenders[c].begin(), s.contenders[c].end());
             s.contenders[c].clear();
         }
-        // Coldest first to switch on, hottest first to switch off; ties by type, then heater.
-        // A heap ranks only the heaters taken: the crossing bin's few, not all it holds.
         const int a = w.action;
-        const auto later = [a](const Contender& x, const Contender& y) {
-            if (x.theta != y.theta) return a > 0 ? x.theta > y.theta : x.theta < y.theta;
-            if (x.type != y.type) return x.type > y.type;
-            return x.heater > y.heater;
-        };
-        std::make_heap(all.begin(), all.end(), later);
         const bool deficit = a == plan_.sign;
         const int t = int(w.trace.power_mw.size());
+        const std::size_t types = fleet_.types.size();
+        std::size_t size = keys.size();
+        while (size > 32) {
+            const auto [lo, hi] = std::minmax_element(keys.begin(), keys.begin() + long(size));
+            const int shift = std::max(0, int(std::bit_width(*lo ^ *hi)) - 8);
+            bucket_counts_.assign(256 * types, 0);
+            for (std::size_t i = 0; i < size; ++i)
+                ++bucket_counts_[((keys[i] >> shift) & 255) * types +
+                                 blocks_[key_block(keys[i])].type];
+            double estimate = power_with(w, a);
+            int crossing = 256;
+            for (int bucket = 0; bucket < 256; ++bucket) {
+                const std::int32_t* n = bucket_counts_.data() + std::size_t(bucket) * types;
+                double added = 0.0;
+                for (std::size_t k = 0; k < types; ++k) {
+                    w.switched[k] += n[k];
+                    added += fleet_.types[k].weight_mw * n[k];
+                }
+                if (added == 0.0) continue;
+                estimate += a * added;
+                if (target_met(w, a, t, estimate) == deficit) {
+                    for (std::size_t k = 0; k < types; ++k) w.switched[k] -= n[k];
+                    crossing = bucket;
+                    break;
+                }
+            }
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < size; ++i) {
+                const std::uint64_t key = keys[i];
+                const int bucket = int((key >> shift) & 255);
+                if (bucket < crossing)
+                    w.marks[key_block(key)] |= std::uint64_t(1) << (key & 63);
+                else if (bucket == crossing)
+                    keys[kept++] = key;
+            }
+            size = kept;
+        }
+        std::sort(keys.begin(), keys.begin() + long(size));
         double estimate = power_with(w, a);
-        while (!all.empty()) {
-            std::pop_heap(all.begin(), all.end(), later);
-            const Contender h = all.back();
-            all.pop_back();
-            ++w.switched[h.type];
-            estimate += a * fleet_.types[h.type].weight_mw;
+        for (std::size_t i = 0; i < size; ++i) {
+            const std::size_t block = key_block(keys[i]);
+            const std::size_t type = blocks_[block].type;
+            ++w.switched[type];
+            estimate += a * fleet_.types[type].weight_mw;
             const bool met = target_met(w, a, t, estimate);
             if (!deficit && !met) {
-                --w.switched[h.type];
+                --w.switched[type];
                 break;
             }
-            w.marks[h.block] |= std::uint64_t(1) << h.lane;
+            w.marks[block] |= std::uint64_t(1) << (keys[i] & 63);
             if (deficit && met) break;
         }
     }
@@ -482,6 +519,8 @@ class Pass {
     std::vector<std::size_t> flow_at_;
     std::vector<Working> work_;
     std::vector<std::int64_t> counts_;
+    std::vector<std::uint64_t> keys_;          // switch_crossing's, reused
+    std::vector<std::int32_t> bucket_counts_;  // [bucket * types + type]
     tbb::enumerable_thread_specific<ThreadScratch> scratch_;
 };
 
