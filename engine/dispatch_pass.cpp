@@ -46,10 +46,11 @@ struct Bins {
     }
 };
 
-// Which heaters the controller may switch: on (+1) only those off below T_max, off (-1) only
-// those on above T_lo (docs/model.md §20).
-inline bool switchable(int action, float theta, bool on, const FleetType& t) {
-    return action > 0 ? !on && theta < t.theta_max : on && theta > t.theta_lo;
+// A heater's code of the minute as Stats::count writes it: its bin, and above it whether the
+// controller may switch it on (bit 16) or off (bit 17); `action`'s code for a bin is that of
+// a heater it may switch there.
+inline std::uint32_t code_of(int action, int bin) {
+    return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
 }
 
 // One block of the controlled fleet.
@@ -74,7 +75,9 @@ struct Stats {
     std::vector<std::int32_t> hist_on, hist_off;  // [type * bins + bin]
 
     // Branch-free: the counts are sums of comparisons, the histograms scattered increments.
-    void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active) {
+    // Each heater's bin and switchability go to `codes` (code_of), for the minute's scans.
+    void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
+               std::uint32_t* codes) {
         std::int32_t* up = hist_on.data() + k * std::size_t(bins.count);
         std::int32_t* down = hist_off.data() + k * std::size_t(bins.count);
         std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
@@ -82,6 +85,8 @@ struct Stats {
             const float theta = st.theta_c[i];
             const int is_on = st.on[i] > 0.5f;
             const int below_max = theta < t.theta_max;
+            // The controller may switch on only heaters off below T_max, off only those on
+            // above T_lo (docs/model.md §20).
             const int may_on = (1 - is_on) & below_max;
             const int may_off = is_on & int(theta > t.theta_lo);
             const int bin = bins.of(theta);
@@ -91,6 +96,8 @@ struct Stats {
             n_down += may_off;
             up[bin] += may_on;
             down[bin] += may_off;
+            codes[i] =
+                std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
         }
         on[k] += n_on;
         on_below_max[k] += n_below;
@@ -139,11 +146,13 @@ struct Working {
         : trace(std::move(t)),
           state(blocks),
           marks(blocks, 0),
+          codes(blocks * BLOCK_HEATERS),
           stats(types, bins),
           switched(types) {}
     CandidateTrace trace;
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::uint64_t> marks;  // lanes of the crossing bin switched this minute
+    std::vector<std::uint32_t> codes;  // [block * 64 + lane]: code_of from the last count
     Stats stats;
     bool alive = true;
     int action = 0;    // +1 switch on, -1 switch off, 0 leave
@@ -247,7 +256,8 @@ class Pass {
     void count_block(std::size_t c, std::size_t b, ThreadScratch& s) {
         const BlockRef& ref = blocks_[b];
         s.stats[c].count(ref.type, fleet_.types[ref.type], work_[c].state[b],
-                         ref.block->households.active_heaters);
+                         ref.block->households.active_heaters,
+                         work_[c].codes.data() + b * BLOCK_HEATERS);
     }
     void reduce_stats() {
         for (Working& w : work_) w.stats.clear();
@@ -332,16 +342,16 @@ class Pass {
         if (needed) {
             for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
-                const BlockRef& ref = blocks_[b];
-                const FleetType& type = fleet_.types[ref.type];
+                const int active = blocks_[b].block->households.active_heaters;
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
                     if (!w.alive || !w.gather) continue;
-                    const kernels::ThermalBlock& st = w.state[b];
-                    for (int i = 0; i < ref.block->households.active_heaters; ++i)
-                        if (bins_.of(st.theta_c[i]) == w.crossing &&
-                            switchable(w.action, st.theta_c[i], st.on[i] > 0.5f, type))
-                            s.contenders[c].push_back(priority_key(w.action, st.theta_c[i], b, i));
+                    const float* theta = w.state[b].theta_c;
+                    const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
+                    const std::uint32_t want = code_of(w.action, w.crossing);
+                    for (int i = 0; i < active; ++i)
+                        if (codes[i] == want)
+                            s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
                 }
             });
         }
@@ -463,7 +473,7 @@ class Pass {
                 Working& w = work_[c];
                 if (!w.alive) continue;
                 kernels::ThermalBlock& st = w.state[b];
-                if (w.action != 0) apply(w, b, type, st, active);
+                if (w.action != 0) apply(w, b, st, active);
                 s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
             }
             kernel_.step_block(ref.block->households, s.rows.data(), {m - offset, m - offset + 1},
@@ -475,15 +485,16 @@ class Pass {
         if (more) reduce_stats();
     }
 
-    void apply(Working& w, std::size_t b, const FleetType& type, kernels::ThermalBlock& st,
-               int active) {
+    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st, int active) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
         const float to = w.action > 0 ? 1.0f : 0.0f;
+        const std::uint32_t may = code_of(w.action, 0);
+        const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
         for (int i = 0; i < active; ++i) {
-            const float theta = st.theta_c[i];
-            if (!switchable(w.action, theta, st.on[i] > 0.5f, type)) continue;
-            if (before(w.action, bins_.of(theta), w.crossing) || ((marks >> i) & 1u)) st.on[i] = to;
+            if (!(codes[i] & may)) continue;
+            if (before(w.action, int(codes[i] & 0xffffu), w.crossing) || ((marks >> i) & 1u))
+                st.on[i] = to;
         }
     }
 
