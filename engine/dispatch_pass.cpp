@@ -68,18 +68,22 @@ struct Stats {
           on_below_max(types),
           can_on(types),
           can_off(types),
-          hist_on(types * std::size_t(b.count)),
-          hist_off(types * std::size_t(b.count)) {}
+          hist(2 * types * std::size_t(b.count)) {}
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
-    std::vector<std::int32_t> hist_on, hist_off;  // [type * bins + bin]
+    // [off_or_on * types * bins + type * bins + bin]: the heaters off that may switch on, then
+    // those on that may switch off (a heater is one or the other: one increment each).
+    std::vector<std::int32_t> hist;
+    const std::int32_t* hist_of(int action) const {  // [type * bins + bin] of the action
+        return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
+    }
 
     // Branch-free: the counts are sums of comparisons, the histograms scattered increments.
     // Each heater's bin and switchability go to `codes` (code_of), for the minute's scans.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
                std::uint32_t* codes) {
-        std::int32_t* up = hist_on.data() + k * std::size_t(bins.count);
-        std::int32_t* down = hist_off.data() + k * std::size_t(bins.count);
+        std::int32_t* up = hist.data() + k * std::size_t(bins.count);
+        const std::size_t to_off = on.size() * std::size_t(bins.count);
         std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
         for (int i = 0; i < active; ++i) {
             const float theta = st.theta_c[i];
@@ -94,8 +98,7 @@ struct Stats {
             n_below += is_on & below_max;
             n_up += may_on;
             n_down += may_off;
-            up[bin] += may_on;
-            down[bin] += may_off;
+            up[std::size_t(is_on) * to_off + std::size_t(bin)] += may_on | may_off;
             codes[i] =
                 std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
         }
@@ -117,12 +120,11 @@ struct Stats {
         move(on_below_max, o.on_below_max);
         move(can_on, o.can_on);
         move(can_off, o.can_off);
-        move(hist_on, o.hist_on);
-        move(hist_off, o.hist_off);
+        move(hist, o.hist);
     }
     void clear() {
         for (auto* v : {&on, &on_below_max, &can_on, &can_off}) std::fill(v->begin(), v->end(), 0);
-        for (auto* v : {&hist_on, &hist_off}) std::fill(v->begin(), v->end(), 0);
+        std::fill(hist.begin(), hist.end(), 0);
     }
 };
 
@@ -310,7 +312,7 @@ class Pass {
     // Whole bins in priority order while the target stays unmet (`deficit`) or met (excess).
     void walk_bins(Working& w, int t, int action, bool deficit) {
         w.action = action;
-        const std::vector<std::int32_t>& hist = action > 0 ? w.stats.hist_on : w.stats.hist_off;
+        const std::int32_t* hist = w.stats.hist_of(action);
         const std::size_t types = fleet_.types.size();
         const int count = bins_.count;
         double estimate = fleet_power_mw(fleet_, w.stats.on);
