@@ -25,16 +25,17 @@ double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t
 namespace {
 
 // The controller's temperature bins of theta = T - T_sp: fine over [-16, 16) degC, where the
-// tanks of a fleet mostly are (about 16 heaters of each type a bin on average there, from 64
-// to 16384 bins), 1 degC wide below (from -64) and above (to 32). The bins before the one where
-// the target is crossed are switched whole and only that bin's heaters are ranked, so a minute
-// costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part is
-// a monotone rounding, scaled, and the parts follow each other.
+// tanks of a fleet mostly are (about 2 heaters of each type a bin on average there, from 64
+// to 1024 bins: finer makes the crossing bin's heaters fewer, a histogram beyond L2 costs
+// more than it saves), 1 degC wide below (from -64) and above (to 32). The bins before the one
+// where the target is crossed are switched whole and only that bin's heaters are ranked, so a
+// minute costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part
+// is a monotone rounding, scaled, and the parts follow each other.
 struct Bins {
     static constexpr int BELOW = 48, ABOVE = 16;  // 1 degC each over [-64, -16) and [16, 32)
     Bins(long heaters, std::size_t types)
         : fine(int(std::clamp<unsigned long>(
-              std::bit_ceil((unsigned long)(heaters) / (16 * types) + 1), 64, 16384))),
+              std::bit_ceil((unsigned long)(heaters) / (2 * types) + 1), 64, 1024))),
           count(BELOW + fine + ABOVE),
           scale(float(fine) / 32.0f) {}
     int fine, count;
@@ -71,10 +72,11 @@ struct Stats {
           hist(2 * types * std::size_t(b.count)) {}
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
-    // [off_or_on * types * bins + type * bins + bin]: the heaters off that may switch on, then
-    // those on that may switch off (a heater is one or the other: one increment each).
+    // [(off_or_on * bins + bin) * types + type]: the heaters off that may switch on, then those
+    // on that may switch off (a heater is one or the other: one increment each); a bin's types
+    // side by side for the walk over the bins.
     std::vector<std::int32_t> hist;
-    const std::int32_t* hist_of(int action) const {  // [type * bins + bin] of the action
+    const std::int32_t* hist_of(int action) const {  // [bin * types + type] of the action
         return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
     }
 
@@ -82,8 +84,8 @@ struct Stats {
     // Each heater's bin and switchability go to `codes` (code_of), for the minute's scans.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
                std::uint32_t* codes) {
-        std::int32_t* up = hist.data() + k * std::size_t(bins.count);
-        const std::size_t to_off = on.size() * std::size_t(bins.count);
+        std::int32_t* up = hist.data() + k;
+        const std::size_t types = on.size(), to_off = std::size_t(bins.count);
         std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
         for (int i = 0; i < active; ++i) {
             const float theta = st.theta_c[i];
@@ -98,7 +100,7 @@ struct Stats {
             n_below += is_on & below_max;
             n_up += may_on;
             n_down += may_off;
-            up[std::size_t(is_on) * to_off + std::size_t(bin)] += may_on | may_off;
+            up[(std::size_t(is_on) * to_off + std::size_t(bin)) * types] += may_on | may_off;
             codes[i] =
                 std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
         }
@@ -107,12 +109,14 @@ struct Stats {
         can_on[k] += n_up;
         can_off[k] += n_down;
     }
-    // this = other, and other back to zero for the next minute (exact integers: the order of
-    // the threads' parts does not matter).
-    void take(Stats& o) {
-        auto move = [](auto& to, auto& from) {
+    // this = other (the first thread's part: the arrays swapped) or this += other, and other
+    // back to zero for the next minute (exact integers: the order of the threads' parts does
+    // not matter).
+    void take(Stats& o, bool first) {
+        auto move = [first](auto& to, auto& from) {
+            if (first) to.swap(from);
             for (std::size_t i = 0; i < to.size(); ++i) {
-                to[i] += from[i];
+                if (!first) to[i] += from[i];
                 from[i] = 0;
             }
         };
@@ -262,10 +266,15 @@ class Pass {
                          work_[c].codes.data() + b * BLOCK_HEATERS);
     }
     void reduce_stats() {
-        for (Working& w : work_) w.stats.clear();
-        for (ThreadScratch& s : scratch_)
-            for (std::size_t c = 0; c < work_.size(); ++c)
-                if (!s.stats.empty()) work_[c].stats.take(s.stats[c]);
+        for (std::size_t c = 0; c < work_.size(); ++c) {
+            bool first = true;
+            for (ThreadScratch& s : scratch_) {
+                if (s.stats.empty()) continue;
+                work_[c].stats.take(s.stats[c], first);
+                first = false;
+            }
+            if (first) work_[c].stats.clear();
+        }
     }
 
     double gap(const Working& w, double power, int t) const {
@@ -320,7 +329,7 @@ class Pass {
             const int bin = action > 0 ? i : count - 1 - i;
             double added = 0.0;
             for (std::size_t k = 0; k < types; ++k) {
-                const std::int32_t n = hist[k * std::size_t(count) + std::size_t(bin)];
+                const std::int32_t n = hist[std::size_t(bin) * types + k];
                 w.switched[k] += n;
                 added += fleet_.types[k].weight_mw * n;
             }
@@ -328,7 +337,7 @@ class Pass {
             estimate += action * added;
             if (target_met(w, action, t, estimate) == deficit) {
                 for (std::size_t k = 0; k < types; ++k)
-                    w.switched[k] -= hist[k * std::size_t(count) + std::size_t(bin)];
+                    w.switched[k] -= hist[std::size_t(bin) * types + k];
                 w.crossing = bin;
                 w.gather = true;
                 return;
