@@ -40,10 +40,14 @@ struct Bins {
           scale(float(fine) / 32.0f) {}
     int fine, count;
     float scale;
+    // Branch-free (each part clamped into its own range, then selected), so that the stats
+    // count's loop vectorizes.
     int of(float theta) const {
-        if (theta < -16.0f) return theta < -64.0f ? 0 : int(theta + 64.0f);
-        if (theta >= 16.0f) return theta >= 32.0f ? count - 1 : BELOW + fine + int(theta - 16.0f);
-        return BELOW + std::min(fine - 1, int((theta + 16.0f) * scale));
+        const int low = int(std::clamp(theta + 64.0f, 0.0f, float(BELOW - 1)));
+        const int high = BELOW + fine + int(std::clamp(theta - 16.0f, 0.0f, float(ABOVE - 1)));
+        const int mid =
+            BELOW + std::min(fine - 1, int(std::clamp((theta + 16.0f) * scale, 0.0f, float(fine))));
+        return theta < -16.0f ? low : theta >= 16.0f ? high : mid;
     }
 };
 
@@ -80,29 +84,35 @@ struct Stats {
         return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
     }
 
-    // Branch-free: the counts are sums of comparisons, the histograms scattered increments.
-    // Each heater's bin and switchability go to `codes` (code_of), for the minute's scans.
+    // Branch-free: the counts are sums of comparisons and each heater's code (code_of) its bin
+    // and flags, in a loop the compiler vectorizes; the histogram's scattered increments
+    // follow in a loop of their own.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
                std::uint32_t* codes) {
-        std::int32_t* up = hist.data() + k;
-        const std::size_t types = on.size(), to_off = std::size_t(bins.count);
-        std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
+        std::int32_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
+        const float theta_max = t.theta_max, theta_lo = t.theta_lo;
         for (int i = 0; i < active; ++i) {
             const float theta = st.theta_c[i];
             const int is_on = st.on[i] > 0.5f;
-            const int below_max = theta < t.theta_max;
+            const int below_max = theta < theta_max;
             // The controller may switch on only heaters off below T_max, off only those on
             // above T_lo (docs/model.md §20).
             const int may_on = (1 - is_on) & below_max;
-            const int may_off = is_on & int(theta > t.theta_lo);
+            const int may_off = is_on & int(theta > theta_lo);
             const int bin = bins.of(theta);
             n_on += is_on;
             n_below += is_on & below_max;
             n_up += may_on;
             n_down += may_off;
-            up[(std::size_t(is_on) * to_off + std::size_t(bin)) * types] += may_on | may_off;
             codes[i] =
                 std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
+        }
+        std::int32_t* hist_k = hist.data() + k;
+        const std::size_t types = on.size(), off_bins = std::size_t(bins.count);
+        for (int i = 0; i < active; ++i) {
+            const std::uint32_t code = codes[i];
+            const std::size_t bin = code & 0xffffu, is_on = (code >> 17) & 1u;
+            hist_k[(is_on * off_bins + bin) * types] += int((code >> 16) != 0);
         }
         on[k] += n_on;
         on_below_max[k] += n_below;
