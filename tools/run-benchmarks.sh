@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries of the release build and writes a Markdown table to
 # docs/benchmarks.md (raw JSON next to it in build/release/benchmarks/). Usage:
-#   tools/run-benchmarks.sh [--quick]      (--quick: kernels and generation only)
+#   tools/run-benchmarks.sh [--quick]      (--quick: kernels and generation only; without it
+#   also whole runs and the dispatch's candidate pass beside an event condition)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build/release
@@ -11,12 +12,13 @@ mkdir -p "$out"
     --benchmark_report_aggregates_only=true --benchmark_format=json >"$out/kernels.json"
 if [[ "${1:-}" != --quick ]]; then
     "$build/bin/bench_runs" --benchmark_format=json >"$out/runs.json"
+    "$build/bin/bench_dispatch" --benchmark_format=json >"$out/dispatch.json"
 fi
 python3 - "$out" docs/benchmarks.md <<'PY'
 import json, os, sys, platform, datetime
 out, target = sys.argv[1], sys.argv[2]
 rows = []
-for name in ("kernels.json", "runs.json"):
+for name in ("kernels.json", "runs.json", "dispatch.json"):
     path = os.path.join(out, name)
     if not os.path.exists(path):
         continue
@@ -27,7 +29,10 @@ for name in ("kernels.json", "runs.json"):
             continue
         counters = {k: v for k, v in b.items()
                     if k in ("heater_minutes_per_s", "ns_per_heater_minute", "ns_per_heater_day")}
-        rows.append((b["run_name"] if "run_name" in b else b["name"], b.get("label", ""),
+        label = b.get("label", "")
+        if "candidate_passes_per_dispatch" in b:
+            label += f", {b['candidate_passes_per_dispatch']:.2f} candidate passes/dispatch"
+        rows.append((b["run_name"] if "run_name" in b else b["name"], label,
                      b["real_time"], b["cpu_time"], b["time_unit"], counters))
 # The reference's run of the same benchmark and arguments, the kernel's own aside:
 # step_day/<kernel>/kernel:i/conditions:n, event_day/<kernel>/kernel:i/ramp:r,
