@@ -25,31 +25,37 @@ double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t
 namespace {
 
 // The controller's temperature bins of theta = T - T_sp: fine over [-16, 16) degC, where the
-// tanks of a fleet mostly are (about 16 heaters of each type a bin on average there, from 64
-// to 16384 bins), 1 degC wide below (from -64) and above (to 32). The bins before the one where
-// the target is crossed are switched whole and only that bin's heaters are ranked, so a minute
-// costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part is
-// a monotone rounding, scaled, and the parts follow each other.
+// tanks of a fleet mostly are (about 2 heaters of each type a bin on average there, from 64
+// to 1024 bins: finer makes the crossing bin's heaters fewer, a histogram beyond L2 costs
+// more than it saves), 1 degC wide below (from -64) and above (to 32). The bins before the one
+// where the target is crossed are switched whole and only that bin's heaters are ranked, so a
+// minute costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part
+// is a monotone rounding, scaled, and the parts follow each other.
 struct Bins {
     static constexpr int BELOW = 48, ABOVE = 16;  // 1 degC each over [-64, -16) and [16, 32)
     Bins(long heaters, std::size_t types)
         : fine(int(std::clamp<unsigned long>(
-              std::bit_ceil((unsigned long)(heaters) / (16 * types) + 1), 64, 16384))),
+              std::bit_ceil((unsigned long)(heaters) / (2 * types) + 1), 64, 1024))),
           count(BELOW + fine + ABOVE),
           scale(float(fine) / 32.0f) {}
     int fine, count;
     float scale;
+    // Branch-free (each part clamped into its own range, then selected), so that the stats
+    // count's loop vectorizes.
     int of(float theta) const {
-        if (theta < -16.0f) return theta < -64.0f ? 0 : int(theta + 64.0f);
-        if (theta >= 16.0f) return theta >= 32.0f ? count - 1 : BELOW + fine + int(theta - 16.0f);
-        return BELOW + std::min(fine - 1, int((theta + 16.0f) * scale));
+        const int low = int(std::clamp(theta + 64.0f, 0.0f, float(BELOW - 1)));
+        const int high = BELOW + fine + int(std::clamp(theta - 16.0f, 0.0f, float(ABOVE - 1)));
+        const int mid =
+            BELOW + std::min(fine - 1, int(std::clamp((theta + 16.0f) * scale, 0.0f, float(fine))));
+        return theta < -16.0f ? low : theta >= 16.0f ? high : mid;
     }
 };
 
-// Which heaters the controller may switch: on (+1) only those off below T_max, off (-1) only
-// those on above T_lo (docs/model.md §20).
-inline bool switchable(int action, float theta, bool on, const FleetType& t) {
-    return action > 0 ? !on && theta < t.theta_max : on && theta > t.theta_lo;
+// A heater's code of the minute as Stats::count writes it: its bin, and above it whether the
+// controller may switch it on (bit 16) or off (bit 17); `action`'s code for a bin is that of
+// a heater it may switch there.
+inline std::uint32_t code_of(int action, int bin) {
+    return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
 }
 
 // One block of the controlled fleet.
@@ -67,42 +73,60 @@ struct Stats {
           on_below_max(types),
           can_on(types),
           can_off(types),
-          hist_on(types * std::size_t(b.count)),
-          hist_off(types * std::size_t(b.count)) {}
+          hist(2 * types * std::size_t(b.count)) {}
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
-    std::vector<std::int32_t> hist_on, hist_off;  // [type * bins + bin]
+    // [(off_or_on * bins + bin) * types + type]: the heaters off that may switch on, then those
+    // on that may switch off (a heater is one or the other: one increment each); a bin's types
+    // side by side for the walk over the bins.
+    std::vector<std::int32_t> hist;
+    const std::int32_t* hist_of(int action) const {  // [bin * types + type] of the action
+        return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
+    }
 
-    // Branch-free: the counts are sums of comparisons, the histograms scattered increments.
-    void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active) {
-        std::int32_t* up = hist_on.data() + k * std::size_t(bins.count);
-        std::int32_t* down = hist_off.data() + k * std::size_t(bins.count);
-        std::int64_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
+    // Branch-free: the counts are sums of comparisons and each heater's code (code_of) its bin
+    // and flags, in a loop the compiler vectorizes; the histogram's scattered increments
+    // follow in a loop of their own.
+    void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
+               std::uint32_t* codes) {
+        std::int32_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
+        const float theta_max = t.theta_max, theta_lo = t.theta_lo;
         for (int i = 0; i < active; ++i) {
             const float theta = st.theta_c[i];
             const int is_on = st.on[i] > 0.5f;
-            const int below_max = theta < t.theta_max;
+            const int below_max = theta < theta_max;
+            // The controller may switch on only heaters off below T_max, off only those on
+            // above T_lo (docs/model.md §20).
             const int may_on = (1 - is_on) & below_max;
-            const int may_off = is_on & int(theta > t.theta_lo);
+            const int may_off = is_on & int(theta > theta_lo);
             const int bin = bins.of(theta);
             n_on += is_on;
             n_below += is_on & below_max;
             n_up += may_on;
             n_down += may_off;
-            up[bin] += may_on;
-            down[bin] += may_off;
+            codes[i] =
+                std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
+        }
+        std::int32_t* hist_k = hist.data() + k;
+        const std::size_t types = on.size(), off_bins = std::size_t(bins.count);
+        for (int i = 0; i < active; ++i) {
+            const std::uint32_t code = codes[i];
+            const std::size_t bin = code & 0xffffu, is_on = (code >> 17) & 1u;
+            hist_k[(is_on * off_bins + bin) * types] += int((code >> 16) != 0);
         }
         on[k] += n_on;
         on_below_max[k] += n_below;
         can_on[k] += n_up;
         can_off[k] += n_down;
     }
-    // this = other, and other back to zero for the next minute (exact integers: the order of
-    // the threads' parts does not matter).
-    void take(Stats& o) {
-        auto move = [](auto& to, auto& from) {
+    // this = other (the first thread's part: the arrays swapped) or this += other, and other
+    // back to zero for the next minute (exact integers: the order of the threads' parts does
+    // not matter).
+    void take(Stats& o, bool first) {
+        auto move = [first](auto& to, auto& from) {
+            if (first) to.swap(from);
             for (std::size_t i = 0; i < to.size(); ++i) {
-                to[i] += from[i];
+                if (!first) to[i] += from[i];
                 from[i] = 0;
             }
         };
@@ -110,23 +134,27 @@ struct Stats {
         move(on_below_max, o.on_below_max);
         move(can_on, o.can_on);
         move(can_off, o.can_off);
-        move(hist_on, o.hist_on);
-        move(hist_off, o.hist_off);
+        move(hist, o.hist);
     }
     void clear() {
         for (auto* v : {&on, &on_below_max, &can_on, &can_off}) std::fill(v->begin(), v->end(), 0);
-        for (auto* v : {&hist_on, &hist_off}) std::fill(v->begin(), v->end(), 0);
+        std::fill(hist.begin(), hist.end(), 0);
     }
 };
 
-// A heater of the crossing bin, in the controller's priority order.
-struct Contender {
-    float theta;
-    std::uint32_t type;
-    long heater;
-    std::uint32_t block;  // index into the pass's blocks
-    int lane;
-};
+// A heater of the crossing bin as one integer whose order is the controller's priority
+// order: theta's order (reversed to switch off, hottest first) above the heater's position
+// in the pass's blocks, which follow type, then heater index. theta + 0 turns -0 into +0, which
+// the float comparison of the rule treats as equal.
+inline std::uint64_t priority_key(int action, float theta, std::size_t block, int lane) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(theta + 0.0f);
+    const std::uint32_t ordered = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+    const std::uint64_t rank = action > 0 ? ordered : ~ordered;
+    return rank << 32 | std::uint64_t(block) << 6 | std::uint64_t(lane);
+}
+inline std::size_t key_block(std::uint64_t key) {
+    return std::size_t((key & 0xffffffffu) >> 6);
+}
 
 // One candidate's state through the pass and the controller's decision of the current minute.
 struct Working {
@@ -134,11 +162,13 @@ struct Working {
         : trace(std::move(t)),
           state(blocks),
           marks(blocks, 0),
+          codes(blocks * BLOCK_HEATERS),
           stats(types, bins),
           switched(types) {}
     CandidateTrace trace;
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::uint64_t> marks;  // lanes of the crossing bin switched this minute
+    std::vector<std::uint32_t> codes;  // [block * 64 + lane]: code_of from the last count
     Stats stats;
     bool alive = true;
     int action = 0;    // +1 switch on, -1 switch off, 0 leave
@@ -211,7 +241,7 @@ class Pass {
         std::vector<std::int32_t> on = std::vector<std::int32_t>(MINUTES_PER_DAY, 0);
         std::vector<kernels::BlockCondition> conditions;
         std::vector<Stats> stats;
-        std::vector<std::vector<Contender>> contenders;
+        std::vector<std::vector<std::uint64_t>> contenders;
     };
     ThreadScratch& scratch() {
         ThreadScratch& s = scratch_.local();
@@ -242,13 +272,19 @@ class Pass {
     void count_block(std::size_t c, std::size_t b, ThreadScratch& s) {
         const BlockRef& ref = blocks_[b];
         s.stats[c].count(ref.type, fleet_.types[ref.type], work_[c].state[b],
-                         ref.block->households.active_heaters);
+                         ref.block->households.active_heaters,
+                         work_[c].codes.data() + b * BLOCK_HEATERS);
     }
     void reduce_stats() {
-        for (Working& w : work_) w.stats.clear();
-        for (ThreadScratch& s : scratch_)
-            for (std::size_t c = 0; c < work_.size(); ++c)
-                if (!s.stats.empty()) work_[c].stats.take(s.stats[c]);
+        for (std::size_t c = 0; c < work_.size(); ++c) {
+            bool first = true;
+            for (ThreadScratch& s : scratch_) {
+                if (s.stats.empty()) continue;
+                work_[c].stats.take(s.stats[c], first);
+                first = false;
+            }
+            if (first) work_[c].stats.clear();
+        }
     }
 
     double gap(const Working& w, double power, int t) const {
@@ -295,7 +331,7 @@ class Pass {
     // Whole bins in priority order while the target stays unmet (`deficit`) or met (excess).
     void walk_bins(Working& w, int t, int action, bool deficit) {
         w.action = action;
-        const std::vector<std::int32_t>& hist = action > 0 ? w.stats.hist_on : w.stats.hist_off;
+        const std::int32_t* hist = w.stats.hist_of(action);
         const std::size_t types = fleet_.types.size();
         const int count = bins_.count;
         double estimate = fleet_power_mw(fleet_, w.stats.on);
@@ -303,7 +339,7 @@ class Pass {
             const int bin = action > 0 ? i : count - 1 - i;
             double added = 0.0;
             for (std::size_t k = 0; k < types; ++k) {
-                const std::int32_t n = hist[k * std::size_t(count) + std::size_t(bin)];
+                const std::int32_t n = hist[std::size_t(bin) * types + k];
                 w.switched[k] += n;
                 added += fleet_.types[k].weight_mw * n;
             }
@@ -311,7 +347,7 @@ class Pass {
             estimate += action * added;
             if (target_met(w, action, t, estimate) == deficit) {
                 for (std::size_t k = 0; k < types; ++k)
-                    w.switched[k] -= hist[k * std::size_t(count) + std::size_t(bin)];
+                    w.switched[k] -= hist[std::size_t(bin) * types + k];
                 w.crossing = bin;
                 w.gather = true;
                 return;
@@ -327,18 +363,16 @@ class Pass {
         if (needed) {
             for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
-                const BlockRef& ref = blocks_[b];
-                const FleetType& type = fleet_.types[ref.type];
+                const int active = blocks_[b].block->households.active_heaters;
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
                     if (!w.alive || !w.gather) continue;
-                    const kernels::ThermalBlock& st = w.state[b];
-                    for (int i = 0; i < ref.block->households.active_heaters; ++i)
-                        if (bins_.of(st.theta_c[i]) == w.crossing &&
-                            switchable(w.action, st.theta_c[i], st.on[i] > 0.5f, type))
-                            s.contenders[c].push_back({st.theta_c[i], std::uint32_t(ref.type),
-                                                       ref.block->first_heater + i,
-                                                       std::uint32_t(b), i});
+                    const float* theta = w.state[b].theta_c;
+                    const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
+                    const std::uint32_t want = code_of(w.action, w.crossing);
+                    for (int i = 0; i < active; ++i)
+                        if (codes[i] == want)
+                            s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
                 }
             });
         }
@@ -350,37 +384,71 @@ class Pass {
         }
     }
 
+    // The crossing bin's heaters switched in priority order: a radix selection on their keys,
+    // 256 buckets of the highest bits in which they differ, each bucket before the crossing one
+    // switched whole as walk_bins does, then the crossing bucket's heaters taken alone, until a
+    // few are left to switch one by one. A minute costs a few passes over the bin, not a sort.
     void switch_crossing(Working& w, std::size_t c) {
-        std::vector<Contender> all;
+        std::vector<std::uint64_t>& keys = keys_;
+        keys.clear();
         for (ThreadScratch& s : scratch_) {
             if (s.contenders.empty()) continue;
-            all.insert(all.end(), s.contenders[c].begin(), s.contenders[c].end());
+            keys.insert(keys.end(), s.contenders[c].begin(), s.contenders[c].end());
             s.contenders[c].clear();
         }
-        // Coldest first to switch on, hottest first to switch off; ties by type, then heater.
-        // A heap ranks only the heaters taken: the crossing bin's few, not all it holds.
         const int a = w.action;
-        const auto later = [a](const Contender& x, const Contender& y) {
-            if (x.theta != y.theta) return a > 0 ? x.theta > y.theta : x.theta < y.theta;
-            if (x.type != y.type) return x.type > y.type;
-            return x.heater > y.heater;
-        };
-        std::make_heap(all.begin(), all.end(), later);
         const bool deficit = a == plan_.sign;
         const int t = int(w.trace.power_mw.size());
+        const std::size_t types = fleet_.types.size();
+        std::size_t size = keys.size();
+        while (size > 32) {
+            const auto [lo, hi] = std::minmax_element(keys.begin(), keys.begin() + long(size));
+            const int shift = std::max(0, int(std::bit_width(*lo ^ *hi)) - 8);
+            bucket_counts_.assign(256 * types, 0);
+            for (std::size_t i = 0; i < size; ++i)
+                ++bucket_counts_[((keys[i] >> shift) & 255) * types +
+                                 blocks_[key_block(keys[i])].type];
+            double estimate = power_with(w, a);
+            int crossing = 256;
+            for (int bucket = 0; bucket < 256; ++bucket) {
+                const std::int32_t* n = bucket_counts_.data() + std::size_t(bucket) * types;
+                double added = 0.0;
+                for (std::size_t k = 0; k < types; ++k) {
+                    w.switched[k] += n[k];
+                    added += fleet_.types[k].weight_mw * n[k];
+                }
+                if (added == 0.0) continue;
+                estimate += a * added;
+                if (target_met(w, a, t, estimate) == deficit) {
+                    for (std::size_t k = 0; k < types; ++k) w.switched[k] -= n[k];
+                    crossing = bucket;
+                    break;
+                }
+            }
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < size; ++i) {
+                const std::uint64_t key = keys[i];
+                const int bucket = int((key >> shift) & 255);
+                if (bucket < crossing)
+                    w.marks[key_block(key)] |= std::uint64_t(1) << (key & 63);
+                else if (bucket == crossing)
+                    keys[kept++] = key;
+            }
+            size = kept;
+        }
+        std::sort(keys.begin(), keys.begin() + long(size));
         double estimate = power_with(w, a);
-        while (!all.empty()) {
-            std::pop_heap(all.begin(), all.end(), later);
-            const Contender h = all.back();
-            all.pop_back();
-            ++w.switched[h.type];
-            estimate += a * fleet_.types[h.type].weight_mw;
+        for (std::size_t i = 0; i < size; ++i) {
+            const std::size_t block = key_block(keys[i]);
+            const std::size_t type = blocks_[block].type;
+            ++w.switched[type];
+            estimate += a * fleet_.types[type].weight_mw;
             const bool met = target_met(w, a, t, estimate);
             if (!deficit && !met) {
-                --w.switched[h.type];
+                --w.switched[type];
                 break;
             }
-            w.marks[h.block] |= std::uint64_t(1) << h.lane;
+            w.marks[block] |= std::uint64_t(1) << (keys[i] & 63);
             if (deficit && met) break;
         }
     }
@@ -426,7 +494,7 @@ class Pass {
                 Working& w = work_[c];
                 if (!w.alive) continue;
                 kernels::ThermalBlock& st = w.state[b];
-                if (w.action != 0) apply(w, b, type, st, active);
+                if (w.action != 0) apply(w, b, st, active);
                 s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
             }
             kernel_.step_block(ref.block->households, s.rows.data(), {m - offset, m - offset + 1},
@@ -438,15 +506,16 @@ class Pass {
         if (more) reduce_stats();
     }
 
-    void apply(Working& w, std::size_t b, const FleetType& type, kernels::ThermalBlock& st,
-               int active) {
+    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st, int active) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
         const float to = w.action > 0 ? 1.0f : 0.0f;
+        const std::uint32_t may = code_of(w.action, 0);
+        const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
         for (int i = 0; i < active; ++i) {
-            const float theta = st.theta_c[i];
-            if (!switchable(w.action, theta, st.on[i] > 0.5f, type)) continue;
-            if (before(w.action, bins_.of(theta), w.crossing) || ((marks >> i) & 1u)) st.on[i] = to;
+            if (!(codes[i] & may)) continue;
+            if (before(w.action, int(codes[i] & 0xffffu), w.crossing) || ((marks >> i) & 1u))
+                st.on[i] = to;
         }
     }
 
@@ -482,6 +551,8 @@ class Pass {
     std::vector<std::size_t> flow_at_;
     std::vector<Working> work_;
     std::vector<std::int64_t> counts_;
+    std::vector<std::uint64_t> keys_;          // switch_crossing's, reused
+    std::vector<std::int32_t> bucket_counts_;  // [bucket * types + type]
     tbb::enumerable_thread_specific<ThreadScratch> scratch_;
 };
 
