@@ -187,9 +187,11 @@ TEST(OutputTables, BatteryTablesHoldEachFigureUnderItsColumn) {
     ASSERT_EQ(r.batteries.size(), 1u);
     ASSERT_EQ(rows["area"].size(), 24u);
     using H = BatteryHour;
-    const std::vector<std::pair<std::string, double H::*>> fields{
-        {"p_base_mw", &H::p_base_mw}, {"u_up_mw", &H::u_up_mw},   {"u_down_mw", &H::u_down_mw},
-        {"e_up_mwh", &H::e_up_mwh},   {"e_down_mwh", &H::e_down_mwh}};
+    const std::vector<std::pair<std::string, double H::*>> fields{{"p_base_mw", &H::p_base_mw},
+                                                                  {"u_up_mw", &H::u_up_mw},
+                                                                  {"u_down_mw", &H::u_down_mw},
+                                                                  {"e_up_mwh", &H::e_up_mwh},
+                                                                  {"e_down_mwh", &H::e_down_mwh}};
     const AreaBattery& b = r.batteries[0];
     for (std::size_t h = 0; h < 24; ++h) {
         EXPECT_EQ(rows["area"][h], "Sicily");

@@ -62,8 +62,8 @@ void expect_identical(const ModelRun& a, const ModelRun& b) {
     ASSERT_EQ(a.batteries.size(), b.batteries.size());
     for (std::size_t i = 0; i < a.batteries.size(); ++i)
         for (auto part : {&AreaBattery::value, &AreaBattery::lo, &AreaBattery::hi})
-            EXPECT_EQ(std::memcmp(&(a.batteries[i].*part), &(b.batteries[i].*part), sizeof(Battery)),
-                      0)
+            EXPECT_EQ(
+                std::memcmp(&(a.batteries[i].*part), &(b.batteries[i].*part), sizeof(Battery)), 0)
                 << "battery of area-month " << i;
     EXPECT_TRUE(a.nominal_mw == b.nominal_mw);
     ASSERT_EQ(a.area_months.size(), b.area_months.size());
