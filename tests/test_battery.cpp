@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "battery.hpp"
 #include "battery_identification.hpp"
+#include "battery_tables.hpp"
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
 #include "model_run.hpp"
@@ -226,6 +228,57 @@ TEST(BatteryFlatBid, EveryHourTheWindowTouchesCountsAndTheDayRepeatsPastMidnight
 TEST(BatteryFlatBid, NeverNegative) {
     EXPECT_EQ(battery_flat_bid(flat_battery(-1.0, 5.0, 1.0, 1.0, 0.01), +1, 0, 60), 0.0);
     EXPECT_EQ(battery_flat_bid(flat_battery(5.0, 5.0, 1.0, -1.0, 0.01), -1, 0, 60), 0.0);
+}
+
+// Two areas and two months: each battery is that of its area and month, in the order of the
+// table, and each dispatch's prediction and check row take its own.
+TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
+    Scenario s = test::small_paper_scenario(128, 500, {2, 8});
+    s.areas = {"Sicily", "Italy"};
+    s.replicas = 3;
+    s.dispatch = true;
+    s.dispatch_directions = {"up", "down"};
+    s.dispatch_start_min = {1080};
+    s.dispatch_windows_min = {60};
+    s.dispatch_horizon_min = 30;
+    const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
+    ASSERT_EQ(r.batteries.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(r.batteries[i].area, i / 2);
+        EXPECT_EQ(r.batteries[i].month, s.months[i % 2]);
+    }
+    // The months and the areas differ, so a battery taken from the wrong one shows.
+    EXPECT_NE(r.batteries[0].value.hours[18].u_up_mw, r.batteries[1].value.hours[18].u_up_mw);
+    EXPECT_GT(r.batteries[2].value.hours[18].u_up_mw, 3.0 * r.batteries[0].value.hours[18].u_up_mw);
+    ASSERT_EQ(r.dispatches.size(), 8u);
+    for (const DispatchResult& d : r.dispatches) {
+        const Battery& own = battery_of(r.batteries, d.area, d.month);
+        const int sign = direction_kind(d.spec.direction).sign;
+        EXPECT_EQ(d.battery_mw, battery_flat_bid(own, sign, d.spec.start_min, d.spec.window_min));
+        EXPECT_GT(d.battery_mw, 0.0);
+        for (const AreaBattery& other : r.batteries)
+            if (other.area != d.area || other.month != d.month)
+                EXPECT_NE(d.battery_mw,
+                          battery_flat_bid(other.value, sign, d.spec.start_min, d.spec.window_min));
+    }
+    // battery_check.csv: a row per area, month and direction, each of its one dispatch.
+    std::istringstream rows(battery_check_rows(s, r));
+    std::string line;
+    std::size_t n = 0;
+    for (; std::getline(rows, line); ++n) {
+        ASSERT_LT(n, r.dispatches.size());
+        const DispatchResult& d = r.dispatches[n];  // ordered alike: area, month, direction
+        std::istringstream cells(line);
+        std::vector<std::string> c;
+        for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
+        ASSERT_EQ(c.size(), 10u) << line;
+        EXPECT_EQ(c[0], s.areas[d.area]);
+        EXPECT_EQ(c[1], std::to_string(d.month));
+        EXPECT_EQ(c[2], direction_kind(d.spec.direction).name);
+        EXPECT_EQ(c[4], "1");
+        EXPECT_NEAR(test::csv_number(c[6]), d.battery_mw / d.firm_mw, 5e-7) << line;
+    }
+    EXPECT_EQ(n, r.dispatches.size());
 }
 
 // The controlled fleet's heat above base, x(t) = sum of C (T_dispatch - T_base), follows
