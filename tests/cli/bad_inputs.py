@@ -1220,7 +1220,16 @@ def special_figures_and_sweep_outputs(binary, w):
                 break
             os.chmod(folder, os.stat(folder).st_mode | 0o055)
     if not as_user or shutil.which(as_user[0]):
-        p = subprocess.run([*as_user, binary, "run", str(w.scenario), "--out", str(ro), "-q"],
+        # The data folder beside the program may lie where that user cannot read (a clone in
+        # a private folder): the run reads the workspace's copy, with the scenarios it needs.
+        (w.data / "scenarios").mkdir(exist_ok=True)
+        shutil.copy(DEFAULT_DATA / "scenarios" / "paper.toml", w.data / "scenarios")
+        for folder, _, files in os.walk(w.data):
+            os.chmod(folder, 0o755)
+            for f in files:
+                os.chmod(Path(folder) / f, 0o644)
+        p = subprocess.run([*as_user, binary, "run", str(w.scenario), "--out", str(ro), "-q",
+                            "--data-dir", str(w.data)],
                            cwd=w.root, capture_output=True, timeout=TIMEOUT_S)
         _expect(p.returncode, (p.stdout + p.stderr).decode(errors="replace"), 2,
                 ["figures", "cannot be written", "--no-plots"], problems, "[read-only figures] ")
