@@ -1,6 +1,7 @@
 #include "battery_identification.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 
@@ -44,14 +45,10 @@ double leakage_per_h(const Scenario& s, const Inputs& in,
     return capacity > 0.0 ? 3600.0 * conductance / capacity : 0.0;
 }
 
-// Every hourly figure of a battery, for the intervals: field f of hour h.
-constexpr int HOUR_FIGURES = 5;
-double& figure(Battery& b, int hour, int f) {
-    BatteryHour& h = b.hours[std::size_t(hour)];
-    double* fields[HOUR_FIGURES] = {&h.p_base_mw, &h.u_up_mw, &h.u_down_mw, &h.e_up_mwh,
-                                    &h.e_down_mwh};
-    return *fields[f];
-}
+// Every hourly figure of a battery, for the intervals.
+constexpr std::array<double BatteryHour::*, 5> HOUR_FIGURES{
+    &BatteryHour::p_base_mw, &BatteryHour::u_up_mw, &BatteryHour::u_down_mw, &BatteryHour::e_up_mwh,
+    &BatteryHour::e_down_mwh};
 
 }  // namespace
 
@@ -112,12 +109,12 @@ std::vector<AreaBattery> area_batteries(const Scenario& s, const Inputs& in,
                 parts.push_back(identify_battery(s, in, types, nominal_mw, r, a, mi));
             ab.lo = ab.hi = ab.value;
             for (int h = 0; h < HOURS_PER_DAY; ++h)
-                for (int f = 0; f < HOUR_FIGURES; ++f) {
+                for (double BatteryHour::*figure : HOUR_FIGURES) {
                     for (std::size_t r = 0; r < parts.size(); ++r)
-                        values[r] = figure(parts[r], h, f);
+                        values[r] = parts[r].hours[std::size_t(h)].*figure;
                     const double half = interval.half_width(values);
-                    figure(ab.lo, h, f) -= half;
-                    figure(ab.hi, h, f) += half;
+                    ab.lo.hours[std::size_t(h)].*figure -= half;
+                    ab.hi.hours[std::size_t(h)].*figure += half;
                 }
             out.push_back(ab);
         }
