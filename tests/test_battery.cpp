@@ -8,11 +8,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "area_profiles.hpp"
 #include "battery.hpp"
 #include "battery_identification.hpp"
 #include "battery_tables.hpp"
 #include "condition_kinds.hpp"
+#include "condition_tallies.hpp"
 #include "dispatch_run.hpp"
+#include "interval.hpp"
 #include "model_run.hpp"
 #include "test_support.hpp"
 #include "type_simulation.hpp"
@@ -43,16 +46,18 @@ struct BruteForce {
     std::vector<std::vector<BatteryTally>> tallies;  // [type][0: full, r + 1: replica r]
 };
 
-BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run) {
+BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
+                       std::size_t month = 0) {
     const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
     const DrawModel draws(s, in.hot_water_share_percent);
     const DispatchContext c{s,      in,    run.types,          run.nominal_mw, run.set_points,
                             steady, draws, reference_kernel(), nullptr,        {}};
-    MonthFleets m = month_fleets(c, 0, 0);
+    MonthFleets m = month_fleets(c, month, 0);
     BruteForce out;
     const int replicas = replicas_used(s);
     for (std::size_t t = 0; t < run.types.size(); ++t) {
-        const SwitchLimits limits = switch_limits(s, run.set_points.at(run.types[t].ewh_class, 0));
+        const SwitchLimits limits =
+            switch_limits(s, run.set_points.at(run.types[t].ewh_class, month));
         std::vector<BatteryTally> tallies(std::size_t(replicas) + 1);
         TypeFleet& fleet = m.fleets[t];
         for (int minute = 0; minute < MINUTES_PER_DAY; ++minute) {
@@ -120,6 +125,116 @@ TEST(BatteryTally, EventsInTheRunDoNotChangeTheBatteryCounts) {
     const ModelRun b = run_model(with, load_inputs(with), reference_kernel());
     for (std::size_t t = 0; t < a.types.size(); ++t)
         expect_same(a.tallies.battery(t, 0), b.tallies.battery(t, 0));
+}
+
+// The switching limits are T_max and the comfort limit T_0^min (not T_0^min + delta, the
+// min-OC set-point), both relative to the base set-point, which the states are relative to.
+TEST(BatteryTally, SwitchLimitsAreTmaxAndT0minAboveTheBaseSetPoint) {
+    Scenario s = small_sicily();
+    SetPoints sp{};
+    sp.t0min_c = 47.25;
+    sp.min_unclamped_c = sp.t0min_c + s.half_band_c();
+    sp.base_c = 55.5;
+    sp.max_c = s.max_temp_c - s.half_band_c();
+    const SwitchLimits l = switch_limits(s, sp);
+    EXPECT_FLOAT_EQ(l.theta_max, float(s.max_temp_c - 55.5));
+    EXPECT_FLOAT_EQ(l.theta_lo, float(47.25 - 55.5));
+}
+
+// At the base set-point's upper bound (T_max - delta) a heater's last heating minute takes it
+// past T_max: the room below T_max is a positive part, not a difference (heaters above T_max
+// have no room, they do not take any away).
+TEST(BatteryTally, HeatersAboveTmaxHaveNoRoomBelowIt) {
+    Scenario s = small_sicily();
+    s.base_setpoint_c = s.max_temp_c - s.half_band_c();
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    const BruteForce brute = brute_force(s, in, run);
+    for (std::size_t t = 0; t < run.types.size(); ++t) {
+        SCOPED_TRACE(testing::Message() << "type " << t);
+        expect_same(run.tallies.battery(t, 0), brute.tallies[t][0]);
+    }
+}
+
+// Two months: each month's tallies are its own base's, and each month's intervals are the
+// spread of its own replicas' batteries (identified again here from simulate_type's replica
+// tallies), not another month's.
+TEST(BatteryTally, EachMonthCountsItsOwnBaseAndHasItsOwnReplicasIntervals) {
+    Scenario s = small_sicily();
+    s.months = {1, 8};
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    const int replicas = replicas_used(s);
+    ASSERT_EQ(replicas, 3);
+    std::vector<ConditionTallies> replica_tallies(std::size_t(replicas),
+                                                  ConditionTallies(run.types.size(), 2));
+    for (std::size_t t = 0; t < run.types.size(); ++t) {
+        const TypeTallies alone = simulate_type(s, in, run.types[t], run.set_points, {},
+                                                DrawModel(s, in.hot_water_share_percent),
+                                                reference_kernel(), {0, heater_blocks(s)}, nullptr);
+        for (int r = 0; r < replicas; ++r)
+            replica_tallies[std::size_t(r)].set_type(t, alone.replicas[std::size_t(r)]);
+    }
+    const std::vector<long> n = replica_heaters(s.heaters, replicas);
+    std::vector<AreaProfiles> profiles;
+    for (int r = 0; r < replicas; ++r)
+        profiles.emplace_back(run.nominal_mw, replica_tallies[std::size_t(r)],
+                              double(n[std::size_t(r)]) * s.measured_days);
+    const Interval interval(replicas);
+    ASSERT_EQ(run.batteries.size(), 2u);
+    for (std::size_t mi = 0; mi < 2; ++mi) {
+        SCOPED_TRACE(testing::Message() << "month " << s.months[mi]);
+        const BruteForce brute = brute_force(s, in, run, mi);
+        for (std::size_t t = 0; t < run.types.size(); ++t)
+            expect_same(run.tallies.battery(t, mi), brute.tallies[t][0]);
+        std::vector<Battery> parts;
+        for (int r = 0; r < replicas; ++r)
+            parts.push_back(
+                identify_battery(s, in, run.types, run.nominal_mw,
+                                 {replica_tallies[std::size_t(r)], profiles[std::size_t(r)],
+                                  double(n[std::size_t(r)]) * s.measured_days},
+                                 0, mi));
+        const AreaBattery& b = run.batteries[mi];
+        for (int h : {0, 7, 18}) {
+            std::vector<double> e_up, u_down;
+            for (const Battery& p : parts) {
+                e_up.push_back(p.hours[std::size_t(h)].e_up_mwh);
+                u_down.push_back(p.hours[std::size_t(h)].u_down_mw);
+            }
+            const BatteryHour& v = b.value.hours[std::size_t(h)];
+            EXPECT_NEAR(b.hi.hours[std::size_t(h)].e_up_mwh - v.e_up_mwh, interval.half_width(e_up),
+                        1e-9 * v.e_up_mwh);
+            EXPECT_NEAR(v.u_down_mw - b.lo.hours[std::size_t(h)].u_down_mw,
+                        interval.half_width(u_down), 1e-9 * std::max(1.0, v.u_down_mw));
+        }
+    }
+}
+
+// The sum of two tables is the sum of their battery counts, and every count of the battery
+// is visited once by for_each_count (the order that packs the tallies for the ranks' sum).
+TEST(BatteryTally, TablesAddAndVisitEveryBatteryCount) {
+    ConditionTallies a(2, 3), b(2, 3);
+    std::int64_t next = 1;
+    a.for_each_count([&](std::int64_t& v) { v = next++; });
+    b.for_each_count([&](std::int64_t& v) { v = 1000000 + next++; });
+    const std::int64_t counted = next - 1;
+    const std::int64_t per_battery = 2 * MINUTES_PER_DAY + 2 * HOURS_PER_DAY;
+    EXPECT_EQ(counted, 2 * (6 * per_battery + 6 * OPERATING_CONDITIONS * (MINUTES_PER_DAY + 2)));
+    ConditionTallies sum = a;
+    sum.add(b);
+    for (std::size_t t = 0; t < 2; ++t)
+        for (std::size_t m = 0; m < 3; ++m) {
+            const BatteryTally &x = a.battery(t, m), &y = b.battery(t, m), &z = sum.battery(t, m);
+            for (int i : {0, 719, MINUTES_PER_DAY - 1}) {
+                EXPECT_EQ(z.chargeable[i], x.chargeable[i] + y.chargeable[i]);
+                EXPECT_EQ(z.sheddable[i], x.sheddable[i] + y.sheddable[i]);
+            }
+            for (int h : {0, 11, HOURS_PER_DAY - 1}) {
+                EXPECT_EQ(z.room_below_max[h], x.room_below_max[h] + y.room_below_max[h]);
+                EXPECT_EQ(z.heat_above_lo[h], x.heat_above_lo[h] + y.heat_above_lo[h]);
+                EXPECT_GT(x.heat_above_lo[h], 0);  // visited, so set
+            }
+        }
 }
 
 TEST(BatteryIdentification, HourlyFiguresAreTheStatesSumsInMwAndMwh) {
@@ -279,6 +394,28 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
         EXPECT_NEAR(test::csv_number(c[6]), d.battery_mw / d.firm_mw, 5e-7) << line;
     }
     EXPECT_EQ(n, r.dispatches.size());
+}
+
+// battery_check.csv's figures by hand: a firm MW of zero has no ratio (but counts as a
+// dispatch), and an over-promise is a bid above the firm MW's lower bound, or above the firm
+// MW itself where a single replica gives no bound (NaN).
+TEST(BatteryCheck, ZeroFirmMwHasNoRatioAndOverPromisesAreJudgedAgainstTheLowerBound) {
+    Scenario s = small_sicily();
+    ModelRun r;
+    auto dispatch = [](double firm, double firm_lo, double battery) {
+        DispatchResult d{};
+        d.area = 0;
+        d.month = 8;
+        d.spec = {Direction::Up, 1080, 60, 30};
+        d.firm_mw = firm;
+        d.firm_lo_mw = firm_lo;
+        d.battery_mw = battery;
+        return d;
+    };
+    r.dispatches = {dispatch(0.0, 0.0, 0.0),   // no ratio, not over
+                    dispatch(2.0, 1.5, 1.8),   // ratio 0.9, over the lower bound only
+                    dispatch(4.0, NAN, 5.0)};  // ratio 1.25, over the firm MW (no bound)
+    EXPECT_EQ(battery_check_rows(s, r), "Sicily,8,up,60,3,2,1.075000,0.900000,1.250000,0.666667\n");
 }
 
 // The controlled fleet's heat above base, x(t) = sum of C (T_dispatch - T_base), follows

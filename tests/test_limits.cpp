@@ -9,6 +9,7 @@
 #include <string>
 
 #include "activation.hpp"
+#include "battery_tally.hpp"
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
 #include "file_access.hpp"
@@ -125,9 +126,11 @@ struct Counts {
           months(double(s.months.size())),
           types(double(in.zones.size() * in.classes.size())),
           areas(double(s.areas.size())) {}
-    // One type's tallies: each operating condition of each month, full sample and replicas.
+    // One type's tallies: each operating condition of each month and the battery's counts of
+    // each month's base (docs/model.md §22), full sample and replicas.
     double type_tallies() const {
-        return (replicas + 1) * months * OPERATING_CONDITIONS * sizeof(ConditionTally);
+        return (replicas + 1) * months *
+               (OPERATING_CONDITIONS * sizeof(ConditionTally) + sizeof(BatteryTally));
     }
     // One area's profiles: 1440 doubles per month and condition, full sample and replicas.
     double area_profiles() const {
@@ -166,7 +169,8 @@ TEST(Limits, EachPartOfTheRunEstimateIsAtLeastWhatItStandsFor) {
     Scenario more_replicas = s;
     more_replicas.replicas += 1;
     EXPECT_GE(run_bytes(more_replicas, in, 2) - run_bytes(s, in, 2),
-              c.types * c.months * OPERATING_CONDITIONS * sizeof(ConditionTally) +
+              c.types * c.months *
+                      (OPERATING_CONDITIONS * sizeof(ConditionTally) + sizeof(BatteryTally)) +
                   c.areas * c.months * OPERATING_CONDITIONS * 1440 * sizeof(double));
 
     const double worker = sizeof(kernels::HouseholdBlock) +

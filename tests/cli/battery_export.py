@@ -17,6 +17,7 @@ two months refused naming the ten it lacks. Python 3 standard library only.
 
 from __future__ import annotations
 
+import calendar
 import csv
 import datetime
 import hashlib
@@ -71,6 +72,9 @@ def check_year(exe: str, tmp: Path, year: int) -> None:
     out = tmp / f"vbat{year}.csv"
     p = export(exe, run, out, year)
     assert p.returncode == 0, p.stderr
+    # The summary says a leap year (every 4th, not every 100th but every 400th) leaves 29
+    # February out.
+    assert ("a leap year" in p.stdout) == calendar.isleap(year), (year, p.stdout)
     with open(out, newline="") as f:
         rows = list(csv.reader(f))
     assert ",".join(rows[0]) == VBAT_HEADER, rows[0]
@@ -138,6 +142,8 @@ def main() -> int:
         tmp = Path(d)
         check_year(exe, tmp, 2025)
         check_year(exe, tmp, 2024)  # leap: 29 February left out
+        check_year(exe, tmp, 2100)  # not leap: a century
+        check_year(exe, tmp, 2000)  # leap: a 400th year
 
         out = tmp / "kept.csv"
         out.write_text("before\n")

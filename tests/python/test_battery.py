@@ -196,3 +196,44 @@ def test_the_linear_program_of_docs_battery_md_on_a_run(cli_dir, tmp_path):
     for m, up, down in zip(moves, day.u_up_mw, day.u_down_mw):
         assert -down - 0.01 <= m <= up + 0.01  # printed to 2 decimals
     assert bid == pytest.approx(ewhflex.battery_flat_bid(r, "Sicily", 8, "down", 1080, 120))
+
+
+def test_the_envelope_draws_each_limit_on_its_side_of_the_base():
+    """The envelope's lines hold p_base + u_up, p_base - u_down, e_up and -e_down hour by hour
+    (each hour's value held to its end), read off the figure handed to the saver."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from ewhflex.plot import battery as plot_battery
+
+    hours = range(24)
+    month = {"p_base_mw": [10.0 + h for h in hours], "u_up_mw": [2.0 + 0.5 * h for h in hours],
+             "u_down_mw": [3.0 + 0.25 * h for h in hours], "e_up_mwh": [5.0 + h for h in hours],
+             "e_down_mwh": [7.0 + 2 * h for h in hours]}
+
+    class Saver:
+        figures = []
+
+        def save(self, fig, name, area, caption):
+            self.figures.append((fig, name))
+
+    saver = Saver()
+    plot_battery.plot_envelope(plt, saver, "Sicily", "Sicily", {8: month})
+    (fig, name), = saver.figures
+    assert name == "battery_envelope_Sicily"
+    power, energy = fig.axes[:2]
+
+    def line(ax, label):
+        (found,) = [ln for ln in ax.get_lines() if ln.get_label() == label]
+        return list(found.get_ydata())
+
+    def held(values):
+        return values + [values[-1]]
+
+    p, u_up, u_down = month["p_base_mw"], month["u_up_mw"], month["u_down_mw"]
+    assert line(power, "up power limit") == held([a + b for a, b in zip(p, u_up)])
+    assert line(power, "down power limit") == held([a - b for a, b in zip(p, u_down)])
+    assert line(power, "base p_base") == held(p)
+    assert line(energy, "e_up (can take)") == held(month["e_up_mwh"])
+    assert line(energy, "−e_down (can give)") == held([-e for e in month["e_down_mwh"]])
+    plt.close(fig)
