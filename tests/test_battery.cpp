@@ -371,10 +371,11 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
         const int sign = direction_kind(d.spec.direction).sign;
         EXPECT_EQ(d.battery_mw, battery_flat_bid(own, sign, d.spec.start_min, d.spec.window_min));
         EXPECT_GT(d.battery_mw, 0.0);
-        for (const AreaBattery& other : r.batteries)
-            if (other.area != d.area || other.month != d.month)
-                EXPECT_NE(d.battery_mw,
-                          battery_flat_bid(other.value, sign, d.spec.start_min, d.spec.window_min));
+        for (const AreaBattery& other : r.batteries) {
+            if (other.area == d.area && other.month == d.month) continue;
+            EXPECT_NE(d.battery_mw,
+                      battery_flat_bid(other.value, sign, d.spec.start_min, d.spec.window_min));
+        }
     }
     // battery_check.csv: a row per area, month and direction, each of its one dispatch.
     std::istringstream rows(battery_check_rows(s, r));
