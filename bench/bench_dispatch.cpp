@@ -152,22 +152,17 @@ void BM_dispatch_run(benchmark::State& state) {
     state.SetLabel(std::string(kernel.name));
 }
 
+// The candidate pass and the event condition over the same fleets and directions.
+void fleets_and_directions(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"N", "sign"})->Unit(benchmark::kMillisecond);
+    for (long n : {2000, 10000})
+        for (long sign : {1, -1}) b->Args({n, sign});
+}
+
 }  // namespace
 
-BENCHMARK(BM_candidate_pass)
-    ->ArgNames({"N", "sign"})
-    ->Args({2000, 1})
-    ->Args({2000, -1})
-    ->Args({10000, 1})
-    ->Args({10000, -1})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_event_condition)
-    ->ArgNames({"N", "sign"})
-    ->Args({2000, 1})
-    ->Args({2000, -1})
-    ->Args({10000, 1})
-    ->Args({10000, -1})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_candidate_pass)->Apply(fleets_and_directions);
+BENCHMARK(BM_event_condition)->Apply(fleets_and_directions);
 BENCHMARK(BM_dispatch_run)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();
