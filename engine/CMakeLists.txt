@@ -9,6 +9,7 @@ add_library(ewhflex_engine STATIC
   battery_readback.cpp
   battery_tables.cpp
   battery_tally.cpp
+  condition_tally.cpp
   block_inputs.cpp
   $<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,cluster_mpi.cpp,cluster_single.cpp>
   condition_list.cpp

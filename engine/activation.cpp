@@ -15,15 +15,4 @@ std::vector<EventSpec> scenario_events(const Scenario& s) {
     return events;
 }
 
-void EventTally::add(const EventTally& o) {
-    for (std::size_t t = 0; t < base_on.size(); ++t) {
-        base_on[t] += o.base_on[t];
-        event_on[t] += o.event_on[t];
-    }
-    base_episodes += o.base_episodes;
-    base_cold += o.base_cold;
-    event_episodes += o.event_episodes;
-    event_cold += o.event_cold;
-}
-
 }  // namespace ewhflex

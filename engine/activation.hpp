@@ -1,10 +1,9 @@
 // Activation events (docs/model.md, "Activation events"): what one type's simulation steps
-// beside its operating conditions, and the integer tallies it returns. An event is a
-// set-point schedule of its own: the base set-point until its start, the held set-point (the
+// beside its operating conditions (the integer tallies it returns: condition_tally.hpp). An event
+// is a set-point schedule of its own: the base set-point until its start, the held set-point (the
 // max-OC for up, the min-OC for down) over its window, the base again until the horizon ends.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,17 +38,6 @@ struct ActivationSetup {
     std::vector<EventCondition> events;
     int ramp_min = 0;
     int release_min = 0;
-};
-
-// Integer tallies of one event, summed over heaters and measured days: exact, so blocks add in
-// any order. Minute t counts from the event's start, t = 0 .. length - 1.
-struct EventTally {
-    std::vector<std::int64_t> base_on, event_on;
-    std::int64_t base_episodes = 0, base_cold = 0, event_episodes = 0, event_cold = 0;
-
-    explicit EventTally(int length_min = 0)
-        : base_on(std::size_t(length_min), 0), event_on(std::size_t(length_min), 0) {}
-    void add(const EventTally& other);
 };
 
 }  // namespace ewhflex

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "heater_block.hpp"
-#include "set_points.hpp"
+#include "switch_limits.hpp"
 
 namespace ewhflex {
 

@@ -1,7 +1,9 @@
 // The kinds of condition a sub-aggregate type is simulated under (docs/model.md §8 and §19),
 // written once. Every condition is a set-point schedule per heater:
 // - a constant kind holds one of the month's set-points all day: base-OC, max-OC and min-OC,
-//   in the order of the tables' columns (the index is `OperatingCondition`);
+//   in the order of the tables' columns (the index is `OperatingCondition`; which set-point
+//   each holds is `kind_setpoint_c` of set_points.hpp, apart so that the scenario's reader,
+//   which checks the names, need not know the set-points);
 // - an event direction is a windowed schedule: the base set-point until the event's start
 //   (or the heater's staggered switch minute), the set-point of its `held` kind during the
 //   window, the base again after it; its steady counterpart is the margin upper - lower.
@@ -13,22 +15,16 @@
 #include <string_view>
 
 #include "activation.hpp"
-#include "set_points.hpp"
 
 namespace ewhflex {
 
 struct ConditionKind {
-    std::string_view name;                   // "base", "max", "min": the tables' names
-    double (*setpoint_c)(const SetPoints&);  // the set-point it holds all day
+    std::string_view name;  // "base", "max", "min": the tables' names
 };
 
 enum OperatingCondition { BASE = 0, MAX = 1, MIN = 2 };
 
-inline constexpr std::array<ConditionKind, 3> CONDITION_KINDS{{
-    {"base", [](const SetPoints& p) { return p.base_c; }},
-    {"max", [](const SetPoints& p) { return p.max_c; }},
-    {"min", [](const SetPoints& p) { return p.min_c; }},
-}};
+inline constexpr std::array<ConditionKind, 3> CONDITION_KINDS{{{"base"}, {"max"}, {"min"}}};
 inline constexpr int OPERATING_CONDITIONS = int(CONDITION_KINDS.size());
 
 struct DirectionKind {

@@ -14,8 +14,8 @@ TypeConditions condition_list(const Scenario& s, const Inputs& in, const Subaggr
         const double cold = in.cold_water_c[month - 1];
         const std::size_t first = tc.setup.conditions.size();
         std::vector<double> held;  // the set-points of this month's stepped conditions
-        for (const ConditionKind& kind : CONDITION_KINDS) {
-            const double setpoint = kind.setpoint_c(sp);
+        for (int kind = 0; kind < OPERATING_CONDITIONS; ++kind) {
+            const double setpoint = kind_setpoint_c(sp, kind);
             std::size_t k = 0;
             while (k < held.size() && held[k] != setpoint) ++k;
             if (k == held.size()) {

@@ -7,9 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "battery_tally.hpp"
 #include "condition_kinds.hpp"
+#include "condition_tally.hpp"
 #include "scenario.hpp"
-#include "simulation.hpp"
 
 namespace ewhflex {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "inputs.hpp"
+#include "hourly_profile.hpp"
 #include "random_streams.hpp"
 #include "scenario.hpp"
 

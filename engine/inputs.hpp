@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hourly_profile.hpp"
 #include "products.hpp"
 #include "scenario.hpp"
 
@@ -26,8 +27,6 @@ struct Area {
     double installed_mw = 0.0;
     std::vector<double> zone_percent;  // per Inputs::zones, as printed (Table II)
 };
-
-using HourlyProfile = std::array<double, 24>;
 
 struct Inputs {
     std::vector<EwhClass> classes;

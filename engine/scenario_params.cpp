@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "input_error.hpp"
-#include "inputs.hpp"
 
 namespace ewhflex {
 namespace {
@@ -206,20 +205,6 @@ void check_param_range(const ScenarioParam& p, const Scenario& s) {
                              p.name() + " = " + bound(p, v) + " is out of range, expected " +
                                  bound(p, p.lo) + " to " + bound(p, p.hi));
         }
-}
-
-std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only) {
-    std::string key;
-    for (const ScenarioParam& p : scenario_params()) {
-        if (simulation_only && !p.simulation) continue;
-        std::string value = param_value_json(p, s);
-        if (std::holds_alternative<Field<std::filesystem::path>>(p.member))
-            for (const auto& c : in.checksums)
-                if (c.role == p.key) value = c.sha256;
-        key += p.name() + "=" + value + " ";
-    }
-    return key +
-           fmt::format("step_s={} Sw={} rho={}", s.step_s, s.water_specific_heat, s.water_density);
 }
 
 }  // namespace ewhflex

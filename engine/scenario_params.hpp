@@ -15,8 +15,6 @@
 
 namespace ewhflex {
 
-struct Inputs;
-
 template <class T>
 using Field = T Scenario::*;
 
@@ -81,9 +79,5 @@ bool scenario_holds(const ScenarioParam& p, const Scenario& s);
 // Throws InputError (at the parameter's source) if its value is outside [lo, hi]: the check
 // of values set after reading, e.g. by command-line overrides.
 void check_param_range(const ScenarioParam& p, const Scenario& s);
-
-// "table.key=value" of every parameter (only those that change the simulation when
-// `simulation_only`), files by the SHA-256 of their content, and the constants of eq. (1).
-std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only);
 
 }  // namespace ewhflex

@@ -5,9 +5,11 @@
 
 #include <vector>
 
+#include "condition_kinds.hpp"
 #include "heater_block.hpp"
 #include "inputs.hpp"
 #include "scenario.hpp"
+#include "switch_limits.hpp"
 #include "t0min.hpp"
 
 namespace ewhflex {
@@ -19,6 +21,18 @@ struct SetPoints {
     double base_c;
     double max_c;  // T_max - Delta
 };
+
+// The set-point a constant condition kind (`OperatingCondition`) holds all day.
+inline double kind_setpoint_c(const SetPoints& p, int kind) {
+    switch (kind) {
+        case BASE:
+            return p.base_c;
+        case MAX:
+            return p.max_c;
+        default:
+            return p.min_c;  // MIN, the only other kind
+    }
+}
 
 // The set-points of every (class, month of the scenario).
 class SetPointTable {
@@ -36,12 +50,6 @@ class SetPointTable {
     std::vector<SetPoints> points_;  // class-major
 };
 
-// The limits the priority controller switches within (docs/model.md §20), in the kernels'
-// theta = T - T_sp of the base set-point: the battery (§22) counts the heaters within them.
-struct SwitchLimits {
-    float theta_max;  // T_max - T_sp: switch on only below it
-    float theta_lo;   // T_0^min - T_sp: switch off only above it, the comfort limit
-};
 SwitchLimits switch_limits(const Scenario& s, const SetPoints& sp);
 
 // The constants of eq. (1)-(2) for one class, month (cold water, ambient) and set-point.

@@ -16,12 +16,6 @@ namespace ewhflex {
 using kernels::BLOCK_HEATERS;
 using kernels::MINUTES_PER_DAY;
 
-void ConditionTally::add(const ConditionTally& o) {
-    for (int m = 0; m < MINUTES_PER_DAY; ++m) on[m] += o.on[m];
-    episodes += o.episodes;
-    cold_episodes += o.cold_episodes;
-}
-
 namespace {
 
 // Zero tallies of every event of the setup for each replica; none without events.

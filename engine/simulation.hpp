@@ -11,6 +11,7 @@
 
 #include "activation.hpp"
 #include "battery_tally.hpp"
+#include "condition_tally.hpp"
 #include "draw_model.hpp"
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
@@ -30,17 +31,6 @@ struct SimulationSetup {
     std::vector<kernels::StepParams> conditions;  // the distinct (month, set-point) pairs
     ActivationSetup activation{};                 // no events: none stepped
     std::vector<BatteryCondition> battery{};      // none: nothing counted for a battery
-};
-
-// Integer tallies of one condition: sums of 0/1 thermostat states and of episode counts are
-// exact, so adding blocks in any order, on any number of threads, gives the same bits.
-struct ConditionTally {
-    // Heaters on during each minute of the day, summed over heaters and measured days.
-    std::array<std::int64_t, kernels::MINUTES_PER_DAY> on{};
-    std::int64_t episodes = 0;
-    std::int64_t cold_episodes = 0;
-
-    void add(const ConditionTally& other);
 };
 
 // A simulation's tallies: the full sample's per condition, and per replica (replica_tallies.hpp)

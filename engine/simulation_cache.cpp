@@ -1,5 +1,7 @@
 #include "simulation_cache.hpp"
 
+#include <fmt/format.h>
+
 #include "scenario_params.hpp"
 
 namespace ewhflex {
@@ -20,6 +22,20 @@ int SimulationCache::hits() const {
 void SimulationCache::insert(const std::string& key, TypeTallies entry) {
     std::lock_guard lock(mutex_);
     entries_.emplace(key, std::move(entry));
+}
+
+std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only) {
+    std::string key;
+    for (const ScenarioParam& p : scenario_params()) {
+        if (simulation_only && !p.simulation) continue;
+        std::string value = param_value_json(p, s);
+        if (std::holds_alternative<Field<std::filesystem::path>>(p.member))
+            for (const auto& c : in.checksums)
+                if (c.role == p.key) value = c.sha256;
+        key += p.name() + "=" + value + " ";
+    }
+    return key +
+           fmt::format("step_s={} Sw={} rho={}", s.step_s, s.water_specific_heat, s.water_density);
 }
 
 std::string simulation_key(const Scenario& s, const Inputs& in) {

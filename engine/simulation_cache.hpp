@@ -27,6 +27,9 @@ class SimulationCache {
     std::map<std::string, TypeTallies> entries_;
 };
 
+// "table.key=value" of every parameter (only those that change the simulation when
+// `simulation_only`), files by the SHA-256 of their content, and the constants of eq. (1).
+std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only);
 // What determines the simulation of every sub-aggregate type in a scenario: the parameters
 // marked as changing the simulation (the [activation] keys among them) and whether the
 // scenario has events at all.

@@ -49,11 +49,11 @@ TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
         for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
             const SetPoints& sp = set_points(s).at(type.ewh_class, mi);
             for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
-                const double want = CONDITION_KINDS[std::size_t(k)].setpoint_c(sp);
+                const double want = kind_setpoint_c(sp, k);
                 EXPECT_EQ(tc.setup.conditions[tc.stepped(mi, k)].setpoint_c, float(want));
                 for (int j = 0; j < k; ++j)
                     EXPECT_EQ(tc.stepped(mi, j) == tc.stepped(mi, k),
-                              CONDITION_KINDS[std::size_t(j)].setpoint_c(sp) == want);
+                              kind_setpoint_c(sp, j) == want);
             }
             distinct += std::size_t(
                 std::max({tc.stepped(mi, BASE), tc.stepped(mi, MAX), tc.stepped(mi, MIN)}) + 1 -

@@ -17,6 +17,7 @@
 #include "result_tables.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
+#include "simulation_cache.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
 
