@@ -48,7 +48,7 @@ target_compile_options(ewhflex_flags INTERFACE -Wall -Wextra -ffp-contract=off
                        $<$<BOOL:${EWHFLEX_WERROR}>:-Werror>)
 target_compile_definitions(ewhflex_flags INTERFACE EWHFLEX_VERSION="${PROJECT_VERSION}")
 
-# No path of the source tree is compiled in (engine/data_location.hpp): the program finds its
+# No path of the source tree is compiled in (engine/base/data_location.hpp): the program finds its
 # data and plotter relative to its own executable, in the installed layout
 # (PREFIX/bin/ewhflex, PREFIX/share/ewhflex/, PREFIX/libexec/ewhflex/plot.py) or in the build
 # tree's (BUILD/bin/ewhflex, BUILD/data and BUILD/plot.py, links into the source tree made
@@ -64,9 +64,10 @@ if(NOT CMAKE_BINARY_DIR STREQUAL PROJECT_SOURCE_DIR)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools/plot.py ${CMAKE_BINARY_DIR}/plot.py SYMBOLIC)
 endif()
 
+# Debian's own python3, never a pyenv or venv shim that happens to be first on PATH: the one
+# the module is built for and the one the Python tests and scripted ctests run.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
 if(EWHFLEX_BUILD_PYTHON)
-  # Debian's own python3, never a pyenv or venv shim that happens to be first on PATH.
-  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
   # The engine's static libraries are linked into the module, a shared object.

@@ -28,7 +28,7 @@ add_dependencies(ewhflex_python ewhflex_python_files)
 # Where the data is, relative to the package: the source tree's data/ in the build tree, the
 # installed share/ewhflex after `cmake --install` (a path relative to the package, so the
 # installed tree can move with its prefix). The package hands it to the engine, whose own
-# search (engine/data_location.hpp) starts from the executable, here python3.
+# search (engine/base/data_location.hpp) starts from the executable, here python3.
 if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
   set(default_site lib/python3/dist-packages)  # Debian's own packages
 else()

@@ -39,7 +39,7 @@ add_executable(ewhflex_tests
   test_guards.cpp)
 target_include_directories(ewhflex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # ewhflex_flags brings -ffp-contract=off; the data folder is found as the program finds it
-# (engine/data_location.hpp): BUILD/bin/../data.
+# (engine/base/data_location.hpp): BUILD/bin/../data.
 target_link_libraries(ewhflex_tests PRIVATE ewhflex_flags ewhflex_engine GTest::gtest_main TBB::tbb)
 # Only the tests know the source tree: they compare docs (docs/parameters.md) with the code.
 target_compile_definitions(ewhflex_tests PRIVATE EWHFLEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// The Monte Carlo interval (engine/interval.hpp, docs/model.md): the Student-t method itself
+// The Monte Carlo interval (engine/base/interval.hpp, docs/model.md): the Student-t method itself
 // on samples with a known mean, and the engine's intervals on a case whose answer is known
 // from a 10x larger run: they cover it at about the stated rate and shrink like 1/sqrt(N).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The registry of output files (engine/output_tables.hpp): the README's output table is the
+// The registry of output files (engine/output/output_tables.hpp): the README's output table is the
 // registry's, every writer writes rows with as many cells as its columns and at most as many rows
 // as its estimate, the event tables hold each result under its column's name, and labels and
 // names are written as RFC 4180 CSV.
@@ -23,7 +23,7 @@ namespace {
 TEST(OutputTables, TheReadmeTableIsTheRegistrys) {
     const std::string readme = read_file(std::string(EWHFLEX_SOURCE_DIR) + "/README.md");
     EXPECT_NE(readme.find(output_tables_markdown()), std::string::npos)
-        << "README.md must hold this table (generated from engine/output_tables.cpp):\n"
+        << "README.md must hold this table (generated from engine/output/output_tables.cpp):\n"
         << output_tables_markdown();
 }
 

@@ -1,4 +1,4 @@
-// The parameter descriptors (engine/scenario_params.hpp) against every place that uses them:
+// The parameter descriptors (engine/scenario/scenario_params.hpp) against every place that uses them:
 // Scenario's members, the reader, the range checks, run.json, the simulation cache key, the
 // sweep axes and docs/parameters.md. Every test loops over scenario_params(), so a new key
 // is covered by adding its descriptor; a member without a descriptor fails MembersHaveDescriptors.

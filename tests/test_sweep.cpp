@@ -1,4 +1,4 @@
-// Sweeps (engine/sweep.hpp): Cartesian expansion of the axes, overrides, paths relative to the
+// Sweeps (engine/sweep/sweep.hpp): Cartesian expansion of the axes, overrides, paths relative to the
 // sweep file, bad definitions, resume after an interruption with identical bytes, refusal to
 // mix definitions, reuse of simulations between cases that differ only in areas, and cases
 // built when needed from a plan whose memory does not grow with the case count.

@@ -1,4 +1,4 @@
-// The sweep's case schedule in a single process (engine/sweep_schedule.hpp): the cases still
+// The sweep's case schedule in a single process (engine/sweep/sweep_schedule.hpp): the cases still
 // to run run in order, each asked about once when its turn comes and reported once as finished
 // by rank 0, and a stop ends the schedule between cases with Cancelled. Under mpirun it is tested
 // by tests/cli/mpi_sweep.sh.

@@ -1,4 +1,4 @@
-// The split of a run over ranks (engine/work_split.hpp, docs/scale-out.md): every (type,
+// The split of a run over ranks (engine/simulate/work_split.hpp, docs/scale-out.md): every (type,
 // block) unit goes to exactly one rank, the ranks' shares differ by at most one unit (of a
 // type's blocks, for event runs), and the tallies of a simulation cut into block ranges add up
 // to the whole simulation's.

@@ -87,7 +87,7 @@ void apply_overrides(const RunOptions& o, Scenario& s) {
         if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
         s.sources["run.months"] = {"--months", 0};
     }
-    // The options' ranges are their scenario keys' (engine/scenario_params.cpp).
+    // The options' ranges are their scenario keys' (engine/scenario/scenario_params.cpp).
     const auto key_option = [](const char* option, const std::string& text, const char* key) {
         const ScenarioParam& p = *find_scenario_param(key);
         return whole_option(option, text, (long long)p.lo, (long long)p.hi);

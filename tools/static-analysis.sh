@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 cppcheck --quiet --error-exitcode=1 --std=c++20 --language=c++ \
     --enable=warning,performance,portability --inline-suppr \
     --suppress=missingIncludeSystem --suppress=unknownMacro \
-    -I engine -I kernels -DEWHFLEX_VERSION='"0"' \
+    $(printf -- "-I %s " engine/*/) -I kernels -DEWHFLEX_VERSION='"0"' \
     engine kernels
 echo "cppcheck: engine/ and kernels/ clean"

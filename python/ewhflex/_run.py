@@ -3,7 +3,7 @@
 Every argument is checked where the command line checks its option of the same name, and a
 bad one raises ewhflex.InputError naming the argument: scenario keys (areas, months,
 heaters, seed, set) through the scenario's descriptors and validation
-(engine/scenario_params.cpp, Scenario.set), threads and arch through the engine's ranges and
+(engine/scenario/scenario_params.cpp, Scenario.set), threads and arch through the engine's ranges and
 kernel table (python/src/py_arguments.cpp)."""
 
 import json

@@ -1,7 +1,7 @@
 # The bad-input table of the command line (docs/robustness.md): python3, standard library only.
 # Wired by the top level with add_subdirectory(tests/cli) after enable_testing().
 add_test(NAME cli_bad_inputs
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py
                  $<TARGET_FILE:ewhflex> ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_inputs PROPERTIES TIMEOUT 600 LABELS cli)
 
@@ -60,13 +60,18 @@ endif()
 # A tiny dispatch scenario with a product: dispatch.csv, dispatch_minutes.csv and products.csv
 # in their documented order, the firm bid held and inside its interval (docs/model.md §20-§21).
 add_test(NAME cli_dispatch_small
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_small.py $<TARGET_FILE:ewhflex>
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_small.py $<TARGET_FILE:ewhflex>
                  ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(cli_dispatch_small PROPERTIES TIMEOUT 600 LABELS cli)
 
 # `ewhflex battery`: the VBAT year of hand-made and real run folders, and what it refuses
 # (docs/battery.md).
 add_test(NAME cli_battery_export
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/battery_export.py $<TARGET_FILE:ewhflex>
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/battery_export.py $<TARGET_FILE:ewhflex>
                  ${PROJECT_SOURCE_DIR}/data)
 set_tests_properties(cli_battery_export PROPERTIES TIMEOUT 120 LABELS cli)
+
+# engine/'s layers: HACKING.md's table, engine/CMakeLists.txt and every include agree.
+add_test(NAME layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py
+                             ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES TIMEOUT 60 LABELS cli)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The memory check counts the process's own limits (engine/memory_estimate.hpp): under
+# The memory check counts the process's own limits (engine/model/memory_estimate.hpp): under
 # `ulimit -v` a run that cannot fit is refused before its simulation (exit 2, nothing in
 # --out), with the limit by name and the largest part of the estimate; the same run fits
 # without the limit; a std::bad_alloc that happens anyway is exit 2, "memory ran out".

@@ -59,7 +59,7 @@ run() {  # run NAME [launcher...]: stdout and stderr kept beside the output fold
 run alone
 # Every reduced quantity is non-zero: the cold-episode shares of every operating condition,
 # of every sub-aggregate type in every condition, and of every event and its base.
-python3 - "$tmp/alone" <<'EOF'
+/usr/bin/python3 - "$tmp/alone" <<'EOF'
 import csv, sys
 folder = sys.argv[1]
 def rows(name):
@@ -86,7 +86,7 @@ EOF
 
 # run.json without what says how the job ran.
 job_free() {
-    python3 -c '
+    /usr/bin/python3 -c '
 import json, sys
 j = json.load(open(sys.argv[1]))
 for k in ("ranks", "threads", "threads_requested", "wall_seconds"):

@@ -2,7 +2,7 @@
 that the plotter (ewhflex.plot, tools/plot.py) and Result.read() / SweepResult.read() share.
 
 The engine writes manifest.json last, after every file of the run (or sweep) is in place,
-listing each with its SHA-256 (engine/output_dir.hpp); it removes it first when it replaces
+listing each with its SHA-256 (engine/output/output_dir.hpp); it removes it first when it replaces
 the files. So a folder is one complete run exactly when its manifest is there, parses, and
 every listed file has its listed SHA-256. Pure Python (hashlib, json): the plotter loads
 this package without the compiled engine.

@@ -14,6 +14,7 @@
 #include "replica_tallies.hpp"
 #include "scenario.hpp"
 #include "set_points.hpp"
+#include "simulation.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {

@@ -11,6 +11,7 @@
 
 #include "activation.hpp"
 #include "block_inputs.hpp"
+#include "condition_tally.hpp"
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
 
