@@ -48,6 +48,9 @@ TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
         std::size_t distinct = 0;
         for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
             const SetPoints& sp = set_points(s).at(type.ewh_class, mi);
+            EXPECT_EQ(kind_setpoint_c(sp, BASE), sp.base_c);
+            EXPECT_EQ(kind_setpoint_c(sp, MAX), sp.max_c);
+            EXPECT_EQ(kind_setpoint_c(sp, MIN), sp.min_c);
             for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
                 const double want = kind_setpoint_c(sp, k);
                 EXPECT_EQ(tc.setup.conditions[tc.stepped(mi, k)].setpoint_c, float(want));

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -327,10 +328,16 @@ TEST(Memory, TheLargestPartIsNamedAndProcessLimitsCount) {
     EXPECT_EQ(e.total(), std::uint64_t(sum));
     EXPECT_EQ(e.total(), estimated_run_bytes(events, in, 2));
 
-    // No tighter limit than MemAvailable can be reported as larger than it.
+    // No tighter limit than MemAvailable can be reported as larger than it. MemAvailable moves
+    // while other processes run: read it before and after, and allow what it moved since.
+    const std::uint64_t available_before = *available_memory_bytes();
     const auto limit = memory_limit();
+    const std::uint64_t available_after = *available_memory_bytes();
     ASSERT_TRUE(limit.has_value());
-    EXPECT_LE(limit->bytes, *available_memory_bytes());
+    const std::uint64_t moved = available_before > available_after
+                                    ? available_before - available_after
+                                    : available_after - available_before;
+    EXPECT_LE(limit->bytes, std::max(available_before, available_after) + moved);
     check_memory(e, "x.toml", "this run");
     const ErrorReport report = report_of(std::make_exception_ptr(std::bad_alloc()));
     EXPECT_EQ(report.exit_code, EXIT_BAD_INPUT);

@@ -1,5 +1,5 @@
-// The parameter descriptors (engine/scenario/scenario_params.hpp) against every place that uses them:
-// Scenario's members, the reader, the range checks, run.json, the simulation cache key, the
+// The parameter descriptors (engine/scenario/scenario_params.hpp) against every place that uses
+// them: Scenario's members, the reader, the range checks, run.json, the simulation cache key, the
 // sweep axes and docs/parameters.md. Every test loops over scenario_params(), so a new key
 // is covered by adding its descriptor; a member without a descriptor fails MembersHaveDescriptors.
 #include <fmt/format.h>
@@ -40,6 +40,14 @@ constexpr std::size_t member_count() {
         return sizeof...(A);
 }
 
+// The members of every table of the scenario, and Scenario's own after its one base.
+template <class... Table>
+constexpr std::size_t table_members(const TablesOf<Table...>*) {
+    return (member_count<Table>() + ...);
+}
+constexpr std::size_t SCENARIO_MEMBERS =
+    table_members(static_cast<const ScenarioTables*>(nullptr)) + member_count<Scenario>() - 1;
+
 // Members of Scenario that are not parameters: the file, the constants of eq. (1) (not
 // settable, but in the key), the sources of values for messages and whether the scenario has
 // an [activation] table.
@@ -48,7 +56,7 @@ constexpr std::size_t NON_PARAMETER_MEMBERS = 7;
 TEST(ScenarioParams, MembersHaveDescriptors) {
     std::size_t described = 0;
     for (const ScenarioParam& p : scenario_params()) described += std::size_t(p.member_count());
-    EXPECT_EQ(member_count<Scenario>(), described + NON_PARAMETER_MEMBERS)
+    EXPECT_EQ(SCENARIO_MEMBERS, described + NON_PARAMETER_MEMBERS)
         << "a Scenario member lacks its descriptor in scenario_params() (or a descriptor was "
            "added without its member)";
 }

@@ -341,11 +341,11 @@ std::vector<int> start_minutes(const std::vector<int>& listed, int step) {
 
 }  // namespace
 
-std::vector<int> Scenario::activation_starts() const {
+std::vector<int> ActivationTable::activation_starts() const {
     return start_minutes(activation_start_min, activation_start_step_min);
 }
 
-std::vector<int> Scenario::dispatch_starts() const {
+std::vector<int> DispatchTable::dispatch_starts() const {
     return start_minutes(dispatch_start_min, dispatch_start_step_min);
 }
 
