@@ -1,32 +1,61 @@
 #include "battery_tables.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
 
 #include "condition_kinds.hpp"
-#include "csv_write.hpp"
 
 namespace ewhflex {
+
+namespace {
+
+// One hour of an area's battery in one month.
+struct BatteryRow {
+    const Scenario& s;
+    const AreaBattery& b;
+    int hour;
+
+    const BatteryHour& value() const { return b.value.hours[std::size_t(hour)]; }
+    const BatteryHour& lo() const { return b.lo.hours[std::size_t(hour)]; }
+    const BatteryHour& hi() const { return b.hi.hours[std::size_t(hour)]; }
+};
+
+const Columns<BatteryRow>& battery_columns() {
+    using R = BatteryRow;
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.b.area]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.b.month; }),
+        key_integer<R>("hour", "h", [](const R& r) { return r.hour; }),
+        fixed6<R>("p_base_mw", "MW", [](const R& r) { return r.value().p_base_mw; }),
+        fixed6<R>("u_up_mw", "MW", [](const R& r) { return r.value().u_up_mw; }),
+        fixed6<R>("u_down_mw", "MW", [](const R& r) { return r.value().u_down_mw; }),
+        fixed6<R>("e_up_mwh", "MWh", [](const R& r) { return r.value().e_up_mwh; }),
+        fixed6<R>("e_down_mwh", "MWh", [](const R& r) { return r.value().e_down_mwh; }),
+        // A leakage rate of order 1e-2 per hour: two more decimals than the MW figures.
+        fixed<R>("alpha_per_h", "1/h", 8, [](const R& r) { return r.b.value.alpha_per_h; }),
+        fixed6<R>("p_base_lo_mw", "MW", [](const R& r) { return r.lo().p_base_mw; }),
+        fixed6<R>("p_base_hi_mw", "MW", [](const R& r) { return r.hi().p_base_mw; }),
+        fixed6<R>("u_up_lo_mw", "MW", [](const R& r) { return r.lo().u_up_mw; }),
+        fixed6<R>("u_up_hi_mw", "MW", [](const R& r) { return r.hi().u_up_mw; }),
+        fixed6<R>("u_down_lo_mw", "MW", [](const R& r) { return r.lo().u_down_mw; }),
+        fixed6<R>("u_down_hi_mw", "MW", [](const R& r) { return r.hi().u_down_mw; }),
+        fixed6<R>("e_up_lo_mwh", "MWh", [](const R& r) { return r.lo().e_up_mwh; }),
+        fixed6<R>("e_up_hi_mwh", "MWh", [](const R& r) { return r.hi().e_up_mwh; }),
+        fixed6<R>("e_down_lo_mwh", "MWh", [](const R& r) { return r.lo().e_down_mwh; }),
+        fixed6<R>("e_down_hi_mwh", "MWh", [](const R& r) { return r.hi().e_down_mwh; }),
+    };
+    return columns;
+}
+
+}  // namespace
 
 std::string battery_rows(const Scenario& s, const ModelRun& r) {
     std::string out;
     for (const AreaBattery& b : r.batteries)
-        for (int h = 0; h < kernels::HOURS_PER_DAY; ++h) {
-            const BatteryHour& v = b.value.hours[std::size_t(h)];
-            const BatteryHour& lo = b.lo.hours[std::size_t(h)];
-            const BatteryHour& hi = b.hi.hours[std::size_t(h)];
-            out += fmt::format(
-                "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.8f},{:.6f},{:.6f},{:.6f},{:.6f},"
-                "{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                csv_cell(s.areas[b.area]), b.month, h, v.p_base_mw, v.u_up_mw, v.u_down_mw,
-                v.e_up_mwh, v.e_down_mwh, b.value.alpha_per_h, lo.p_base_mw, hi.p_base_mw,
-                lo.u_up_mw, hi.u_up_mw, lo.u_down_mw, hi.u_down_mw, lo.e_up_mwh, hi.e_up_mwh,
-                lo.e_down_mwh, hi.e_down_mwh);
-        }
+        for (int h = 0; h < kernels::HOURS_PER_DAY; ++h)
+            append_row(out, battery_columns(), BatteryRow{s, b, h});
     return out;
 }
 
@@ -42,6 +71,37 @@ struct CheckGroup {
     int over_promises = 0;  // battery above the firm MW's lower bound
 };
 
+// One area, month, direction and window of the check.
+struct CheckRow {
+    const Scenario& s;
+    std::size_t area;
+    int month, direction, window_min;
+    const CheckGroup& g;
+
+    // Without a firm MW above zero there is no ratio: nan, as a table cell reads.
+    double ratio(double value) const { return g.ratios > 0 ? value : NAN; }
+    double mean_ratio() const { return g.ratios > 0 ? g.ratio_sum / g.ratios : NAN; }
+};
+
+const Columns<CheckRow>& check_columns() {
+    using R = CheckRow;
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.area]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.month; }),
+        key_label<R>("direction",
+                     [](const R& r) { return DIRECTION_KINDS[std::size_t(r.direction)].name; }),
+        key_integer<R>("window_min", "min", [](const R& r) { return r.window_min; }),
+        integer<R>("dispatches", "1", [](const R& r) { return r.g.dispatches; }),
+        integer<R>("ratios", "1", [](const R& r) { return r.g.ratios; }),
+        fixed6<R>("mean_ratio", "1", [](const R& r) { return r.mean_ratio(); }),
+        fixed6<R>("min_ratio", "1", [](const R& r) { return r.ratio(r.g.min_ratio); }),
+        fixed6<R>("max_ratio", "1", [](const R& r) { return r.ratio(r.g.max_ratio); }),
+        fixed6<R>("over_promise_share", "1",
+                  [](const R& r) { return double(r.g.over_promises) / r.g.dispatches; }),
+    };
+    return columns;
+}
+
 // The bound an over-promise is judged against: the firm MW's lower bound, or the firm MW
 // itself with a single replica (no interval).
 double firm_bound_mw(const DispatchResult& d) {
@@ -49,6 +109,15 @@ double firm_bound_mw(const DispatchResult& d) {
 }
 
 }  // namespace
+
+const std::vector<ColumnInfo>& battery_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(battery_columns());
+    return infos;
+}
+const std::vector<ColumnInfo>& battery_check_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(check_columns());
+    return infos;
+}
 
 std::string battery_check_rows(const Scenario& s, const ModelRun& r) {
     using Key = std::tuple<std::size_t, int, int, int>;  // area, month, direction, window
@@ -67,13 +136,7 @@ std::string battery_check_rows(const Scenario& s, const ModelRun& r) {
     std::string out;
     for (const auto& [key, g] : groups) {
         const auto [area, month, direction, window] = key;
-        // Without a firm MW above zero there is no ratio: nan, as a table cell reads.
-        const bool any = g.ratios > 0;
-        out +=
-            fmt::format("{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f}\n", csv_cell(s.areas[area]),
-                        month, DIRECTION_KINDS[std::size_t(direction)].name, window, g.dispatches,
-                        g.ratios, any ? g.ratio_sum / g.ratios : NAN, any ? g.min_ratio : NAN,
-                        any ? g.max_ratio : NAN, double(g.over_promises) / g.dispatches);
+        append_row(out, check_columns(), CheckRow{s, area, month, direction, window, g});
     }
     return out;
 }

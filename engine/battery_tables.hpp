@@ -6,10 +6,14 @@
 
 #include "model_run.hpp"
 #include "scenario.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 
-// The data rows; their columns are in output_tables.cpp.
+// The columns of battery.csv and battery_check.csv, declared in battery_tables.cpp.
+const std::vector<ColumnInfo>& battery_column_infos();
+const std::vector<ColumnInfo>& battery_check_column_infos();
+// Their data rows (without the header).
 std::string battery_rows(const Scenario& s, const ModelRun& r);
 std::string battery_check_rows(const Scenario& s, const ModelRun& r);
 

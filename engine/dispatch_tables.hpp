@@ -6,11 +6,16 @@
 
 #include "model_run.hpp"
 #include "scenario.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 
-// The data rows of dispatch.csv, dispatch_minutes.csv and products.csv; their columns are in
-// output_tables.cpp.
+// The columns of dispatch.csv, dispatch_minutes.csv and products.csv, declared in
+// dispatch_tables.cpp.
+const std::vector<ColumnInfo>& dispatch_column_infos();
+const std::vector<ColumnInfo>& dispatch_minutes_column_infos();
+const std::vector<ColumnInfo>& products_column_infos();
+// Their data rows (without the header).
 std::string dispatch_rows(const Scenario& s, const ModelRun& r);
 std::string dispatch_minute_rows(const Scenario& s, const ModelRun& r);
 std::string product_rows(const Scenario& s, const Inputs& in, const ModelRun& r);

@@ -6,10 +6,14 @@
 
 #include "model_run.hpp"
 #include "scenario.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 
-// The data rows of events.csv and activation.csv; their columns are in output_tables.cpp.
+// The columns of events.csv and activation.csv, declared in event_tables.cpp.
+const std::vector<ColumnInfo>& events_column_infos();
+const std::vector<ColumnInfo>& activation_column_infos();
+// Their data rows (without the header).
 std::string events_rows(const Scenario& s, const ModelRun& r);
 std::string activation_rows(const Scenario& s, const ModelRun& r);
 

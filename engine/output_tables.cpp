@@ -41,14 +41,12 @@ std::uint64_t dispatches_per_area_month(const Scenario& s) {
 
 const std::vector<OutputTable>& output_tables() {
     static const std::vector<OutputTable> tables{
-        {"profiles.csv", "area,month,minute,base_mw,max_mw,min_mw,base_se_mw,max_se_mw,min_se_mw",
+        {"profiles.csv", profiles_column_infos(),
          "power of the three operating conditions per minute with standard errors (1440 rows "
          "per area × month)",
          true, [](const TableContext& c) { return profiles_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * 1440; }, 90},
-        {"flexibility.csv",
-         "area,month,direction,window_min,start_min,flex_mw,raw_min_mw,flex_lo_mw,flex_hi_mw,"
-         "energy_mwh,flex_corrected_mw",
+        {"flexibility.csv", flexibility_column_infos(),
          "ΔP± per window and start (`up`/`down`): `flex_mw` the paper's estimate, `raw_min_mw` "
          "the unclipped minimum, `flex_corrected_mw` the bias-corrected estimate and "
          "`flex_lo_mw` … `flex_hi_mw` its 95 % interval",
@@ -58,9 +56,7 @@ const std::vector<OutputTable>& output_tables() {
                     std::uint64_t(1440 / s.start_step_min);
          },
          95},
-        {"subaggregates.csv",
-         "area,zone,class,month,nominal_mw,t0min_c,tsp_min_unclamped_c,tsp_min_c,duty_base,"
-         "duty_max,duty_min,cold_share_base,cold_share_max,cold_share_min",
+        {"subaggregates.csv", subaggregates_column_infos(),
          "per sub-aggregate (zone × class) and month: nominal power, T_0^min, set-points, duty "
          "and cold-episode shares",
          true,
@@ -69,29 +65,26 @@ const std::vector<OutputTable>& output_tables() {
              return area_months(s) * in.zones.size() * in.classes.size();
          },
          110},
-        {"energy.csv", "area,month,operating_condition,daily_energy_mwh,cold_episode_share",
+        {"energy.csv", energy_column_infos(),
          "daily energy and cold-episode share per operating condition", true,
          [](const TableContext& c) { return energy_rows(c.scenario, c.inputs, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * OPERATING_CONDITIONS; },
          45},
-        {"run.json", "",
+        {"run.json",
+         {},
          "version, every resolved parameter, seed, heaters, replicas, threads, kernel, wall "
          "seconds, SHA-256 of every input file",
-         false, [](const TableContext& c) { return run_json(c.scenario, c.inputs, c.run, c.info); },
-         [](const Scenario&, const Inputs& in) { return 2500 + 200 * in.classes.size(); }, 1},
-        {"battery.csv",
-         "area,month,hour,p_base_mw,u_up_mw,u_down_mw,e_up_mwh,e_down_mwh,alpha_per_h,"
-         "p_base_lo_mw,p_base_hi_mw,u_up_lo_mw,u_up_hi_mw,u_down_lo_mw,u_down_hi_mw,e_up_lo_mwh,"
-         "e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh",
+         false,
+         [](const TableContext& c) { return run_json(c.scenario, c.inputs, c.run, c.info); },
+         [](const Scenario&, const Inputs& in) { return 2500 + 200 * in.classes.size(); },
+         1},
+        {"battery.csv", battery_column_infos(),
          "the virtual battery per hour of the measured day (docs/model.md §22): base power, "
          "power limits (smallest over the hour), energy limits at the hour's start, leakage, "
          "each with its 95 % interval",
          true, [](const TableContext& c) { return battery_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 200},
-        {"events.csv",
-         "area,month,direction,start_min,window_min,potential_mw,delivered_mw,delivered_lo_mw,"
-         "delivered_hi_mw,delivered_mean_mw,window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,"
-         "recovery_min,net_energy_mwh,cold_share_base,cold_share_event,delivered_corrected_mw",
+        {"events.csv", events_column_infos(),
          "per activation event (with `[activation]`): delivered power (`delivered_mw`; "
          "`delivered_corrected_mw` bias-corrected, with its 95 % interval `delivered_lo_mw` … "
          "`delivered_hi_mw`) beside the potential ΔP±, window, rebound and net energies, "
@@ -99,8 +92,7 @@ const std::vector<OutputTable>& output_tables() {
          true, [](const TableContext& c) { return events_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * events_per_area_month(s); },
          160, has_events},
-        {"activation.csv",
-         "area,month,direction,start_min,window_min,minute,base_mw,event_mw,delta_mw,delta_se_mw",
+        {"activation.csv", activation_column_infos(),
          "per event and minute since τ (with `[activation]`): base and event power, their "
          "difference and its standard error",
          true, [](const TableContext& c) { return activation_rows(c.scenario, c.run); },
@@ -112,11 +104,7 @@ const std::vector<OutputTable>& output_tables() {
                     minutes;
          },
          70, has_events},
-        {"dispatch.csv",
-         "area,month,direction,start_min,window_min,rebound_cap,firm_mw,firm_lo_mw,firm_hi_mw,"
-         "open_loop_mw,potential_mw,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
-         "net_energy_mwh,stored_mwh_at_horizon,cold_share_base,cold_share_dispatch,horizon_min,"
-         "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw",
+        {"dispatch.csv", dispatch_column_infos(),
          "per dispatch (with `[dispatch]`): the firm MW the priority controller holds and its "
          "95 % interval, beside the open-loop step and the potential ΔP±; rebound, recovery, "
          "net and stored energy, cold shares (empty `rebound_cap`: free release); `battery_mw` the "
@@ -126,9 +114,7 @@ const std::vector<OutputTable>& output_tables() {
              return area_months(s) * dispatches_per_area_month(s);
          },
          190, has_dispatch},
-        {"dispatch_minutes.csv",
-         "area,month,direction,start_min,window_min,rebound_cap,minute,base_mw,dispatched_mw,"
-         "delta_mw,delta_se_mw",
+        {"dispatch_minutes.csv", dispatch_minutes_column_infos(),
          "per dispatch and minute since τ (with `[dispatch]`): base and dispatched power at the "
          "firm bid, their difference and its standard error",
          true, [](const TableContext& c) { return dispatch_minute_rows(c.scenario, c.run); },
@@ -141,9 +127,7 @@ const std::vector<OutputTable>& output_tables() {
                      s.dispatch_products.size() * 2 * 96 * 1440);
          },
          75, has_dispatch},
-        {"battery_check.csv",
-         "area,month,direction,window_min,dispatches,ratios,mean_ratio,min_ratio,max_ratio,"
-         "over_promise_share",
+        {"battery_check.csv", battery_check_column_infos(),
          "per area, month, direction and window (with `[dispatch]`): the battery's flat bid over "
          "the simulated firm MW, mean, smallest and largest (`max_ratio` the worst "
          "over-promise) over the dispatches whose firm MW is above 0 (`ratios` of them), and "
@@ -151,9 +135,7 @@ const std::vector<OutputTable>& output_tables() {
          "bound",
          true, [](const TableContext& c) { return battery_check_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) { return area_months(s) * 2 * 8; }, 70, has_dispatch},
-        {"products.csv",
-         "area,month,product,direction,qualified_mw,firm_lo_mw,binding_start_min,criterion,"
-         "rebound_peak_mw",
+        {"products.csv", products_column_infos(),
          "per product of `dispatch.products` and fleet direction: the MW the fleet qualifies "
          "for (the smallest firm lower bound over the product's starts, if at least its "
          "minimum), the binding start and criterion",
@@ -179,9 +161,13 @@ std::vector<const OutputTable*> output_tables_for(const Scenario& s) {
     return tables;
 }
 
+std::string table_header(const OutputTable& table) {
+    return header_names(table.columns);
+}
+
 std::string table_text(const OutputTable& table, const TableContext& context) {
     if (table.columns.empty()) return table.write(context);
-    return std::string(table.columns) + "\n" + table.write(context);
+    return table_header(table) + "\n" + table.write(context);
 }
 
 std::uint64_t estimated_output_bytes(const Scenario& s, const Inputs& in) {
@@ -195,7 +181,8 @@ std::string output_tables_markdown() {
     std::string out = "| file | columns | what |\n|---|---|---|\n";
     for (const OutputTable& t : output_tables())
         out += fmt::format("| `{}` | {} | {} |\n", t.name,
-                           t.columns.empty() ? "-" : fmt::format("`{}`", t.columns), t.description);
+                           t.columns.empty() ? "-" : fmt::format("`{}`", table_header(t)),
+                           t.description);
     return out;
 }
 

@@ -1,10 +1,11 @@
-// The one list of the files a run writes: name, columns, writer, size estimate and
-// description. Run, sweep (its combined tables), `ewhflex --help` and the README's output
-// table all come from it (tests/test_output_tables.cpp compares the README with it). To add an
-// output, add one entry to output_tables() in output_tables.cpp.
+// The one list of the files a run writes: name, columns (declared beside each table's writer),
+// writer, size estimate and description. Run, sweep (its combined tables), `ewhflex --help` and the
+// README's output table all come from it (tests/test_output_tables.cpp compares the README with
+// it). To add an output, add one entry to output_tables() in output_tables.cpp.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "model_run.hpp"
 #include "result_tables.hpp"
 #include "scenario.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 
@@ -25,8 +27,10 @@ struct TableContext {
 };
 
 struct OutputTable {
-    std::string_view name;         // file name in the output folder
-    std::string_view columns;      // the CSV header; empty for a file that is not a table
+    std::string_view name;  // file name in the output folder
+    // The table's columns, declared with their writers (table_columns.hpp); empty for a file
+    // that is not a table.
+    std::span<const ColumnInfo> columns;
     std::string_view description;  // one line, Markdown, for --help and the README
     bool combined;                 // a sweep writes a long table of it with case columns
     // The data rows of a table (without the header), or the whole content of another file.
@@ -44,6 +48,8 @@ std::vector<const OutputTable*> output_tables_for(const Scenario& s);
 // The entry named `name`; throws std::out_of_range if there is none.
 const OutputTable& output_table(std::string_view name);
 
+// The header line of `table` (its column names, without the line break).
+std::string table_header(const OutputTable& table);
 // The header line and the rows of `table` (or the file's content).
 std::string table_text(const OutputTable& table, const TableContext& context);
 

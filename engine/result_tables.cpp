@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "csv_write.hpp"
 #include "scenario_params.hpp"
 #include "sha256.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 namespace {
@@ -18,14 +18,141 @@ std::string clock(int minute) {
 
 }  // namespace
 
+namespace {
+
+struct ProfileRow {
+    const Scenario& s;
+    const AreaMonth& am;
+    int minute;
+};
+
+const Columns<ProfileRow>& profile_columns() {
+    using R = ProfileRow;
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
+        key_integer<R>("minute", "min", [](const R& r) { return r.minute; }),
+        fixed6<R>("base_mw", "MW", [](const R& r) { return r.am.profile_mw[BASE][r.minute]; }),
+        fixed6<R>("max_mw", "MW", [](const R& r) { return r.am.profile_mw[MAX][r.minute]; }),
+        fixed6<R>("min_mw", "MW", [](const R& r) { return r.am.profile_mw[MIN][r.minute]; }),
+        fixed6<R>("base_se_mw", "MW",
+                  [](const R& r) { return r.am.profile_se_mw[BASE][r.minute]; }),
+        fixed6<R>("max_se_mw", "MW", [](const R& r) { return r.am.profile_se_mw[MAX][r.minute]; }),
+        fixed6<R>("min_se_mw", "MW", [](const R& r) { return r.am.profile_se_mw[MIN][r.minute]; }),
+    };
+    return columns;
+}
+
+struct FlexRow {
+    const Scenario& s;
+    const AreaMonth& am;
+    const DirectionKind& d;
+    const FlexPoint& p;
+};
+
+const Columns<FlexRow>& flexibility_columns() {
+    using R = FlexRow;
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
+        key_label<R>("direction", [](const R& r) { return r.d.name; }),
+        key_integer<R>("window_min", "min", [](const R& r) { return r.p.window_min; }),
+        key_integer<R>("start_min", "min", [](const R& r) { return r.p.start_min; }),
+        fixed6<R>("flex_mw", "MW", [](const R& r) { return r.p.flex_mw; }),
+        fixed6<R>("raw_min_mw", "MW", [](const R& r) { return r.p.raw_min_mw; }),
+        fixed6<R>("flex_lo_mw", "MW", [](const R& r) { return r.p.flex_lo_mw(); }),
+        fixed6<R>("flex_hi_mw", "MW", [](const R& r) { return r.p.flex_hi_mw(); }),
+        fixed6<R>("energy_mwh", "MWh", [](const R& r) { return r.p.energy_mwh; }),
+        fixed6<R>("flex_corrected_mw", "MW", [](const R& r) { return r.p.flex_corrected_mw(); }),
+    };
+    return columns;
+}
+
+// One sub-aggregate (area, type) in one month.
+struct SubaggregateRow {
+    const Scenario& s;
+    const Inputs& in;
+    const ModelRun& r;
+    std::size_t area, type, month_index;
+    double nominal_mw;
+
+    const SetPoints& set_points() const {
+        return r.set_points.at(r.types[type].ewh_class, month_index);
+    }
+    const ConditionTally& tally(int kind) const { return r.tallies(type, month_index, kind); }
+};
+
+const Columns<SubaggregateRow>& subaggregate_columns() {
+    using R = SubaggregateRow;
+    // T_0^min and the set-points to 1e-4 degC, as the paper gives them.
+    const auto celsius4 = [](std::string_view name, auto get) {
+        return fixed<R>(name, "degC", 4, get);
+    };
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.area]; }),
+        key_label<R>("zone", [](const R& r) { return r.in.zones[r.r.types[r.type].zone]; }),
+        key_label<R>("class",
+                     [](const R& r) { return r.in.classes[r.r.types[r.type].ewh_class].name; }),
+        key_integer<R>("month", "", [](const R& r) { return r.s.months[r.month_index]; }),
+        fixed6<R>("nominal_mw", "MW", [](const R& r) { return r.nominal_mw; }),
+        celsius4("t0min_c", [](const R& r) { return r.set_points().t0min_c; }),
+        celsius4("tsp_min_unclamped_c", [](const R& r) { return r.set_points().min_unclamped_c; }),
+        celsius4("tsp_min_c", [](const R& r) { return r.set_points().min_c; }),
+        fixed6<R>("duty_base", "1", [](const R& r) { return mean_duty(r.tally(BASE), r.s); }),
+        fixed6<R>("duty_max", "1", [](const R& r) { return mean_duty(r.tally(MAX), r.s); }),
+        fixed6<R>("duty_min", "1", [](const R& r) { return mean_duty(r.tally(MIN), r.s); }),
+        fixed6<R>("cold_share_base", "1", [](const R& r) { return cold_share(r.tally(BASE)); }),
+        fixed6<R>("cold_share_max", "1", [](const R& r) { return cold_share(r.tally(MAX)); }),
+        fixed6<R>("cold_share_min", "1", [](const R& r) { return cold_share(r.tally(MIN)); }),
+    };
+    return columns;
+}
+
+// One operating condition of an area and month, its figures summed over the types.
+struct EnergyRow {
+    const Scenario& s;
+    const AreaMonth& am;
+    int condition;
+    double energy_mwh, cold_episode_share;
+};
+
+const Columns<EnergyRow>& energy_columns() {
+    using R = EnergyRow;
+    static const Columns<R> columns{
+        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
+        key_label<R>("operating_condition",
+                     [](const R& r) { return CONDITION_KINDS[std::size_t(r.condition)].name; }),
+        fixed6<R>("daily_energy_mwh", "MWh", [](const R& r) { return r.energy_mwh; }),
+        fixed6<R>("cold_episode_share", "1", [](const R& r) { return r.cold_episode_share; }),
+    };
+    return columns;
+}
+
+}  // namespace
+
+const std::vector<ColumnInfo>& profiles_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(profile_columns());
+    return infos;
+}
+const std::vector<ColumnInfo>& flexibility_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(flexibility_columns());
+    return infos;
+}
+const std::vector<ColumnInfo>& subaggregates_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(subaggregate_columns());
+    return infos;
+}
+const std::vector<ColumnInfo>& energy_column_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(energy_columns());
+    return infos;
+}
+
 std::string profiles_rows(const Scenario& s, const ModelRun& r) {
     std::string out;
     for (const AreaMonth& am : r.area_months)
         for (int m = 0; m < kernels::MINUTES_PER_DAY; ++m)
-            out += fmt::format(
-                "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", csv_cell(s.areas[am.area]),
-                am.month, m, am.profile_mw[BASE][m], am.profile_mw[MAX][m], am.profile_mw[MIN][m],
-                am.profile_se_mw[BASE][m], am.profile_se_mw[MAX][m], am.profile_se_mw[MIN][m]);
+            append_row(out, profile_columns(), ProfileRow{s, am, m});
     return out;
 }
 
@@ -34,10 +161,7 @@ std::string flexibility_rows(const Scenario& s, const ModelRun& r) {
     for (const AreaMonth& am : r.area_months)
         for (const DirectionKind& d : DIRECTION_KINDS)
             for (const FlexPoint& p : am.flex[std::size_t(d.direction)])
-                out += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                                   csv_cell(s.areas[am.area]), am.month, d.name, p.window_min,
-                                   p.start_min, p.flex_mw, p.raw_min_mw, p.flex_lo_mw(),
-                                   p.flex_hi_mw(), p.energy_mwh, p.flex_corrected_mw());
+                append_row(out, flexibility_columns(), FlexRow{s, am, d, p});
     return out;
 }
 
@@ -47,21 +171,9 @@ std::string subaggregates_rows(const Scenario& s, const Inputs& in, const ModelR
         for (std::size_t t = 0; t < r.types.size(); ++t) {
             const double nominal = r.nominal_mw(Eigen::Index(a), Eigen::Index(t));
             if (nominal <= 0.0) continue;  // the area has no heaters of this zone
-            const SubaggregateType& type = r.types[t];
-            for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
-                const SetPoints& sp = r.set_points.at(type.ewh_class, mi);
-                const auto tally = [&](int kind) -> const ConditionTally& {
-                    return r.tallies(t, mi, kind);
-                };
-                out += fmt::format(
-                    "{},{},{},{},{:.6f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
-                    "{:.6f}\n",
-                    csv_cell(s.areas[a]), csv_cell(in.zones[type.zone]),
-                    csv_cell(in.classes[type.ewh_class].name), s.months[mi], nominal, sp.t0min_c,
-                    sp.min_unclamped_c, sp.min_c, mean_duty(tally(BASE), s),
-                    mean_duty(tally(MAX), s), mean_duty(tally(MIN), s), cold_share(tally(BASE)),
-                    cold_share(tally(MAX)), cold_share(tally(MIN)));
-            }
+            for (std::size_t mi = 0; mi < s.months.size(); ++mi)
+                append_row(out, subaggregate_columns(),
+                           SubaggregateRow{s, in, r, a, t, mi, nominal});
         }
     return out;
 }
@@ -82,9 +194,8 @@ std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r) 
                 episodes += heaters * double(r.tallies(t, mi, oc).episodes);
                 cold += heaters * double(r.tallies(t, mi, oc).cold_episodes);
             }
-            out += fmt::format("{},{},{},{:.6f},{:.6f}\n", csv_cell(s.areas[am.area]), am.month,
-                               CONDITION_KINDS[std::size_t(oc)].name, energy_mwh,
-                               episodes > 0.0 ? cold / episodes : 0.0);
+            append_row(out, energy_columns(),
+                       EnergyRow{s, am, oc, energy_mwh, episodes > 0.0 ? cold / episodes : 0.0});
         }
     }
     return out;

@@ -6,6 +6,7 @@
 #include "inputs.hpp"
 #include "model_run.hpp"
 #include "scenario.hpp"
+#include "table_columns.hpp"
 
 namespace ewhflex {
 
@@ -17,7 +18,12 @@ struct RunInfo {
     int ranks = 1;  // processes the simulations were spread over (cluster.hpp)
 };
 
-// The data rows of the tables; their names and columns are in output_tables.cpp.
+// The columns of the tables, each declared once in result_tables.cpp with its accessor.
+const std::vector<ColumnInfo>& profiles_column_infos();
+const std::vector<ColumnInfo>& flexibility_column_infos();
+const std::vector<ColumnInfo>& subaggregates_column_infos();
+const std::vector<ColumnInfo>& energy_column_infos();
+// The data rows of the tables (without the header); their file names are in output_tables.cpp.
 std::string profiles_rows(const Scenario& s, const ModelRun& r);
 std::string flexibility_rows(const Scenario& s, const ModelRun& r);
 std::string subaggregates_rows(const Scenario& s, const Inputs& in, const ModelRun& r);

@@ -407,7 +407,7 @@ std::vector<std::string> write_combined_tables(const Sweep& sweep, OutputDir& to
     written.front().append(columns + "\n");
     for (const OutputTable* t : tables) {
         written.emplace_back(top.open_staged(std::string(t->name)));
-        written.back().append(columns + "," + std::string(t->columns) + "\n");
+        written.back().append(columns + "," + table_header(*t) + "\n");
     }
     for (std::size_t index = 0; index < sweep.size(); ++index) {
         const SweepCase c = sweep.build(index);
