@@ -6,7 +6,7 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 set(package_dir ${CMAKE_BINARY_DIR}/python/ewhflex)
 pybind11_add_module(ewhflex_python MODULE NO_EXTRAS
   src/module.cpp src/interruptible.cpp src/py_arguments.cpp src/py_battery.cpp src/py_run.cpp
-  src/py_scenario.cpp)
+  src/py_scenario.cpp src/py_tables.cpp)
 set_target_properties(ewhflex_python PROPERTIES
   OUTPUT_NAME _ewhflex LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(ewhflex_python PRIVATE ewhflex_engine tomlplusplus::tomlplusplus)

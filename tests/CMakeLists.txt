@@ -24,6 +24,7 @@ add_executable(ewhflex_tests
   test_rounding.cpp
   test_text_helpers.cpp
   test_output_tables.cpp
+  test_table_columns.cpp
   test_hardening.cpp
   test_battery.cpp
   test_dispatch.cpp

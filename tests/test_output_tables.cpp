@@ -91,8 +91,8 @@ TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
             std::istringstream lines(text);
             std::string line;
             std::getline(lines, line);
-            EXPECT_EQ(line, t.columns);
-            const auto cells = std::count(t.columns.begin(), t.columns.end(), ',') + 1;
+            EXPECT_EQ(line, table_header(t));
+            const auto cells = std::ptrdiff_t(t.columns.size());
             std::uint64_t rows = 0;
             while (std::getline(lines, line)) {
                 ++rows;

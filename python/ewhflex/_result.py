@@ -8,27 +8,20 @@ import warnings
 from . import _ewhflex
 from .plot._manifest import MANIFEST, listed_names, manifest_problem
 
-# Units of a column or variable, by the end of its name (the columns are defined in
-# docs/model.md §9 Aggregation, §10 Flexibility, §16 Monte Carlo uncertainty and the extra
-# outputs, §19 Activation events and §20-§21 dispatches and products). Duties and shares are
-# fractions ("1") whatever their suffix: duty_min is the duty cycle under the minimum
-# condition, not minutes. rebound_cap is a share of the bid, candidate_passes a count and
-# measured_day the measured day (from 0) of a dispatch's smallest firm MW.
-_UNIT_SUFFIXES = (("_mwh", "MWh"), ("_mw", "MW"), ("_c", "degC"), ("_min", "min"))
-_UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
-          "candidate_passes": "1", "measured_day": "d", "criterion": None,
-          "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h",
-          "dispatches": "1", "ratios": "1", "mean_ratio": "1", "min_ratio": "1",
-          "max_ratio": "1"}
-# The columns a row is about (its dimensions), wherever a table has them in front.
-_KEY_COLUMNS = ("case", "area", "zone", "class", "month", "hour", "operating_condition", "product",
-                "direction", "start_min", "window_min", "rebound_cap", "minute")
+# The engine's declaration of every table's columns (engine/table_columns.hpp): name, unit,
+# format and whether a row is about it. A column's name means the same in every table (a test
+# of the engine checks it), so the units, keys and labels below are by name. The columns are
+# defined in docs/model.md §9 Aggregation, §10 Flexibility, §16 Monte Carlo uncertainty and
+# the extra outputs, §19 Activation events, §20-§21 dispatches and products, §22 the battery.
+_COLUMNS = {c["name"]: c for columns in _ewhflex.output_columns().values() for c in columns}
+# The columns a row is about (its dimensions), wherever a table has them in front; a sweep
+# puts its `case` in front of them.
+_KEY_COLUMNS = ("case",) + tuple(n for n, c in _COLUMNS.items() if c["key"])
 # Columns of names: read as strings, so that an area called "nan", "NA" or "1" stays a name.
-_LABEL_COLUMNS = ("area", "zone", "class", "operating_condition", "product", "direction",
-                  "criterion")
+_LABEL_COLUMNS = tuple(n for n, c in _COLUMNS.items() if c["format"] == "label")
 # Value columns whose empty cell is missing: the engine writes free release (no rebound cap)
 # as an empty rebound_cap (docs/model.md §20), read as NaN.
-_EMPTY_IS_MISSING = ("rebound_cap",)
+_EMPTY_IS_MISSING = tuple(n for n, c in _COLUMNS.items() if c["format"] == "optional")
 # Dimension names for the key columns of the tables.
 _DIM_NAMES = {"window_min": "window", "start_min": "start"}
 # The tables of a run in groups, one Dataset each. The activation events have their own: their
@@ -47,11 +40,8 @@ _HOUR_MEANING = "hour of the measured day"
 
 
 def _units(name):
-    if name in _UNITS:
-        return _UNITS[name]
-    if name.startswith("duty_") or "share" in name:
-        return "1"
-    return next((unit for suffix, unit in _UNIT_SUFFIXES if name.endswith(suffix)), None)
+    """The declared unit of a column (None for a name, a month or a sweep's case)."""
+    return _COLUMNS[name]["unit"] if name in _COLUMNS else None
 
 
 def _input_error(where, message):

@@ -12,6 +12,7 @@
 #include "py_battery.hpp"
 #include "py_run.hpp"
 #include "py_scenario.hpp"
+#include "py_tables.hpp"
 
 namespace py = pybind11;
 
@@ -75,4 +76,5 @@ PYBIND11_MODULE(_ewhflex, m) {
     ewhflex::python::bind_scenario(m);
     ewhflex::python::bind_run(m);
     ewhflex::python::bind_battery(m);
+    ewhflex::python::bind_tables(m);
 }

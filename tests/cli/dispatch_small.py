@@ -5,8 +5,9 @@
 
 Runs Sicily, one month, 128 heaters, 3 replicas, two windows at two starts, both directions,
 a product file of its own and the fcr preset, and checks dispatch.csv, dispatch_minutes.csv
-and products.csv: their headers, one row per dispatch in the documented order (area, month,
-direction up first, start, window), lo <= firm <= hi and firm >= 0, the bid held at every
+and products.csv: their headers hold the columns read, one row per dispatch in the
+documented order (area, month, direction up first, start, window), lo <= firm <= hi and
+firm >= 0, the bid held at every
 minute of the window, the minutes 0 .. window + horizon - 1, and the products' rows (the fcr
 preset not_resolvable, never qualified). Python 3 standard library only.
 """
@@ -19,15 +20,14 @@ import sys
 import tempfile
 from pathlib import Path
 
-DISPATCH_HEADER = (
-    "area,month,direction,start_min,window_min,rebound_cap,firm_mw,firm_lo_mw,firm_hi_mw,"
-    "open_loop_mw,potential_mw,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
-    "net_energy_mwh,stored_mwh_at_horizon,cold_share_base,cold_share_dispatch,horizon_min,"
-    "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw")
-MINUTES_HEADER = ("area,month,direction,start_min,window_min,rebound_cap,minute,base_mw,"
-                  "dispatched_mw,delta_mw,delta_se_mw")
-PRODUCTS_HEADER = ("area,month,product,direction,qualified_mw,firm_lo_mw,binding_start_min,"
-                   "criterion,rebound_peak_mw")
+# The columns the checks read (the whole header and its order are the engine's declaration,
+# checked by tests/test_output_tables.cpp).
+DISPATCH_COLUMNS = {"area", "month", "direction", "start_min", "window_min", "rebound_cap",
+                    "firm_mw", "firm_lo_mw", "firm_hi_mw", "horizon_min"}
+MINUTES_COLUMNS = {"area", "month", "direction", "start_min", "window_min", "rebound_cap",
+                   "minute", "base_mw", "dispatched_mw", "delta_mw"}
+PRODUCTS_COLUMNS = {"area", "month", "product", "direction", "qualified_mw", "firm_lo_mw",
+                    "binding_start_min", "criterion"}
 HORIZON = 120
 STARTS = [180, 1080]
 WINDOWS = [30, 60]
@@ -75,12 +75,13 @@ hot_water_share = "{data}/hot_water/en12831_3_zero_01_05.csv"
 """
 
 
-def read(path: Path, header: str) -> list[dict[str, str]]:
+def read(path: Path, needed: set[str]) -> list[dict[str, str]]:
     if not path.is_file():
         raise AssertionError(f"{path.name} was not written")
-    first = path.read_text().splitlines()[0]
-    if first != header:
-        raise AssertionError(f"{path.name} header is {first!r}, expected {header!r}")
+    header = path.read_text().splitlines()[0].split(",")
+    missing = sorted(needed - set(header))
+    if missing:
+        raise AssertionError(f"{path.name} header {header} lacks the columns {missing}")
     with path.open(newline="") as f:
         return list(csv.DictReader(f))
 
@@ -176,9 +177,9 @@ def main() -> int:
             print(f"FAIL: exit {run.returncode}\n{run.stderr}")
             return 1
         try:
-            dispatch = read(out / "dispatch.csv", DISPATCH_HEADER)
-            minutes = read(out / "dispatch_minutes.csv", MINUTES_HEADER)
-            products = read(out / "products.csv", PRODUCTS_HEADER)
+            dispatch = read(out / "dispatch.csv", DISPATCH_COLUMNS)
+            minutes = read(out / "dispatch_minutes.csv", MINUTES_COLUMNS)
+            products = read(out / "products.csv", PRODUCTS_COLUMNS)
         except AssertionError as e:
             print(f"FAIL: {e}")
             return 1

@@ -14,6 +14,7 @@ import xarray as xr
 
 import ewhflex
 import ewhflex.plot
+from declared_columns import DECLARED, check_tables_are_declared
 
 # One area, one month, a few heaters: one run shared by the module.
 SCENARIO = """\
@@ -31,29 +32,6 @@ horizon_min = 60
 products = ["uvam_evening", "fcr"]
 """
 TABLES = ("dispatch", "dispatch_minutes", "products")
-INTEGERS = {"dispatch": ("month", "start_min", "window_min", "recovery_min", "horizon_min",
-                         "measured_day", "candidate_passes"),
-            "dispatch_minutes": ("month", "start_min", "window_min", "minute"),
-            "products": ("month",)}
-LABELS = ("area", "direction", "product", "criterion")
-# Every value column with its unit (None: a name); the key columns are the leading others.
-UNITS = {
-    "dispatch": dict(firm_mw="MW", firm_lo_mw="MW", firm_hi_mw="MW", open_loop_mw="MW",
-                     potential_mw="MW", rebound_peak_mw="MW", rebound_energy_mwh="MWh",
-                     recovery_min="min", net_energy_mwh="MWh", stored_mwh_at_horizon="MWh",
-                     cold_share_base="1", cold_share_dispatch="1", horizon_min="min",
-                     firm_replica_mean_mw="MW", measured_day="d", candidate_passes="1",
-                     battery_mw="MW"),
-    "dispatch_minutes": dict(base_mw="MW", dispatched_mw="MW", delta_mw="MW",
-                             delta_se_mw="MW"),
-    "products": dict(qualified_mw="MW", firm_lo_mw="MW", binding_start_min="min",
-                     criterion=None, rebound_peak_mw="MW"),
-    "battery_check": dict(dispatches="1", ratios="1", mean_ratio="1", min_ratio="1",
-                          max_ratio="1", over_promise_share="1"),
-}
-GROUP = {"dispatch": "dispatch", "dispatch_minutes": "dispatch", "products": "products",
-         "battery_check": "battery"}
-
 
 @pytest.fixture(scope="module")
 def dispatch_toml(tmp_path_factory):
@@ -89,10 +67,11 @@ def test_the_frames_are_the_csv_values(dispatch_result, table):
     assert len(df) == len(rows) > 0
     for column in df.columns:
         assert all(cell_equals(v, r[column]) for v, r in zip(df[column], rows)), column
-    for column in INTEGERS[table]:
-        assert df[column].dtype == np.int64, column
-    for column in set(LABELS) & set(df.columns):
-        assert all(isinstance(v, str) for v in df[column]), column
+    for c in DECLARED[table]:
+        if c["format"] == "integer":
+            assert df[c["name"]].dtype == np.int64, c["name"]
+        if c["format"] == "label":
+            assert all(isinstance(v, str) for v in df[c["name"]]), c["name"]
     assert getattr(dispatch_result, table).equals(df)
 
 
@@ -111,15 +90,8 @@ def test_free_release_is_nan_and_the_products_name_their_criterion(dispatch_resu
 def test_every_dispatch_column_has_its_unit(dispatch_result):
     r = dispatch_result
     assert r.groups == ["run", "battery", "dispatch", "products"]
-    datasets = {g: r.to_xarray(g) for g in ("dispatch", "products", "battery")}
-    for table, units in UNITS.items():
-        df = r.table(table)
-        keys = [c for c in df.columns if c not in units]
-        assert keys == list(df.columns[:len(keys)]), table  # every value column is listed
-        ds = datasets[GROUP[table]]
-        for column, unit in units.items():
-            assert ds[column].attrs.get("units") == unit, (table, column)
-    ds = datasets["dispatch"]
+    check_tables_are_declared(r, TABLES + ("battery_check",))
+    ds = r.to_xarray("dispatch")
     assert ds.rebound_cap.attrs["units"] == "1" and ds.start.attrs["units"] == "min"
     assert ds.minute.attrs["long_name"] == "minute since the dispatch's start"
 

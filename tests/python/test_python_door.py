@@ -14,6 +14,7 @@ import xarray as xr
 
 import ewhflex
 from conftest import run_cli
+from declared_columns import check_tables_are_declared
 
 ACTIVATION = os.path.join(ewhflex.data_dir(), "scenarios", "activation.toml")
 TABLES = ("profiles", "flexibility", "subaggregates", "energy", "battery", "events",
@@ -406,47 +407,9 @@ def test_an_event_sweep_has_a_dataset_per_group(activation_toml, tmp_path):
 
 # --- 5. Units of every column, results equal to the CLI's -----------------------------------
 
-# Every column of every table with its unit, as README "Outputs" and docs/model.md define it
-# (none: a key or a label). Duties and shares are fractions.
-UNITS = {
-    "profiles": dict(base_mw="MW", max_mw="MW", min_mw="MW", base_se_mw="MW", max_se_mw="MW",
-                     min_se_mw="MW"),
-    "flexibility": dict(flex_mw="MW", raw_min_mw="MW", flex_lo_mw="MW", flex_hi_mw="MW",
-                        energy_mwh="MWh", flex_corrected_mw="MW"),
-    "subaggregates": dict(nominal_mw="MW", t0min_c="degC", tsp_min_unclamped_c="degC",
-                          tsp_min_c="degC", duty_base="1", duty_max="1", duty_min="1",
-                          cold_share_base="1", cold_share_max="1", cold_share_min="1"),
-    "energy": dict(daily_energy_mwh="MWh", cold_episode_share="1"),
-    "battery": dict(p_base_mw="MW", u_up_mw="MW", u_down_mw="MW", e_up_mwh="MWh",
-                    e_down_mwh="MWh", alpha_per_h="1/h", p_base_lo_mw="MW", p_base_hi_mw="MW",
-                    u_up_lo_mw="MW", u_up_hi_mw="MW", u_down_lo_mw="MW", u_down_hi_mw="MW",
-                    e_up_lo_mwh="MWh", e_up_hi_mwh="MWh", e_down_lo_mwh="MWh",
-                    e_down_hi_mwh="MWh"),
-    "events": dict(potential_mw="MW", delivered_mw="MW", delivered_lo_mw="MW",
-                   delivered_hi_mw="MW", delivered_mean_mw="MW", window_energy_mwh="MWh",
-                   rebound_peak_mw="MW", rebound_energy_mwh="MWh", recovery_min="min",
-                   net_energy_mwh="MWh", cold_share_base="1", cold_share_event="1",
-                   delivered_corrected_mw="MW"),
-    "activation": dict(base_mw="MW", event_mw="MW", delta_mw="MW", delta_se_mw="MW"),
-}
-GROUP_OF = {"events": "events", "activation": "events", "battery": "battery"}
-COORDINATE_UNITS = {"minute": "min", "window": "min", "start": "min", "hour": "h"}
-
-
 def test_every_column_has_its_unit(activation_result):
-    r = activation_result
-    datasets = {g: r.to_xarray(g) for g in r.groups}
-    for table, units in UNITS.items():
-        df = r.table(table)
-        keys = [c for c in df.columns if c not in units]
-        assert keys == list(df.columns[:len(keys)]), table  # every value column is listed
-        ds = datasets[GROUP_OF.get(table, "run")]
-        for column, unit in units.items():
-            assert ds[column].attrs.get("units") == unit, (table, column)
-    for ds in datasets.values():
-        for coordinate, unit in COORDINATE_UNITS.items():
-            if coordinate in ds.coords:
-                assert ds[coordinate].attrs["units"] == unit
+    check_tables_are_declared(activation_result, TABLES)
+    for ds in (activation_result.to_xarray(g) for g in activation_result.groups):
         assert "units" not in ds.area.attrs and "units" not in ds.month.attrs
 
 
