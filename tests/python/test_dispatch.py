@@ -139,7 +139,10 @@ def test_netcdf_has_the_dispatch_groups(dispatch_result, tmp_path, subset):
         xr.testing.assert_identical(back, result.to_xarray(group))
     if subset == "grid only":
         with xr.open_dataset(path, group="dispatch") as back:
-            for name in INTEGERS["dispatch"][3:]:  # integers where nothing is missing
+            integers = [c["name"] for c in DECLARED["dispatch"]
+                        if c["format"] == "integer" and not c["key"]]
+            assert "candidate_passes" in integers
+            for name in integers:  # integers where nothing is missing
                 assert back[name].dtype == np.int64, name
             row = result.dispatch.iloc[-1]
             at = back.sel(direction=row.direction, start=row.start_min,
