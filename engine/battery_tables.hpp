@@ -3,10 +3,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "column_info.hpp"
 #include "model_run.hpp"
 #include "scenario.hpp"
-#include "table_columns.hpp"
 
 namespace ewhflex {
 

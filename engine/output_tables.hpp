@@ -10,11 +10,11 @@
 #include <string_view>
 #include <vector>
 
+#include "column_info.hpp"
 #include "inputs.hpp"
 #include "model_run.hpp"
 #include "result_tables.hpp"
 #include "scenario.hpp"
-#include "table_columns.hpp"
 
 namespace ewhflex {
 

@@ -2,11 +2,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "column_info.hpp"
 #include "inputs.hpp"
 #include "model_run.hpp"
 #include "scenario.hpp"
-#include "table_columns.hpp"
 
 namespace ewhflex {
 
