@@ -112,12 +112,10 @@ double firm_bound_mw(const DispatchResult& d) {
 }  // namespace
 
 const std::vector<ColumnInfo>& battery_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(battery_columns());
-    return infos;
+    return declared_infos<battery_columns>();
 }
 const std::vector<ColumnInfo>& battery_check_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(check_columns());
-    return infos;
+    return declared_infos<check_columns>();
 }
 
 std::string battery_check_rows(const Scenario& s, const ModelRun& r) {

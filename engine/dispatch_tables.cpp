@@ -119,16 +119,13 @@ const Columns<ProductRow>& product_columns() {
 }  // namespace
 
 const std::vector<ColumnInfo>& dispatch_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(dispatch_columns());
-    return infos;
+    return declared_infos<dispatch_columns>();
 }
 const std::vector<ColumnInfo>& dispatch_minutes_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(dispatch_minute_columns());
-    return infos;
+    return declared_infos<dispatch_minute_columns>();
 }
 const std::vector<ColumnInfo>& products_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(product_columns());
-    return infos;
+    return declared_infos<product_columns>();
 }
 
 std::string dispatch_rows(const Scenario& s, const ModelRun& r) {

@@ -84,12 +84,10 @@ const Columns<EventMinuteRow>& activation_columns() {
 }  // namespace
 
 const std::vector<ColumnInfo>& events_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(event_columns());
-    return infos;
+    return declared_infos<event_columns>();
 }
 const std::vector<ColumnInfo>& activation_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(activation_columns());
-    return infos;
+    return declared_infos<activation_columns>();
 }
 
 std::string events_rows(const Scenario& s, const ModelRun& r) {

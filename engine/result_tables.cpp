@@ -132,20 +132,16 @@ const Columns<EnergyRow>& energy_columns() {
 }  // namespace
 
 const std::vector<ColumnInfo>& profiles_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(profile_columns());
-    return infos;
+    return declared_infos<profile_columns>();
 }
 const std::vector<ColumnInfo>& flexibility_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(flexibility_columns());
-    return infos;
+    return declared_infos<flexibility_columns>();
 }
 const std::vector<ColumnInfo>& subaggregates_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(subaggregate_columns());
-    return infos;
+    return declared_infos<subaggregate_columns>();
 }
 const std::vector<ColumnInfo>& energy_column_infos() {
-    static const std::vector<ColumnInfo> infos = column_infos(energy_columns());
-    return infos;
+    return declared_infos<energy_columns>();
 }
 
 std::string profiles_rows(const Scenario& s, const ModelRun& r) {

@@ -81,6 +81,14 @@ std::vector<ColumnInfo> column_infos(const Columns<Row>& columns) {
     return infos;
 }
 
+// The infos of the columns that `declare` returns, formed once: what a table's
+// *_column_infos() returns for the registry.
+template <auto declare>
+const std::vector<ColumnInfo>& declared_infos() {
+    static const std::vector<ColumnInfo> infos = column_infos(declare());
+    return infos;
+}
+
 // Appends one cell as `info` formats it; throws std::bad_variant_access when the accessor
 // returns another kind of value than its format writes (a declaration error the tests meet).
 inline void append_cell(std::string& out, const ColumnInfo& info, const CellValue& value) {
