@@ -3,13 +3,18 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "column_info.hpp"
 #include "model_run.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
 
-// The data rows; their columns are in output_tables.cpp.
+// The columns of battery.csv and battery_check.csv, declared in battery_tables.cpp.
+const std::vector<ColumnInfo>& battery_column_infos();
+const std::vector<ColumnInfo>& battery_check_column_infos();
+// Their data rows (without the header).
 std::string battery_rows(const Scenario& s, const ModelRun& r);
 std::string battery_check_rows(const Scenario& s, const ModelRun& r);
 
