@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <map>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
@@ -166,6 +167,9 @@ struct Working {
           stats(types, bins),
           switched(types) {}
     CandidateTrace trace;
+    // From this minute on the controller no longer switches: the base from 0, a bid from the
+    // window's end under free release, never under a cap.
+    int free_from = 0;
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::uint64_t> marks;  // lanes of the crossing bin switched this minute
     std::vector<std::uint32_t> codes;  // [block * 64 + lane]: code_of from the last count
@@ -199,6 +203,9 @@ class Pass {
         for (CandidateTrace& t : traces) {
             work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
             Working& w = work_.back();
+            w.free_from = !w.trace.controlled      ? 0
+                          : plan.rebound_cap < 0.0 ? std::min(plan.window, plan.length)
+                                                   : plan.length;
             for (std::size_t b = 0; b < blocks_.size(); ++b) {
                 w.state[b] = blocks_[b].block->state;
                 // Episodes from the start on, for the cold shares of the dispatch.
@@ -218,14 +225,21 @@ class Pass {
         for (int t = 0; t < plan_.length; ++t) {
             bool any = false;
             for (Working& w : work_)
-                if (w.alive) {
+                if (controlled(w, t)) {
                     decide(w, t);
                     any = any || w.alive;
                 }
             if (!any) break;
-            gather();
+            gather(t);
             step(t);
         }
+        // The candidates the controller no longer switches, to the pass's end, grouped by the
+        // minute they were left at.
+        std::map<int, std::vector<Working*>> free;
+        for (Working& w : work_)
+            if (w.alive && int(w.trace.power_mw.size()) < plan_.length)
+                free[int(w.trace.power_mw.size())].push_back(&w);
+        for (const auto& [from, group] : free) step_free(group, from);
         std::vector<CandidateTrace> out;
         for (Working& w : work_) {
             finish(w);
@@ -235,6 +249,9 @@ class Pass {
     }
 
   private:
+    // Whether minute t of the candidate is stepped minute by minute, under the controller.
+    static bool controlled(const Working& w, int t) { return w.alive && t < w.free_from; }
+
     using Scratch = std::vector<float, xsimd::aligned_allocator<float, 64>>;
     struct ThreadScratch {
         Scratch rows = Scratch(std::size_t(MINUTES_PER_DAY) * BLOCK_HEATERS, 0.0f);
@@ -242,6 +259,11 @@ class Pass {
         std::vector<kernels::BlockCondition> conditions;
         std::vector<Stats> stats;
         std::vector<std::vector<std::uint64_t>> contenders;
+        // step_free's: dense rows of the dispatch day, on counts per candidate of the group and
+        // dispatch-day minute, and the heaters on per (candidate, type, minute since `from`).
+        Scratch day_rows;
+        std::vector<std::int32_t> day_on;
+        std::vector<std::int64_t> free_on;
     };
     ThreadScratch& scratch() {
         ThreadScratch& s = scratch_.local();
@@ -265,7 +287,7 @@ class Pass {
         for_each_block([&](std::size_t b) {
             ThreadScratch& s = scratch();
             for (std::size_t c = 0; c < work_.size(); ++c)
-                if (work_[c].alive) count_block(c, b, s);
+                if (controlled(work_[c], 0)) count_block(c, b, s);
         });
         reduce_stats();
     }
@@ -357,16 +379,16 @@ class Pass {
     }
 
     // The crossing bins' heaters, sorted in priority order and switched one by one.
-    void gather() {
+    void gather(int t) {
         bool needed = false;
-        for (const Working& w : work_) needed = needed || (w.alive && w.gather);
+        for (const Working& w : work_) needed = needed || (controlled(w, t) && w.gather);
         if (needed) {
             for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
                 const int active = blocks_[b].block->households.active_heaters;
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
-                    if (!w.alive || !w.gather) continue;
+                    if (!controlled(w, t) || !w.gather) continue;
                     const float* theta = w.state[b].theta_c;
                     const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
                     const std::uint32_t want = code_of(w.action, w.crossing);
@@ -378,7 +400,7 @@ class Pass {
         }
         for (std::size_t c = 0; c < work_.size(); ++c) {
             Working& w = work_[c];
-            if (!w.alive) continue;
+            if (!controlled(w, t)) continue;
             if (w.gather) switch_crossing(w, c);
             settle(w);
         }
@@ -492,7 +514,7 @@ class Pass {
             flow_at_[b] = at;
             for (std::size_t c = 0; c < work_.size(); ++c) {
                 Working& w = work_[c];
-                if (!w.alive) continue;
+                if (!controlled(w, t)) continue;
                 kernels::ThermalBlock& st = w.state[b];
                 if (w.action != 0) apply(w, b, st, active);
                 s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
@@ -501,9 +523,62 @@ class Pass {
                                s.conditions.data(), int(s.conditions.size()));
             if (more)
                 for (std::size_t c = 0; c < work_.size(); ++c)
-                    if (work_[c].alive) count_block(c, b, s);
+                    if (controlled(work_[c], t + 1)) count_block(c, b, s);
         });
         if (more) reduce_stats();
+    }
+
+    // Minutes [from, length) of candidates the controller no longer switches, block by block
+    // as the kernels step a run (a call per day and block for the whole group, no stats): the
+    // same bits as minute by minute, since call boundaries do not change them and the kernels'
+    // on counts are the heaters on that Stats counts. The power limit is not formed there.
+    void step_free(const std::vector<Working*>& group, int from) {
+        const int first = start_ + from, last = start_ + plan_.length;  // dispatch-day minutes
+        const std::size_t minutes = std::size_t(plan_.length - from), types = fleet_.types.size();
+        const std::size_t per_candidate = types * minutes;
+        for_each_block([&](std::size_t b) {
+            ThreadScratch& s = scratch();
+            if (s.day_rows.empty()) {
+                s.day_rows.assign(std::size_t(DISPATCH_DAY_MINUTES) * BLOCK_HEATERS, 0.0f);
+                s.day_on.assign(std::size_t(DISPATCH_DAY_MINUTES) * work_.size(), 0);
+            }
+            // Zero from the last call's sum below, or new.
+            if (s.free_on.size() != per_candidate * group.size())
+                s.free_on.assign(per_candidate * group.size(), 0);
+            const BlockRef& ref = blocks_[b];
+            float* rows = s.day_rows.data();
+            ref.block->scatter(first, last, 0, rows);
+            s.conditions.clear();
+            for (std::size_t g = 0; g < group.size(); ++g) {
+                std::int32_t* on = s.day_on.data() + g * DISPATCH_DAY_MINUTES;
+                std::fill(on + first, on + last, 0);
+                s.conditions.push_back(
+                    {&fleet_.types[ref.type].fleet->base(), &group[g]->state[b], on});
+            }
+            ref.block->step(kernel_, rows, first, last, s.conditions);
+            std::fill(rows + std::size_t(first) * BLOCK_HEATERS,
+                      rows + std::size_t(last) * BLOCK_HEATERS, 0.0f);
+            for (std::size_t g = 0; g < group.size(); ++g) {
+                const std::int32_t* on = s.day_on.data() + g * DISPATCH_DAY_MINUTES + first;
+                std::int64_t* counts = s.free_on.data() + g * per_candidate + ref.type * minutes;
+                for (std::size_t m = 0; m < minutes; ++m) counts[m] += on[m];
+            }
+        });
+        // Exact integers: the order of the threads' parts does not matter.
+        std::vector<std::int64_t> counts(per_candidate * group.size(), 0);
+        for (ThreadScratch& s : scratch_) {
+            if (s.free_on.empty()) continue;
+            for (std::size_t i = 0; i < counts.size(); ++i) {
+                counts[i] += s.free_on[i];
+                s.free_on[i] = 0;
+            }
+        }
+        for (std::size_t g = 0; g < group.size(); ++g)
+            for (std::size_t m = 0; m < minutes; ++m) {
+                for (std::size_t k = 0; k < types; ++k)
+                    counts_[k] = counts[g * per_candidate + k * minutes + m];
+                group[g]->trace.power_mw.push_back(fleet_power_mw(fleet_, counts_));
+            }
     }
 
     void apply(Working& w, std::size_t b, kernels::ThermalBlock& st, int active) {

@@ -51,7 +51,9 @@ struct CandidateTrace {
     bool controlled = true;  // false: the base itself, stepped beside the bids for reference
     int failed_at = -1;      // first minute of the window (since the start) not held; -1: none
     std::vector<double> power_mw;  // P(t) after switching, t = 0 .. (last stepped minute)
-    std::vector<double> limit_mw;  // the power limit of the direction at t, before switching
+    // The power limit of the direction at t, before switching, while the controller switches
+    // (a bid's window, or its whole pass under a rebound cap; never for the base).
+    std::vector<double> limit_mw;
     double episodes = 0.0, cold_episodes = 0.0;  // real heaters' episodes from the start on
     double heat_mwh = 0.0;  // sum of capacity x theta over the fleet after the last minute
 

@@ -33,20 +33,6 @@ void keep_sparse(const float* rows, int offset, std::vector<SparseFlow>& out) {
                 out.push_back({std::uint16_t(m + offset), std::uint8_t(lane), v});
 }
 
-// Steps `cond` through minutes [from, to) of the dispatch day, a call per day (the kernels
-// step one day's rows; call boundaries do not change bits).
-void step_span(const kernels::Kernel& kernel, const FleetBlock& b, const float* rows, int from,
-               int to, kernels::BlockCondition cond) {
-    std::int32_t* on = cond.on_count;
-    for (int offset : {0, MINUTES_PER_DAY}) {
-        const int begin = std::max(from, offset), end = std::min(to, offset + MINUTES_PER_DAY);
-        if (begin >= end) continue;
-        cond.on_count = on ? on + offset : nullptr;
-        kernel.step_block(b.households, rows + std::size_t(offset) * BLOCK_HEATERS,
-                          {begin - offset, end - offset}, &cond, 1);
-    }
-}
-
 // Every heater of `state` changes set-point from `from` to `to` at minute m (docs/model.md
 // §19 without staggering), stepped through that minute.
 void switch_at(const kernels::Kernel& kernel, const FleetBlock& b, const float* rows, int m,
@@ -66,6 +52,19 @@ std::size_t FleetBlock::first_at(int m) const {
     return std::size_t(std::lower_bound(flows.begin(), flows.end(), m,
                                         [](const SparseFlow& f, int v) { return f.minute < v; }) -
                        flows.begin());
+}
+
+void FleetBlock::step(const kernels::Kernel& kernel, const float* rows, int from, int to,
+                      std::span<const kernels::BlockCondition> conds) const {
+    std::vector<kernels::BlockCondition> day(conds.begin(), conds.end());
+    for (int offset : {0, MINUTES_PER_DAY}) {
+        const int begin = std::max(from, offset), end = std::min(to, offset + MINUTES_PER_DAY);
+        if (begin >= end) continue;
+        for (std::size_t c = 0; c < day.size(); ++c)
+            day[c].on_count = conds[c].on_count ? conds[c].on_count + offset : nullptr;
+        kernel.step_block(households, rows + std::size_t(offset) * BLOCK_HEATERS,
+                          {begin - offset, end - offset}, day.data(), int(day.size()));
+    }
 }
 
 std::size_t FleetBlock::scatter(int from, int to, int offset, float* rows) const {
@@ -122,7 +121,8 @@ void TypeFleet::advance_to(int minute, const kernels::Kernel& kernel) {
         FleetBlock& block = blocks_[b];
         float* rows = scratch.local().rows.data();
         block.scatter(cursor_, minute, 0, rows);
-        step_span(kernel, block, rows, cursor_, minute, {&base_, &block.state, nullptr});
+        const kernels::BlockCondition cond{&base_, &block.state, nullptr};
+        block.step(kernel, rows, cursor_, minute, {&cond, 1});
         std::fill(rows + std::size_t(cursor_) * BLOCK_HEATERS,
                   rows + std::size_t(minute) * BLOCK_HEATERS, 0.0f);
     });
@@ -149,13 +149,16 @@ std::vector<std::vector<std::int64_t>> TypeFleet::on_counts(const kernels::StepP
         if (switched) {
             const int release = from + held_min;
             switch_at(kernel, block, rows, from, base_, held, state, on);
-            step_span(kernel, block, rows, from + 1, std::min(release, to), {&held, &state, on});
+            const kernels::BlockCondition held_cond{&held, &state, on};
+            block.step(kernel, rows, from + 1, std::min(release, to), {&held_cond, 1});
             if (release < to) {
                 switch_at(kernel, block, rows, release, held, base_, state, on);
-                step_span(kernel, block, rows, release + 1, to, {&base_, &state, on});
+                const kernels::BlockCondition base_cond{&base_, &state, on};
+                block.step(kernel, rows, release + 1, to, {&base_cond, 1});
             }
         } else {
-            step_span(kernel, block, rows, from, to, {&base_, &state, on});
+            const kernels::BlockCondition base_cond{&base_, &state, on};
+            block.step(kernel, rows, from, to, {&base_cond, 1});
         }
         std::fill(rows + std::size_t(from) * BLOCK_HEATERS, rows + std::size_t(to) * BLOCK_HEATERS,
                   0.0f);

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "block_inputs.hpp"
@@ -43,6 +44,11 @@ struct FleetBlock {
     void fill_row(int m, int offset, float* rows, std::size_t& at) const;
     // The first position whose minute is at least m.
     std::size_t first_at(int m) const;
+    // Steps `conds` through minutes [from, to) of the dispatch day on dense rows (one per
+    // dispatch-day minute), their on counts (if any) indexed by dispatch-day minute: a kernel
+    // call per day, for all the conditions at once (neither changes bits).
+    void step(const kernels::Kernel& kernel, const float* rows, int from, int to,
+              std::span<const kernels::BlockCondition> conds) const;
 };
 
 class TypeFleet {
