@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
@@ -57,6 +58,22 @@ struct Bins {
 // a heater it may switch there.
 inline std::uint32_t code_of(int action, int bin) {
     return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
+}
+
+// The lanes of a block whose code `select` takes, as bits: the comparisons in a loop the
+// compiler vectorizes, into bytes of 0 or 1, each eight packed into their bits by one multiply.
+// Lanes past a block's active heaters have code 0, which no action's selection takes.
+template <class Select>
+inline std::uint64_t lanes_where(const std::uint32_t* codes, const Select& select) {
+    alignas(16) std::uint8_t hit[BLOCK_HEATERS];
+    for (int i = 0; i < BLOCK_HEATERS; ++i) hit[i] = std::uint8_t(select(codes[i]));
+    std::uint64_t bits = 0;
+    for (int j = 0; j < BLOCK_HEATERS / 8; ++j) {
+        std::uint64_t eight;
+        std::memcpy(&eight, hit + 8 * j, 8);
+        bits |= ((eight * 0x0102040810204080ull) >> 56) << (8 * j);
+    }
+    return bits;
 }
 
 // One block of the controlled fleet.
@@ -181,12 +198,6 @@ struct Working {
     double gap_threshold = 0.0;  // the minute's gap is s (P - P_base) - threshold
     std::vector<std::int64_t> switched;
 };
-
-// Bins before `crossing` in the order the action takes them: ascending (coldest first) to
-// switch on, descending (hottest first) to switch off.
-inline bool before(int action, int bin, int crossing) {
-    return action > 0 ? bin < crossing : bin > crossing;
-}
 
 class Pass {
   public:
@@ -385,16 +396,18 @@ class Pass {
         if (needed) {
             for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
-                const int active = blocks_[b].block->households.active_heaters;
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
                     if (!controlled(w, t) || !w.gather) continue;
                     const float* theta = w.state[b].theta_c;
                     const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
                     const std::uint32_t want = code_of(w.action, w.crossing);
-                    for (int i = 0; i < active; ++i)
-                        if (codes[i] == want)
-                            s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                    for (std::uint64_t lanes = lanes_where(
+                             codes, [want](std::uint32_t code) { return code == want; });
+                         lanes != 0; lanes &= lanes - 1) {
+                        const int i = std::countr_zero(lanes);
+                        s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                    }
                 }
             });
         }
@@ -507,7 +520,6 @@ class Pass {
             ThreadScratch& s = scratch();
             const BlockRef& ref = blocks_[b];
             const FleetType& type = fleet_.types[ref.type];
-            const int active = ref.block->households.active_heaters;
             s.conditions.clear();
             std::size_t at = flow_at_[b];
             ref.block->fill_row(m, offset, s.rows.data(), at);
@@ -516,7 +528,7 @@ class Pass {
                 Working& w = work_[c];
                 if (!controlled(w, t)) continue;
                 kernels::ThermalBlock& st = w.state[b];
-                if (w.action != 0) apply(w, b, st, active);
+                if (w.action != 0) apply(w, b, st);
                 s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
             }
             kernel_.step_block(ref.block->households, s.rows.data(), {m - offset, m - offset + 1},
@@ -581,17 +593,22 @@ class Pass {
             }
     }
 
-    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st, int active) {
+    // The heaters of bins before the crossing one (in the action's order) that the action may
+    // switch, and the crossing bin's that switch_crossing marked. A code the action may switch
+    // is its flag bit above the bin (code_of), so the bins before the crossing are one unsigned
+    // range of codes: [flag, flag + crossing) on, (flag + crossing, flag + count) off.
+    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
+        const std::uint32_t first = w.action > 0 ? code_of(+1, 0) : code_of(-1, w.crossing + 1);
+        const std::uint32_t width =
+            std::uint32_t(w.action > 0 ? w.crossing : bins_.count - w.crossing - 1);
+        const std::uint64_t lanes =
+            marks | lanes_where(w.codes.data() + b * BLOCK_HEATERS,
+                                [=](std::uint32_t code) { return code - first < width; });
         const float to = w.action > 0 ? 1.0f : 0.0f;
-        const std::uint32_t may = code_of(w.action, 0);
-        const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
-        for (int i = 0; i < active; ++i) {
-            if (!(codes[i] & may)) continue;
-            if (before(w.action, int(codes[i] & 0xffffu), w.crossing) || ((marks >> i) & 1u))
-                st.on[i] = to;
-        }
+        for (std::uint64_t left = lanes; left != 0; left &= left - 1)
+            st.on[std::countr_zero(left)] = to;
     }
 
     // Episodes and stored heat of the fleet after the candidate's last minute.
