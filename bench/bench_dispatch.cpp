@@ -155,7 +155,7 @@ void BM_dispatch_run(benchmark::State& state) {
 // The candidate pass and the event condition over the same fleets and directions.
 void fleets_and_directions(benchmark::internal::Benchmark* b) {
     b->ArgNames({"N", "sign"})->Unit(benchmark::kMillisecond);
-    for (long n : {2000, 10000})
+    for (long n : {2000, 10000, 100000})
         for (long sign : {1, -1}) b->Args({n, sign});
 }
 

@@ -199,6 +199,9 @@ struct Working {
     std::vector<std::int64_t> switched;
 };
 
+// How many blocks ahead step() prefetches a block's next flows.
+constexpr std::size_t FLOW_PREFETCH_BLOCKS = 4;
+
 class Pass {
   public:
     Pass(const ControlledFleet& fleet, const PassPlan& plan, std::vector<CandidateTrace> traces,
@@ -521,6 +524,11 @@ class Pass {
             const BlockRef& ref = blocks_[b];
             const FleetType& type = fleet_.types[ref.type];
             s.conditions.clear();
+            // Each block's flows are a heap array of their own, which the hardware prefetcher
+            // does not follow from block to block: at N = 10^5 they are hundreds of MB, and
+            // every block's next flow would be a miss to memory.
+            if (const std::size_t ahead = b + FLOW_PREFETCH_BLOCKS; ahead < blocks_.size())
+                __builtin_prefetch(blocks_[ahead].block->flows.data() + flow_at_[ahead]);
             std::size_t at = flow_at_[b];
             ref.block->fill_row(m, offset, s.rows.data(), at);
             flow_at_[b] = at;
