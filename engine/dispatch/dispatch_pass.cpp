@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
@@ -56,6 +58,22 @@ struct Bins {
 // a heater it may switch there.
 inline std::uint32_t code_of(int action, int bin) {
     return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
+}
+
+// The lanes of a block whose code `select` takes, as bits: the comparisons in a loop the
+// compiler vectorizes, into bytes of 0 or 1, each eight packed into their bits by one multiply.
+// Lanes past a block's active heaters have code 0, which no action's selection takes.
+template <class Select>
+inline std::uint64_t lanes_where(const std::uint32_t* codes, const Select& select) {
+    alignas(16) std::uint8_t hit[BLOCK_HEATERS];
+    for (int i = 0; i < BLOCK_HEATERS; ++i) hit[i] = std::uint8_t(select(codes[i]));
+    std::uint64_t bits = 0;
+    for (int j = 0; j < BLOCK_HEATERS / 8; ++j) {
+        std::uint64_t eight;
+        std::memcpy(&eight, hit + 8 * j, 8);
+        bits |= ((eight * 0x0102040810204080ull) >> 56) << (8 * j);
+    }
+    return bits;
 }
 
 // One block of the controlled fleet.
@@ -166,6 +184,9 @@ struct Working {
           stats(types, bins),
           switched(types) {}
     CandidateTrace trace;
+    // From this minute on the controller no longer switches: the base from 0, a bid from the
+    // window's end under free release, never under a cap.
+    int free_from = 0;
     std::vector<kernels::ThermalBlock> state;
     std::vector<std::uint64_t> marks;  // lanes of the crossing bin switched this minute
     std::vector<std::uint32_t> codes;  // [block * 64 + lane]: code_of from the last count
@@ -178,11 +199,8 @@ struct Working {
     std::vector<std::int64_t> switched;
 };
 
-// Bins before `crossing` in the order the action takes them: ascending (coldest first) to
-// switch on, descending (hottest first) to switch off.
-inline bool before(int action, int bin, int crossing) {
-    return action > 0 ? bin < crossing : bin > crossing;
-}
+// How many blocks ahead step() prefetches a block's next flows.
+constexpr std::size_t FLOW_PREFETCH_BLOCKS = 4;
 
 class Pass {
   public:
@@ -199,6 +217,9 @@ class Pass {
         for (CandidateTrace& t : traces) {
             work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
             Working& w = work_.back();
+            w.free_from = !w.trace.controlled      ? 0
+                          : plan.rebound_cap < 0.0 ? std::min(plan.window, plan.length)
+                                                   : plan.length;
             for (std::size_t b = 0; b < blocks_.size(); ++b) {
                 w.state[b] = blocks_[b].block->state;
                 // Episodes from the start on, for the cold shares of the dispatch.
@@ -218,14 +239,21 @@ class Pass {
         for (int t = 0; t < plan_.length; ++t) {
             bool any = false;
             for (Working& w : work_)
-                if (w.alive) {
+                if (controlled(w, t)) {
                     decide(w, t);
                     any = any || w.alive;
                 }
             if (!any) break;
-            gather();
+            gather(t);
             step(t);
         }
+        // The candidates the controller no longer switches, to the pass's end, grouped by the
+        // minute they were left at.
+        std::map<int, std::vector<Working*>> free;
+        for (Working& w : work_)
+            if (w.alive && int(w.trace.power_mw.size()) < plan_.length)
+                free[int(w.trace.power_mw.size())].push_back(&w);
+        for (const auto& [from, group] : free) step_free(group, from);
         std::vector<CandidateTrace> out;
         for (Working& w : work_) {
             finish(w);
@@ -235,6 +263,9 @@ class Pass {
     }
 
   private:
+    // Whether minute t of the candidate is stepped minute by minute, under the controller.
+    static bool controlled(const Working& w, int t) { return w.alive && t < w.free_from; }
+
     using Scratch = std::vector<float, xsimd::aligned_allocator<float, 64>>;
     struct ThreadScratch {
         Scratch rows = Scratch(std::size_t(MINUTES_PER_DAY) * BLOCK_HEATERS, 0.0f);
@@ -242,6 +273,11 @@ class Pass {
         std::vector<kernels::BlockCondition> conditions;
         std::vector<Stats> stats;
         std::vector<std::vector<std::uint64_t>> contenders;
+        // step_free's: dense rows of the dispatch day, on counts per candidate of the group and
+        // dispatch-day minute, and the heaters on per (candidate, type, minute since `from`).
+        Scratch day_rows;
+        std::vector<std::int32_t> day_on;
+        std::vector<std::int64_t> free_on;
     };
     ThreadScratch& scratch() {
         ThreadScratch& s = scratch_.local();
@@ -265,7 +301,7 @@ class Pass {
         for_each_block([&](std::size_t b) {
             ThreadScratch& s = scratch();
             for (std::size_t c = 0; c < work_.size(); ++c)
-                if (work_[c].alive) count_block(c, b, s);
+                if (controlled(work_[c], 0)) count_block(c, b, s);
         });
         reduce_stats();
     }
@@ -357,28 +393,30 @@ class Pass {
     }
 
     // The crossing bins' heaters, sorted in priority order and switched one by one.
-    void gather() {
+    void gather(int t) {
         bool needed = false;
-        for (const Working& w : work_) needed = needed || (w.alive && w.gather);
+        for (const Working& w : work_) needed = needed || (controlled(w, t) && w.gather);
         if (needed) {
             for_each_block([&](std::size_t b) {
                 ThreadScratch& s = scratch();
-                const int active = blocks_[b].block->households.active_heaters;
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
-                    if (!w.alive || !w.gather) continue;
+                    if (!controlled(w, t) || !w.gather) continue;
                     const float* theta = w.state[b].theta_c;
                     const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
                     const std::uint32_t want = code_of(w.action, w.crossing);
-                    for (int i = 0; i < active; ++i)
-                        if (codes[i] == want)
-                            s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                    for (std::uint64_t lanes = lanes_where(
+                             codes, [want](std::uint32_t code) { return code == want; });
+                         lanes != 0; lanes &= lanes - 1) {
+                        const int i = std::countr_zero(lanes);
+                        s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                    }
                 }
             });
         }
         for (std::size_t c = 0; c < work_.size(); ++c) {
             Working& w = work_[c];
-            if (!w.alive) continue;
+            if (!controlled(w, t)) continue;
             if (w.gather) switch_crossing(w, c);
             settle(w);
         }
@@ -485,38 +523,100 @@ class Pass {
             ThreadScratch& s = scratch();
             const BlockRef& ref = blocks_[b];
             const FleetType& type = fleet_.types[ref.type];
-            const int active = ref.block->households.active_heaters;
             s.conditions.clear();
+            // Each block's flows are a heap array of their own, which the hardware prefetcher
+            // does not follow from block to block: at N = 10^5 they are hundreds of MB, and
+            // every block's next flow would be a miss to memory.
+            if (const std::size_t ahead = b + FLOW_PREFETCH_BLOCKS; ahead < blocks_.size())
+                __builtin_prefetch(blocks_[ahead].block->flows.data() + flow_at_[ahead]);
             std::size_t at = flow_at_[b];
             ref.block->fill_row(m, offset, s.rows.data(), at);
             flow_at_[b] = at;
             for (std::size_t c = 0; c < work_.size(); ++c) {
                 Working& w = work_[c];
-                if (!w.alive) continue;
+                if (!controlled(w, t)) continue;
                 kernels::ThermalBlock& st = w.state[b];
-                if (w.action != 0) apply(w, b, st, active);
+                if (w.action != 0) apply(w, b, st);
                 s.conditions.push_back({&type.fleet->base(), &st, s.on.data()});
             }
             kernel_.step_block(ref.block->households, s.rows.data(), {m - offset, m - offset + 1},
                                s.conditions.data(), int(s.conditions.size()));
             if (more)
                 for (std::size_t c = 0; c < work_.size(); ++c)
-                    if (work_[c].alive) count_block(c, b, s);
+                    if (controlled(work_[c], t + 1)) count_block(c, b, s);
         });
         if (more) reduce_stats();
     }
 
-    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st, int active) {
+    // Minutes [from, length) of candidates the controller no longer switches, block by block
+    // as the kernels step a run (a call per day and block for the whole group, no stats): the
+    // same bits as minute by minute, since call boundaries do not change them and the kernels'
+    // on counts are the heaters on that Stats counts. The power limit is not formed there.
+    void step_free(const std::vector<Working*>& group, int from) {
+        const int first = start_ + from, last = start_ + plan_.length;  // dispatch-day minutes
+        const std::size_t minutes = std::size_t(plan_.length - from), types = fleet_.types.size();
+        const std::size_t per_candidate = types * minutes;
+        for_each_block([&](std::size_t b) {
+            ThreadScratch& s = scratch();
+            if (s.day_rows.empty()) {
+                s.day_rows.assign(std::size_t(DISPATCH_DAY_MINUTES) * BLOCK_HEATERS, 0.0f);
+                s.day_on.assign(std::size_t(DISPATCH_DAY_MINUTES) * work_.size(), 0);
+            }
+            // Zero from the last call's sum below, or new.
+            if (s.free_on.size() != per_candidate * group.size())
+                s.free_on.assign(per_candidate * group.size(), 0);
+            const BlockRef& ref = blocks_[b];
+            float* rows = s.day_rows.data();
+            ref.block->scatter(first, last, 0, rows);
+            s.conditions.clear();
+            for (std::size_t g = 0; g < group.size(); ++g) {
+                std::int32_t* on = s.day_on.data() + g * DISPATCH_DAY_MINUTES;
+                std::fill(on + first, on + last, 0);
+                s.conditions.push_back(
+                    {&fleet_.types[ref.type].fleet->base(), &group[g]->state[b], on});
+            }
+            ref.block->step(kernel_, rows, first, last, s.conditions);
+            std::fill(rows + std::size_t(first) * BLOCK_HEATERS,
+                      rows + std::size_t(last) * BLOCK_HEATERS, 0.0f);
+            for (std::size_t g = 0; g < group.size(); ++g) {
+                const std::int32_t* on = s.day_on.data() + g * DISPATCH_DAY_MINUTES + first;
+                std::int64_t* counts = s.free_on.data() + g * per_candidate + ref.type * minutes;
+                for (std::size_t m = 0; m < minutes; ++m) counts[m] += on[m];
+            }
+        });
+        // Exact integers: the order of the threads' parts does not matter.
+        std::vector<std::int64_t> counts(per_candidate * group.size(), 0);
+        for (ThreadScratch& s : scratch_) {
+            if (s.free_on.empty()) continue;
+            for (std::size_t i = 0; i < counts.size(); ++i) {
+                counts[i] += s.free_on[i];
+                s.free_on[i] = 0;
+            }
+        }
+        for (std::size_t g = 0; g < group.size(); ++g)
+            for (std::size_t m = 0; m < minutes; ++m) {
+                for (std::size_t k = 0; k < types; ++k)
+                    counts_[k] = counts[g * per_candidate + k * minutes + m];
+                group[g]->trace.power_mw.push_back(fleet_power_mw(fleet_, counts_));
+            }
+    }
+
+    // The heaters of bins before the crossing one (in the action's order) that the action may
+    // switch, and the crossing bin's that switch_crossing marked. A code the action may switch
+    // is its flag bit above the bin (code_of), so the bins before the crossing are one unsigned
+    // range of codes: [flag, flag + crossing) on, (flag + crossing, flag + count) off.
+    void apply(Working& w, std::size_t b, kernels::ThermalBlock& st) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
+        const std::uint32_t first = w.action > 0 ? code_of(+1, 0) : code_of(-1, w.crossing + 1);
+        const std::uint32_t width =
+            std::uint32_t(w.action > 0 ? w.crossing : bins_.count - w.crossing - 1);
+        const std::uint64_t lanes =
+            marks | lanes_where(w.codes.data() + b * BLOCK_HEATERS,
+                                [=](std::uint32_t code) { return code - first < width; });
         const float to = w.action > 0 ? 1.0f : 0.0f;
-        const std::uint32_t may = code_of(w.action, 0);
-        const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
-        for (int i = 0; i < active; ++i) {
-            if (!(codes[i] & may)) continue;
-            if (before(w.action, int(codes[i] & 0xffffu), w.crossing) || ((marks >> i) & 1u))
-                st.on[i] = to;
-        }
+        for (std::uint64_t left = lanes; left != 0; left &= left - 1)
+            st.on[std::countr_zero(left)] = to;
     }
 
     // Episodes and stored heat of the fleet after the candidate's last minute.
