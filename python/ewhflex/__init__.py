@@ -11,22 +11,15 @@ See docs/python.md.
 
 from . import _ewhflex
 from ._ewhflex import InputError
-from ._paths import DATA_DIR as _BUILT_DATA_DIR
 from ._result import Result, SweepResult
 from ._battery import battery_flat_bid
+from ._data import data_dir
 from ._run import info, run, sweep
 from ._scenario import Scenario
 from . import plot  # noqa: F401 (ewhflex.plot.draw after import ewhflex)
 
 __all__ = ["InputError", "Result", "Scenario", "SweepResult", "battery_flat_bid", "data_dir",
            "info", "run", "plot", "sweep"]
-
-
-def data_dir():
-    """The folder of the shipped data and scenarios: EWHFLEX_DATA_DIR if set, otherwise the
-    one this package was built or installed with."""
-    import os
-    return os.environ.get("EWHFLEX_DATA_DIR") or _BUILT_DATA_DIR
 
 
 # The engine looks for its data next to its executable, which here is python3: tell it.

@@ -13,6 +13,7 @@ import tempfile
 from collections.abc import Mapping
 
 from . import _ewhflex
+from ._data import data_dir
 from ._result import Result, SweepResult, _check_path_argument, _input_error
 from ._scenario import Scenario
 
@@ -122,7 +123,6 @@ def sweep(file, *, out=None, heaters=None, seed=None, threads=None, arch=None, p
 
 def info():
     """Version, compiled and available kernels, the selected one, default threads, data."""
-    from . import data_dir
     d = _ewhflex.info()
     d["data"] = data_dir()
     return d

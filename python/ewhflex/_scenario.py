@@ -4,6 +4,8 @@ import json
 import os
 
 from . import _ewhflex
+from ._data import data_dir
+
 
 def _toml_value(value):
     if isinstance(value, bool):
@@ -63,7 +65,6 @@ class Scenario:
     @classmethod
     def paper(cls):
         """The paper's case (scenarios/paper.toml of the shipped data)."""
-        from . import data_dir
         return cls.load(os.path.join(data_dir(), "scenarios", "paper.toml"))
 
     @property

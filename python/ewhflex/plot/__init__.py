@@ -18,7 +18,8 @@ import multiprocessing
 import os
 import tempfile
 
-from ._common import InputError
+from ._common import KINDS, InputError
+from ._options import DrawOptions
 
 __all__ = ["InputError", "draw"]
 
@@ -41,8 +42,6 @@ def draw(source, out=None, *, formats=("png",), only=None, dpi=100.0, workers=No
     paths of the figure files written. Drawing happens in child processes (forked, with
     matplotlib's Agg backend), so the caller's matplotlib state is untouched. Bad or missing
     inputs raise ewhflex.plot.InputError (a ValueError)."""
-    from ._common import KINDS
-    from .cli import parse_args
     if hasattr(source, "files") and hasattr(source, "tables"):  # an ewhflex.Result
         if out is None:
             raise ValueError("draw(result, out): out (the figure folder) is required")
@@ -53,12 +52,10 @@ def draw(source, out=None, *, formats=("png",), only=None, dpi=100.0, workers=No
             return draw(folder, out, formats=formats, only=only, dpi=dpi, workers=workers,
                         base_setpoint=base_setpoint, se_multiplier=se_multiplier,
                         per_case=per_case)
-    _, args = parse_args([os.fspath(source)])
-    args.out = os.fspath(out) if out is not None else None
-    args.formats = [formats] if isinstance(formats, str) else list(formats)
-    args.only = list(only or KINDS)
-    args.dpi, args.workers = float(dpi), workers or 0
-    args.base_setpoint, args.se_multiplier, args.per_case = base_setpoint, se_multiplier, per_case
+    args = DrawOptions(os.fspath(source), os.fspath(out) if out is not None else None,
+                       [formats] if isinstance(formats, str) else list(formats),
+                       list(only or KINDS), float(dpi), workers or 0, base_setpoint,
+                       se_multiplier, per_case)
     receive, send = multiprocessing.Pipe(duplex=False)
     child = multiprocessing.get_context("fork").Process(target=_draw_in_child, args=(args, send))
     child.start()

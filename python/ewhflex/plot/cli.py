@@ -44,6 +44,7 @@ from ._common import (FLEX_CSV, FLEX_OPTIONAL, FLEX_REQUIRED, KIND_CSV, KINDS, P
                       PROFILES_OPTIONAL, PROFILES_REQUIRED, SUBAGG_CSV, SUBAGG_REQUIRED,
                       InputError, area_slugs, natural_key, use_agg, warm_up)
 from ._manifest import manifest_problem
+from ._options import DrawOptions
 from ._run_figures import draw_run, load_run
 from ._save import Saver, write_sweep_index
 from ._sweep_layout import SensitivityData
@@ -54,6 +55,7 @@ from .year import plot_year
 
 
 def parse_args(argv):
+    """-> (the parser, the DrawOptions, whether --wait was given)."""
     p = argparse.ArgumentParser(
         prog="plot.py",
         description=__doc__.split("\n\n", 1)[1].rsplit("\n\nExit status", 1)[0],
@@ -84,13 +86,13 @@ def parse_args(argv):
                    metavar="DEG_C",
                    help="draw a dashed horizontal reference line at the base set-point in the "
                         "set-point figures; given without a value it is 65 °C (default: no line)")
-    p.add_argument("--se-multiplier", type=float, default=1.96, metavar="K",
+    p.add_argument("--se-multiplier", type=float, default=DrawOptions.se_multiplier, metavar="K",
                    help="half-width of the profile bands in standard errors when the *_se_mw "
                         "columns are present (default: 1.96, about a 95%% interval)")
-    p.add_argument("--dpi", type=float, default=100.0,
+    p.add_argument("--dpi", type=float, default=DrawOptions.dpi,
                    help="resolution of raster output (default: 100, a 1040-pixel-wide month "
                         "grid; 150 costs 40 %% more time)")
-    p.add_argument("--workers", type=int, default=0, metavar="N",
+    p.add_argument("--workers", type=int, default=DrawOptions.workers, metavar="N",
                    help="processes drawing the figures of a run in parallel (default: one per "
                         "idle core)")
     p.add_argument("--wait", action="store_true",
@@ -106,16 +108,18 @@ def parse_args(argv):
     g.add_argument("--no-per-case", dest="per_case", action="store_const", const=False,
                    help="sweep folders: draw no per-case figures")
     args = p.parse_args(argv)
-    args.formats = [f.strip().lower().lstrip(".") for f in args.formats.split(",") if f.strip()]
-    if not args.formats:
+    formats = [f.strip().lower().lstrip(".") for f in args.formats.split(",") if f.strip()]
+    if not formats:
         p.error("--formats: no format given")
-    args.only = [k.strip().lower() for k in args.only.split(",") if k.strip()]
-    bad = [k for k in args.only if k not in KINDS]
-    if bad or not args.only:
+    only = [k.strip().lower() for k in args.only.split(",") if k.strip()]
+    bad = [k for k in only if k not in KINDS]
+    if bad or not only:
         p.error(f"--only: unknown kind(s) {', '.join(bad) or '(none given)'}; choose from {', '.join(KINDS)}")
     if args.se_multiplier < 0:
         p.error("--se-multiplier must be >= 0")
-    return p, args
+    options = DrawOptions(args.run_dir, args.out, formats, only, args.dpi, args.workers,
+                          args.base_setpoint, args.se_multiplier, args.per_case)
+    return p, options, args.wait
 
 
 EXIT_NO_MATPLOTLIB = 3  # tools/plotter.hpp PLOT_EXIT_NO_MATPLOTLIB: ewhflex reports it as such
@@ -211,7 +215,7 @@ def draw_sweep(plt, args, run_dir):
 
 
 def draw_folder(plt, args):
-    """The figures of a run or sweep folder (args as parse_args makes them); -> (a one-line
+    """The figures of a run or sweep folder (args: DrawOptions); -> (a one-line
     summary, the figure files). Raises InputError for a missing folder, CSV, column or a bad
     value."""
     run_dir = args.run_dir
@@ -228,7 +232,7 @@ def draw_folder(plt, args):
 
 
 def main(argv=None):
-    parser, args = parse_args(sys.argv[1:] if argv is None else argv)
+    parser, args, wait = parse_args(sys.argv[1:] if argv is None else argv)
     plt = import_matplotlib()
 
     supported = plt.figure().canvas.get_supported_filetypes()
@@ -236,7 +240,7 @@ def main(argv=None):
     if bad:
         parser.error(f"--formats: unsupported format(s) {', '.join(bad)}; "
                      f"supported: {', '.join(sorted(supported))}")
-    if args.wait:
+    if wait:
         warm_up(plt, args.formats, args.dpi)
         try:
             command = sys.stdin.readline().split()
