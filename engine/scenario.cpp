@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
@@ -31,9 +32,9 @@ const std::map<std::string, std::vector<std::string>>& schema() {
 
 class Reader {
   public:
-    Reader(std::string file, const toml::table& root,
+    Reader(std::string file, const toml::table& root, const GivenKeys& given,
            std::map<std::string, Scenario::Source>& sources)
-        : file_(std::move(file)), root_(root), sources_(sources) {}
+        : file_(std::move(file)), root_(root), given_(given), sources_(sources) {}
 
     void check_keys() const {
         for (const auto& [table_key, node] : root_) {
@@ -63,7 +64,10 @@ class Reader {
         // Ask for the integer only of an integer node: toml++ would convert a float without a
         // range check (1e308 -> int64 is undefined behaviour; found by fuzz_scenario).
         if (!n->is_integer())
-            fail(*n, name(table, key) + " must be a whole number", name(table, key));
+            fail(*n,
+                 fmt::format("{} = {} is not a whole number; expected {} to {}", name(table, key),
+                             shown(*n), lo, hi),
+                 name(table, key));
         const std::int64_t* v = &n->as_integer()->get();
         if (*v < lo || *v > hi)
             fail(*n,
@@ -206,7 +210,10 @@ class Reader {
     const toml::node* find(const char* table, const char* key) const {
         const toml::table* t = root_[table].as_table();
         const toml::node* n = t ? t->get(key) : nullptr;
-        if (n) sources_[name(table, key)] = {file_, int(n->source().begin.line)};
+        if (!n) return n;
+        const auto it = given_.find(name(table, key));
+        sources_[name(table, key)] =
+            it != given_.end() ? it->second : Scenario::Source{file_, int(n->source().begin.line)};
         return n;
     }
 
@@ -227,7 +234,11 @@ class Reader {
         if (!a) fail(n, what + " must be an array of whole numbers", what);
         std::vector<int> out;
         for (const toml::node& e : *a) {
-            if (!e.is_integer()) fail(e, what + " must contain only whole numbers", what);
+            if (!e.is_integer())
+                fail(e,
+                     what + " contains " + shown(e) + ", expected whole numbers " +
+                         std::to_string(lo) + " to " + std::to_string(hi),
+                     what);
             const std::int64_t* v = &e.as_integer()->get();
             if (*v < lo || *v > hi)
                 fail(e,
@@ -239,14 +250,29 @@ class Reader {
         return out;
     }
 
+    // A value as messages quote it: a string quoted and escaped, a number or bool as TOML
+    // writes it.
+    static std::string shown(const toml::node& n) {
+        if (n.is_string()) return quote_value(*n.value<std::string>());
+        if (n.is_array()) return "an array";
+        if (n.is_table()) return "a table";
+        std::ostringstream out;
+        n.visit([&](const auto& v) { out << v; });
+        return out.str();
+    }
+
+    // At the value's line and column in the file, or where its key was given.
     [[noreturn]] void fail(const toml::node& n, const std::string& msg,
                            const std::string& key = {}) const {
+        if (const auto it = given_.find(key); it != given_.end())
+            throw InputError(it->second.where, it->second.line, 0, msg, key);
         const auto& src = n.source();
         throw InputError(file_, int(src.begin.line), int(src.begin.column), msg, key);
     }
 
     std::string file_;
     const toml::table& root_;
+    const GivenKeys& given_;
     std::map<std::string, Scenario::Source>& sources_;
 };
 
@@ -354,11 +380,15 @@ std::filesystem::path default_scenario_path() {
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
+    return scenario_from_table(parse_scenario_file(file), file);
+}
+
+toml::table parse_scenario_file(const std::filesystem::path& file) {
     if (auto problem = regular_file_problem(file))
         throw InputError(file.string(), 0, 0,
                          (*problem == "not found" ? "scenario file not found" : *problem) +
                              (problem->starts_with("is a folder") ? " (a scenario, TOML)" : ""));
-    return scenario_from_table(parse_toml_file(file), file);
+    return parse_toml_file(file);
 }
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
@@ -379,10 +409,11 @@ const std::map<std::string, std::vector<std::string>>& scenario_schema() {
     return schema();
 }
 
-Scenario read_scenario_table(const toml::table& root, const std::filesystem::path& file) {
+Scenario read_scenario_table(const toml::table& root, const std::filesystem::path& file,
+                             const GivenKeys& given) {
     const std::string name = file.string();
     Scenario s;
-    Reader r(name, root, s.sources);
+    Reader r(name, root, given, s.sources);
     r.check_keys();
 
     s.file = file;
@@ -400,8 +431,9 @@ Scenario read_scenario_table(const toml::table& root, const std::filesystem::pat
     return s;
 }
 
-Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file) {
-    Scenario s = read_scenario_table(root, file);
+Scenario scenario_from_table(const toml::table& root, const std::filesystem::path& file,
+                             const GivenKeys& given) {
+    Scenario s = read_scenario_table(root, file, given);
     validate_scenario(s);
     return s;
 }
@@ -411,8 +443,6 @@ void validate_scenario(const Scenario& s) {
         const Scenario::Source where = s.source_of(key);
         throw InputError(where.where, where.line, 0, msg, key);
     };
-    // Ranges again, first: command-line overrides set values after reading.
-    for (const ScenarioParam& p : scenario_params()) check_param_range(p, s);
     const double delta = s.half_band_c();
     if (s.base_setpoint_c > s.max_temp_c - delta)
         fail_at("thermal.base_setpoint_c",
@@ -435,15 +465,6 @@ void validate_scenario(const Scenario& s) {
                     " does not divide the 1440 minutes of a day");
     validate_activation(s, fail_at);
     validate_dispatch(s, fail_at);
-    // Ranges are the descriptors' (above); repeats are checked here for every source (file,
-    // --months, sweep axis).
-    for (auto m = s.months.begin(); m != s.months.end(); ++m)
-        if (std::find(s.months.begin(), m, *m) != m)
-            fail_at("run.months", "month " + std::to_string(*m) + " is listed twice");
-    for (std::size_t i = 0; i < s.areas.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (s.areas[i] == s.areas[j])
-                fail_at("run.areas", "area " + quote_value(s.areas[i]) + " is listed twice");
 }
 
 }  // namespace ewhflex

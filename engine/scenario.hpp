@@ -111,8 +111,8 @@ std::filesystem::path default_scenario_path();
 // Reads and validates a scenario file; throws InputError naming the file, line and key.
 Scenario load_scenario(const std::filesystem::path& file);
 
-// Checks the cross-parameter rules (called after command-line overrides too); messages name
-// where the offending value came from (Scenario::sources).
+// Checks the cross-parameter rules (each value's own range and repeats are the reader's);
+// messages name where the offending value came from (Scenario::sources).
 void validate_scenario(const Scenario& s);
 
 }  // namespace ewhflex

@@ -3,51 +3,10 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "input_error.hpp"
 #include "inputs.hpp"
 
 namespace ewhflex {
-namespace {
-
-// Bounds of an integer parameter as the integers they are.
-std::string bound(const ScenarioParam& p, double v) {
-    const bool integer = std::holds_alternative<Field<std::uint32_t>>(p.member) ||
-                         std::holds_alternative<Field<long>>(p.member) ||
-                         std::holds_alternative<Field<int>>(p.member) ||
-                         std::holds_alternative<IntPair>(p.member) ||
-                         std::holds_alternative<Field<std::vector<int>>>(p.member);
-    if (integer) return std::to_string(static_cast<long long>(v));
-    std::ostringstream out;
-    out << v;
-    return out.str();
-}
-
-// The numbers a parameter holds (the element of a scalar, both ends of a pair, every list
-// element); empty for strings and paths.
-std::vector<double> numbers(const ScenarioParam& p, const Scenario& s) {
-    return std::visit(Overloaded{
-                          [&](Field<Range> m) {
-                              return std::vector<double>{(s.*m).lo, (s.*m).hi};
-                          },
-                          [&](IntPair m) {
-                              return std::vector<double>{double(s.*m.lo), double(s.*m.hi)};
-                          },
-                          [&](RealPair m) {
-                              return std::vector<double>{s.*m.lo, s.*m.hi};
-                          },
-                          [&](Field<std::vector<int>> m) {
-                              return std::vector<double>((s.*m).begin(), (s.*m).end());
-                          },
-                          [&](Field<std::vector<std::string>>) { return std::vector<double>{}; },
-                          [&](Field<std::filesystem::path>) { return std::vector<double>{}; },
-                          [&](auto m) { return std::vector<double>{double(s.*m)}; },
-                      },
-                      p.member);
-}
-
-}  // namespace
 
 const char* ScenarioParam::type() const {
     return std::visit(Overloaded{
@@ -196,16 +155,6 @@ bool scenario_holds(const ScenarioParam& p, const Scenario& s) {
         return true;
     }
     return p.key != std::string_view(step > 0 ? "start_min" : "start_step_min");
-}
-
-void check_param_range(const ScenarioParam& p, const Scenario& s) {
-    for (double v : numbers(p, s))
-        if (!(v >= p.lo && v <= p.hi)) {
-            const Scenario::Source where = s.source_of(p.name());
-            throw InputError(where.where, where.line, 0,
-                             p.name() + " = " + bound(p, v) + " is out of range, expected " +
-                                 bound(p, p.lo) + " to " + bound(p, p.hi));
-        }
 }
 
 std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only) {

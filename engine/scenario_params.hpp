@@ -78,10 +78,6 @@ std::string param_value_json(const ScenarioParam& p, const Scenario& s);
 // (run.json, Python's to_toml()).
 bool scenario_holds(const ScenarioParam& p, const Scenario& s);
 
-// Throws InputError (at the parameter's source) if its value is outside [lo, hi]: the check
-// of values set after reading, e.g. by command-line overrides.
-void check_param_range(const ScenarioParam& p, const Scenario& s);
-
 // "table.key=value" of every parameter (only those that change the simulation when
 // `simulation_only`), files by the SHA-256 of their content, and the constants of eq. (1).
 std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_only);

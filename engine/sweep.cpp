@@ -33,8 +33,6 @@
 namespace ewhflex {
 namespace {
 
-using NodePtr = std::unique_ptr<toml::node>;
-
 // Where in the sweep file a parameter was set ([set] or an axis), for messages.
 struct SweepSource {
     int line = 0, column = 0;
@@ -115,45 +113,107 @@ std::string case_values(const Sweep& sweep, const SweepCase& c) {
 // What builds any case of the sweep: its size grows with the axes, not with the cases.
 struct Sweep::Plan {
     using InputsOf = std::function<std::shared_ptr<const Inputs>(const Scenario&)>;
-    struct Override {
-        std::string table, key;
-        NodePtr value;
-    };
     struct Axis {
         std::string dotted, table, key;
-        std::vector<NodePtr> values;
+        std::vector<std::shared_ptr<const toml::node>> values;
         std::vector<std::string> display;  // as written in the sweep file
         std::vector<SweepSource> at;
     };
 
-    std::string name;  // the sweep file, for messages
+    std::string name;           // the sweep file, for messages
+    std::filesystem::path dir;  // its folder: [data] paths are relative to it
     std::filesystem::path base_path;
     // Each case parses the base's text again rather than copying one table: a copy has no
     // source positions, and an error in the base must name its line and column.
     std::string base_text;
-    std::vector<Override> set;
+    std::vector<ScenarioOverride> set;
     std::map<std::string, SweepSource> set_at;
     std::vector<Axis> axes;
-    std::function<void(Scenario&)> adjust;
+    // The overrides of every case from the door that runs the sweep (--heaters, heaters=),
+    // assigned after [set] and the axes.
+    std::vector<ScenarioOverride> every_case;
     // The inputs of every case by inputs_key(), read while load_sweep() builds the cases and
     // only looked up afterwards: a case built later reads no file.
     std::map<std::string, std::shared_ptr<const Inputs>> inputs;
 
+    // `scenario = "BASE.toml"`: the base scenario, resolved against the sweep's folder, its
+    // text read and parsed once so that a syntax error stops the sweep here.
+    void read_base(const toml::table& root) {
+        const auto base_name = root["scenario"].value<std::string>();
+        if (!base_name)
+            throw InputError(name, 0, 0,
+                             "expected scenario = \"BASE.toml\" (the base scenario file)");
+        base_path = (dir / *base_name).lexically_normal();
+        if (auto problem = regular_file_problem(base_path)) {
+            const auto& at = root["scenario"].node()->source().begin;
+            throw InputError(name, int(at.line), int(at.column),
+                             "scenario = " + quote_value(*base_name) + ": " +
+                                 (*problem == "not found" ? "file not found" : *problem) +
+                                 " (resolved to " + printable(base_path.string()) + ")");
+        }
+        base_text = read_file(base_path);
+        parse_toml_text(base_text, base_path);
+    }
+
+    // [set]: overrides of every case, each named at its line in the sweep file.
+    void read_set(const toml::table& root) {
+        const toml::table* table = root["set"].as_table();
+        if (!table) return;
+        for (const auto& [key, value] : *table) {
+            const auto [t, k] = split_override_key(std::string(key.str()), value, name);
+            const SweepSource at{int(value.source().begin.line), int(value.source().begin.column)};
+            set.push_back({t, k, resolve_override(t, value, dir), {name, at.line}});
+            set_at[t + "." + k] = at;
+        }
+    }
+
+    // [axes]: their names and lengths, then (once the case count is known to be within the
+    // limit) their values. Returns the number of cases.
+    std::size_t read_axes(const toml::table& root) {
+        const toml::table* table = root["axes"].as_table();
+        if (!table) return 1;
+        std::vector<std::size_t> lengths;
+        std::vector<const toml::array*> values;
+        for (const auto& [key, value] : *table) {
+            Axis axis;
+            axis.dotted = std::string(key.str());
+            std::tie(axis.table, axis.key) = split_override_key(axis.dotted, value, name);
+            values.push_back(value.as_array());
+            if (!values.back() || values.back()->empty())
+                throw InputError(
+                    name, int(value.source().begin.line), int(value.source().begin.column),
+                    "axis " + quote_value(axis.dotted) + " must be a non-empty array of values");
+            lengths.push_back(values.back()->size());
+            axes.push_back(std::move(axis));
+        }
+        const std::size_t cases = count_cases(lengths, name);  // before any value is resolved
+        for (std::size_t a = 0; a < axes.size(); ++a)
+            for (const toml::node& v : *values[a]) {
+                axes[a].values.push_back(resolve_override(axes[a].table, v, dir));
+                axes[a].display.push_back(display(v));
+                axes[a].at.push_back({int(v.source().begin.line), int(v.source().begin.column)});
+            }
+        return cases;
+    }
+
     // Case `index`, its inputs from `inputs_of`; an InputError names the case.
     SweepCase build(std::size_t index, const InputsOf& inputs_of) const {
-        toml::table table = parse_toml_text(base_text, base_path);
-        for (const Override& o : set) assign_override(table, o.table, o.key, *o.value);
         std::vector<std::size_t> pick(axes.size());
         for (std::size_t a = axes.size(), rest = index; a-- > 0;) {
             pick[a] = rest % axes[a].values.size();
             rest /= axes[a].values.size();
         }
+        std::vector<ScenarioOverride> overrides = set;
         for (std::size_t a = 0; a < axes.size(); ++a)
-            assign_override(table, axes[a].table, axes[a].key, *axes[a].values[pick[a]]);
+            overrides.push_back({axes[a].table,
+                                 axes[a].key,
+                                 axes[a].values[pick[a]],
+                                 {name, axes[a].at[pick[a]].line}});
+        overrides.insert(overrides.end(), every_case.begin(), every_case.end());
         SweepCase c{int(index), {}, {}, {}, {}};
         try {
-            c.scenario = scenario_from_table(table, base_path);
-            adjust(c.scenario);
+            c.scenario = scenario_with_overrides(parse_toml_text(base_text, base_path), base_path,
+                                                 overrides);
             c.inputs = inputs_of(c.scenario);
             check_inputs(c.scenario, *c.inputs);
         } catch (const InputError& e) {
@@ -166,10 +226,13 @@ struct Sweep::Plan {
         return c;
     }
 
-    // A value the sweep file set is reported at its line there; anything else where it is
-    // (the base scenario, a data file, an option), with the case named.
+    // A value the sweep file set is reported at its line and column there, with the case; one
+    // given for every case by the door that runs the sweep as it is (it is wrong in every
+    // case); anything else where it is (the base scenario, a data file), with the case named.
     InputError in_case(const InputError& e, std::size_t index,
                        const std::vector<std::size_t>& pick) const {
+        for (const ScenarioOverride& o : every_case)
+            if (e.file() == o.at.where && e.key() == o.table + "." + o.key) return e;
         std::map<std::string, SweepSource> where = set_at;
         std::vector<std::string> which;  // "key = value" of each axis
         for (std::size_t a = 0; a < axes.size(); ++a) {
@@ -177,7 +240,7 @@ struct Sweep::Plan {
             which.push_back(axes[a].dotted + " = " + printable(axes[a].display[pick[a]]));
         }
         const std::string context = fmt::format("case {} ({})", index, fmt::join(which, ", "));
-        if (const auto it = where.find(e.key()); it != where.end())
+        if (const auto it = where.find(e.key()); it != where.end() && e.file() == name)
             return InputError(name, it->second.line, it->second.column,
                               context + ": " + e.message(), e.key());
         return InputError(e.file(), e.line(), e.column(),
@@ -194,13 +257,15 @@ SweepCase Sweep::build(std::size_t index) const {
     });
 }
 
-Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust,
-                 const std::function<void(const SweepCase&)>& checked) {
+namespace {
+
+// The sweep file's table, refused when it is no readable file or holds other keys than
+// scenario, [set] and [axes].
+toml::table read_sweep_file(const std::filesystem::path& file) {
     const std::string name = file.string();
     if (auto problem = regular_file_problem(file))
         throw InputError(name, 0, 0, *problem == "not found" ? "sweep file not found" : *problem);
-    const toml::table root = parse_toml_file(file);
-    const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+    toml::table root = parse_toml_file(file);
     for (const auto& [key, node] : root) {
         const std::string k(key.str());
         if (k != "scenario" && k != "set" && k != "axes")
@@ -209,68 +274,32 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
                                  did_you_mean(k, {"scenario", "set", "axes"}) +
                                  "; expected scenario = \"BASE.toml\", [set] and [axes]");
     }
-    const auto base_name = root["scenario"].value<std::string>();
-    if (!base_name)
-        throw InputError(name, 0, 0, "expected scenario = \"BASE.toml\" (the base scenario file)");
+    return root;
+}
+
+}  // namespace
+
+Sweep load_sweep(const std::filesystem::path& file, const std::vector<ScenarioOverride>& every_case,
+                 const std::function<void(const SweepCase&)>& checked) {
+    const toml::table root = read_sweep_file(file);
     auto plan = std::make_shared<Sweep::Plan>();
-    plan->name = name;
-    plan->adjust = adjust;
-    plan->base_path = (dir / *base_name).lexically_normal();
-    if (auto problem = regular_file_problem(plan->base_path))
-        throw InputError(name, int(root["scenario"].node()->source().begin.line),
-                         int(root["scenario"].node()->source().begin.column),
-                         "scenario = " + quote_value(*base_name) + ": " +
-                             (*problem == "not found" ? "file not found" : *problem) +
-                             " (resolved to " + printable(plan->base_path.string()) + ")");
-    plan->base_text = read_file(plan->base_path);
-    parse_toml_text(plan->base_text, plan->base_path);  // a syntax error stops the sweep here, once
-
-    if (const toml::table* set = root["set"].as_table())
-        for (const auto& [key, value] : *set) {
-            const auto [table, k] = split_override_key(std::string(key.str()), value, name);
-            plan->set.push_back({table, k, resolve_override(table, value, dir)});
-            plan->set_at[table + "." + k] = {int(value.source().begin.line),
-                                             int(value.source().begin.column)};
-        }
-
+    plan->name = file.string();
+    plan->dir = file.parent_path().empty() ? "." : file.parent_path();
+    plan->every_case = every_case;
+    plan->read_base(root);
+    plan->read_set(root);
     Sweep sweep;
     sweep.file = file;
     sweep.inputs = {file, plan->base_path};
-    std::vector<std::size_t> lengths;
-    if (const toml::table* axes = root["axes"].as_table())
-        for (const auto& [key, value] : *axes) {
-            Sweep::Plan::Axis axis;
-            axis.dotted = std::string(key.str());
-            std::tie(axis.table, axis.key) = split_override_key(axis.dotted, value, name);
-            const toml::array* values = value.as_array();
-            if (!values || values->empty())
-                throw InputError(
-                    name, int(value.source().begin.line), int(value.source().begin.column),
-                    "axis " + quote_value(axis.dotted) + " must be a non-empty array of values");
-            sweep.axes.push_back(axis.dotted);
-            lengths.push_back(values->size());
-            plan->axes.push_back(std::move(axis));
-        }
-    sweep.cases_ = count_cases(lengths, name);  // before any value is resolved
-    if (const toml::table* axes = root["axes"].as_table()) {
-        std::size_t a = 0;
-        for (const auto& [key, value] : *axes) {
-            Sweep::Plan::Axis& axis = plan->axes[a++];
-            for (const toml::node& v : *value.as_array()) {
-                axis.values.push_back(resolve_override(axis.table, v, dir));
-                axis.display.push_back(display(v));
-                axis.at.push_back({int(v.source().begin.line), int(v.source().begin.column)});
-            }
-        }
-    }
+    sweep.cases_ = plan->read_axes(root);
+    for (const Sweep::Plan::Axis& axis : plan->axes) sweep.axes.push_back(axis.dotted);
 
     // Every case is built once here, so that a bad one is refused before anything runs, and
     // dropped: what is kept of it is its part of the definition's hash and of the estimates.
     Sha256 definition;
     definition.update(fmt::format("axes={}\n", fmt::join(sweep.axes, ";")));
-    std::map<std::string, std::shared_ptr<const Inputs>> read;
-    const auto read_once = [&read](const Scenario& s) {
-        auto& shared = read[inputs_key(s)];
+    const auto read_once = [&plan](const Scenario& s) {
+        auto& shared = plan->inputs[inputs_key(s)];
         if (!shared) shared = std::make_shared<const Inputs>(read_inputs(s));
         return shared;
     };
@@ -284,7 +313,6 @@ Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Sce
         sweep.estimated_output_bytes += 2 * estimated_output_bytes(c.scenario, *c.inputs);
         if (checked) checked(c);
     }
-    plan->inputs = std::move(read);
     sweep.plan_ = std::move(plan);
     sweep.definition_sha256 = definition.hex();
     return sweep;
@@ -463,14 +491,10 @@ class LastCase {
     std::optional<SweepCase> last_;
 };
 
-}  // namespace
-
-std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
-                                   const kernels::Kernel& kernel, int threads,
-                                   const SweepProgress& progress) {
-    // Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs.
-    // The checks of the folder are agreed by every rank: a refused folder is one message.
-    std::optional<OutputDir> owned;
+// Under mpirun rank 0 alone owns the sweep's folder; every rank writes the cases it runs. The
+// checks of the folder are agreed by every rank: a refused folder is one message.
+void prepare_sweep_folder(const Sweep& sweep, const std::filesystem::path& out_dir,
+                          std::optional<OutputDir>& owned) {
     run_checked_on_every_rank([&] {
         refuse_bad_outputs(sweep, out_dir);
         refuse_inputs_in_case_folders(sweep, out_dir);
@@ -479,38 +503,73 @@ std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::pa
             remove_leftovers(out_dir / "cases");  // staging folders of dead processes
         }
     });
-    // Rank 0 reports the cases of every rank, one at a time, whichever of its threads finds
-    // or finishes them (sweep_schedule.hpp).
-    std::mutex reporting;
-    int done = 0;
-    const auto report = [&](const SweepCase& c, bool skipped) {
-        std::lock_guard lock(reporting);
-        progress.on_case_done(c, skipped, ++done, int(sweep.size()));
-    };
-    // Each rank keeps its own cache of simulations shared between the cases it runs.
-    SimulationCache cache;
+}
+
+// What a rank does with the cases the schedule hands it (sweep_schedule.hpp): find out
+// whether one is to run, run it, and (rank 0) report each case of every rank, one at a time,
+// whichever of its threads finds or finishes them.
+class CaseRunner {
+  public:
+    CaseRunner(const Sweep& sweep, const std::filesystem::path& out_dir,
+               const kernels::Kernel& kernel, int threads, const SweepProgress& progress)
+        : sweep_(sweep),
+          out_dir_(out_dir),
+          kernel_(kernel),
+          threads_(threads),
+          progress_(progress),
+          last_(sweep) {}
+
+    // A case whose folder holds its finished, matching results is reported as skipped.
+    bool to_run(int index) {
+        SweepCase c = sweep_.build(std::size_t(index));
+        if (OutputDir::incomplete(out_dir_ / "cases" / case_folder(index), c.fingerprint)) {
+            last_.keep(std::move(c));
+            return true;
+        }
+        report(c, true);
+        return false;
+    }
+    void run(int index) {
+        SweepCase c = last_.take(index);
+        run_case(sweep_, c, out_dir_, kernel_, threads_, progress_, cache_);
+        last_.keep(std::move(c));
+    }
+    void done(int index) {
+        if (progress_.on_case_done) report(last_.take(index), false);
+    }
+
+  private:
+    void report(const SweepCase& c, bool skipped) {
+        if (!progress_.on_case_done) return;
+        std::lock_guard lock(reporting_);
+        progress_.on_case_done(c, skipped, ++done_, int(sweep_.size()));
+    }
+
+    const Sweep& sweep_;
+    const std::filesystem::path& out_dir_;
+    const kernels::Kernel& kernel_;
+    int threads_;
+    const SweepProgress& progress_;
+    SimulationCache cache_;  // the simulations shared between the cases this rank runs
+    LastCase last_;
+    std::mutex reporting_;
+    int done_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::string> run_sweep(const Sweep& sweep, const std::filesystem::path& out_dir,
+                                   const kernels::Kernel& kernel, int threads,
+                                   const SweepProgress& progress) {
+    std::optional<OutputDir> owned;
+    prepare_sweep_folder(sweep, out_dir, owned);
+    CaseRunner runner(sweep, out_dir, kernel, threads, progress);
     CaseWork work;
     work.cases = int(sweep.size());
     work.stop = progress.cancel;
-    // A case whose folder holds its finished, matching results is reported as skipped.
-    LastCase last(sweep);
-    work.to_run = [&](int index) {
-        SweepCase c = sweep.build(std::size_t(index));
-        if (OutputDir::incomplete(out_dir / "cases" / case_folder(index), c.fingerprint)) {
-            last.keep(std::move(c));
-            return true;
-        }
-        if (progress.on_case_done) report(c, true);
-        return false;
-    };
-    work.run = [&](int index) {
-        SweepCase c = last.take(index);
-        run_case(sweep, c, out_dir, kernel, threads, progress, cache);
-        last.keep(std::move(c));
-    };
-    work.on_done = [&](int index, int) {
-        if (progress.on_case_done) report(last.take(index), false);
-    };
+    work.to_run = [&runner](int index) { return runner.to_run(index); };
+    work.run = [&runner](int index) { runner.run(index); };
+    work.on_done = [&runner](int index, int) { runner.done(index); };
     run_cases(work);
     if (!owned) return {};
     std::vector<std::string> written{"sweep.json"};  // committed before the cases ran

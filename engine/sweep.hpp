@@ -15,6 +15,7 @@
 #include "inputs.hpp"
 #include "kernel_table.hpp"
 #include "scenario.hpp"
+#include "scenario_override.hpp"
 
 namespace ewhflex {
 
@@ -57,7 +58,7 @@ class Sweep {
 
   private:
     struct Plan;
-    friend Sweep load_sweep(const std::filesystem::path&, const std::function<void(Scenario&)>&,
+    friend Sweep load_sweep(const std::filesystem::path&, const std::vector<ScenarioOverride>&,
                             const std::function<void(const SweepCase&)>&);
     std::shared_ptr<const Plan> plan_;
     std::size_t cases_ = 0;
@@ -71,10 +72,10 @@ std::size_t count_cases(const std::vector<std::size_t>& lengths, const std::stri
 // The case's axis values for messages: "run.months = 2, room.cooled_share = 0.5".
 std::string case_values(const Sweep& sweep, const SweepCase& c);
 
-// `adjust` applies command-line overrides to every case before validation. Every case is
-// built and checked (and shown to `checked`, when set) before this returns, so that a bad
-// case is refused before anything is simulated; none is kept.
-Sweep load_sweep(const std::filesystem::path& file, const std::function<void(Scenario&)>& adjust,
+// `every_case` overrides every case after [set] and the axes (--heaters, Python's heaters=).
+// Every case is built and checked (and shown to `checked`, when set) before this returns, so
+// that a bad case is refused before anything is simulated; none is kept.
+Sweep load_sweep(const std::filesystem::path& file, const std::vector<ScenarioOverride>& every_case,
                  const std::function<void(const SweepCase&)>& checked = {});
 
 struct SweepProgress {

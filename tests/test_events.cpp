@@ -700,8 +700,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
     // start_min and start_step_min together are refused in every case.
     test::expect_input_error(
         [&] {
-            load_sweep(dir.write("bad.toml", head + "[axes]\n\"activation.ramp_min\" = [0]\n"),
-                       [](Scenario&) {});
+            load_sweep(dir.write("bad.toml", head + "[axes]\n\"activation.ramp_min\" = [0]\n"), {});
         },
         {"not both"});
     const std::string ok = "scenario = \"" + (std::string(EWHFLEX_SOURCE_DIR) + "/data") +
@@ -710,7 +709,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                            "\"run.replicas\" = 2\n\"run.months\" = [8]\n"
                            "\"run.areas\" = [\"Sicily\"]\n\"activation.horizon_min\" = 60\n"
                            "[axes]\n\"activation.windows_min\" = [[30], [60, 120]]\n";
-    const Sweep sw = load_sweep(dir.write("ok.toml", ok), [](Scenario&) {});
+    const Sweep sw = load_sweep(dir.write("ok.toml", ok), {});
     ASSERT_EQ(sw.size(), 2u);
     EXPECT_EQ(sw.build(1).scenario.activation_windows_min, (std::vector<int>{60, 120}));
     run_sweep(sw, dir.path() / "out", kernels::select_kernel(""), 2, {});
@@ -731,7 +730,7 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                               "/scenarios/paper.toml\"\n[set]\n\"run.heaters\" = 64\n"
                               "\"run.t0min_profiles\" = 200\n\"run.warmup_days\" = 1\n"
                               "\"run.months\" = [8]\n\"run.areas\" = [\"Sicily\"]\n";
-    const Sweep none = load_sweep(dir.write("plain.toml", plain), [](Scenario&) {});
+    const Sweep none = load_sweep(dir.write("plain.toml", plain), {});
     run_sweep(none, dir.path() / "plain", kernels::select_kernel(""), 2, {});
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "plain" / "flexibility.csv"));
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "plain" / "events.csv"));

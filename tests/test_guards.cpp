@@ -16,6 +16,9 @@
 #include "output_guard.hpp"
 #include "run_files.hpp"
 #include "scenario.hpp"
+#include "scenario_override.hpp"
+#include "scenario_params.hpp"
+#include "scenario_toml.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -122,14 +125,21 @@ TEST(Guards, TheUnknownAreaHintListsAllFiveOrTheClosestFiveOfSix) {
     EXPECT_EQ(six.find("Area6"), std::string::npos) << six;
 }
 
-// A repeated area is refused however the list was given (--areas, a sweep axis, Python),
-// right after itself as well as further on.
+// A repeated area is refused however the list was given (--areas, a sweep axis, Python: all
+// overrides read by the reader), right after itself as well as further on.
 TEST(Guards, AnAreaRepeatedRightAfterItselfIsRefused) {
-    Scenario s = test::paper_scenario();
-    s.areas = {"Sicily", "Sicily"};
-    test::expect_input_error([&] { validate_scenario(s); }, {"area 'Sicily' is listed twice"});
-    s.areas = {"Italy", "Sicily", "Italy"};
-    test::expect_input_error([&] { validate_scenario(s); }, {"area 'Italy' is listed twice"});
+    const std::filesystem::path paper = default_scenario_path();
+    const ScenarioParam& areas = *find_scenario_param("run.areas");
+    for (const auto& [text, twice] :
+         {std::pair<std::string, std::string>{"Sicily,Sicily", "Sicily"},
+          {"Italy,Sicily,Italy", "Italy"}})
+        test::expect_input_error(
+            [&] {
+                scenario_with_overrides(
+                    parse_scenario_file(paper), paper,
+                    {{"run", "areas", override_from_text(areas, text, "--areas"), {"--areas", 0}}});
+            },
+            {"--areas: run.areas lists '" + twice + "' twice"});
 }
 
 }  // namespace

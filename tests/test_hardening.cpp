@@ -187,20 +187,21 @@ TEST(SweepHardening, FingerprintCoversEveryInputByteAndLabelsShowWhatRan) {
         write_sweep(dir,
                     "\"data.areas\" = \"areas.csv\"\n[axes]\n\"run.seed\" = [1, 2]\n"
                     "\"room.cooled_share\" = [0.1, 0.30000000000000004]\n");
-    const Sweep before = load_sweep(sweep_file, [](Scenario&) {});
+    const Sweep before = load_sweep(sweep_file, {});
     EXPECT_EQ(before.build(2).values[0],
               "0.30000000000000004");  // axes in key order  // shortest round trip
     std::string areas = read_file(dir.path() / "areas.csv");
     areas.replace(areas.find("934.76"), 6, "934.77");  // installed_mw of Sicily
     std::ofstream(dir.path() / "areas.csv", std::ios::trunc) << areas;
-    const Sweep after = load_sweep(sweep_file, [](Scenario&) {});
+    const Sweep after = load_sweep(sweep_file, {});
     EXPECT_NE(before.definition_sha256, after.definition_sha256);
     EXPECT_NE(before.build(0).fingerprint, after.build(0).fingerprint);
     EXPECT_NE(std::find(before.inputs.begin(), before.inputs.end(),
                         (dir.path() / "areas.csv").lexically_normal()),
               before.inputs.end());
 
-    const Sweep overridden = load_sweep(sweep_file, [](Scenario& s) { s.seed = 5; });
+    const Sweep overridden = load_sweep(
+        sweep_file, {{"run", "seed", std::make_shared<toml::value<std::int64_t>>(5), {"test", 0}}});
     EXPECT_EQ(overridden.build(0).values[1], "5");  // the seed that ran, not the axis's 1
     EXPECT_NE(overridden.build(0).fingerprint, before.build(0).fingerprint);
 }
@@ -216,12 +217,11 @@ TEST(SweepHardening, CountsCasesWithoutOverflowAndNamesTheSweepLine) {
         for (int i = 0; i < 256; ++i) axes += (i ? ", " : "") + std::to_string(i + 1);
         axes += "]\n";
     }
-    test::expect_input_error([&] { load_sweep(write_sweep(dir, axes), [](Scenario&) {}); },
+    test::expect_input_error([&] { load_sweep(write_sweep(dir, axes), {}); },
                              {"sweep.toml", "256 x 256", "more than the limit of 10000"});
     const std::string message = test::expect_input_error(
         [&] {
-            load_sweep(write_sweep(dir, "[axes]\n\"thermal.deadband_c\" = [5.0,\n  0.0]\n"),
-                       [](Scenario&) {});
+            load_sweep(write_sweep(dir, "[axes]\n\"thermal.deadband_c\" = [5.0,\n  0.0]\n"), {});
         },
         {"sweep.toml:7:3: case 1", "deadband_c = 0 is out of range"});
     EXPECT_EQ(message.find("paper.toml"), std::string::npos) << message;
@@ -383,7 +383,7 @@ TEST(Activation, StartStepZeroBesideStartMinUsesTheList) {
                                 "/scenarios/activation.toml\"\n[set]\n\"run.heaters\" = 64\n"
                                 "\"activation.start_min\" = [1020]\n[axes]\n"
                                 "\"activation.start_step_min\" = [0]\n\"run.seed\" = [1, 2]\n"),
-        [](Scenario&) {});
+        {});
     ASSERT_EQ(sweep.size(), 2u);
     EXPECT_EQ(sweep.build(1).scenario.activation_starts(), (std::vector<int>{1020}));
 }
@@ -457,7 +457,7 @@ TEST(SweepHardening, AnErrorInTheBaseScenarioKeepsItsLineAndColumn) {
             load_sweep(dir.write("s.toml",
                                  "scenario = \"scenarios/base.toml\"\n[axes]\n"
                                  "\"run.seed\" = [1, 2]\n"),
-                       [](Scenario&) {});
+                       {});
         },
         {"base.toml:" + std::to_string(line) + ":16:", "cooled_share = 7", "case 0"});
 }

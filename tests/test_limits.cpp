@@ -114,7 +114,7 @@ TEST(Limits, TenThousandSweepCasesAreCountedAndOneMoreRefused) {
                        "/scenarios/paper.toml\"\n[axes]\n\"run.seed\" = [";
     for (int i = 0; i < 2001; ++i) text += (i ? ", " : "") + std::to_string(i + 1);
     text += "]\n\"room.cooled_share\" = [0.1, 0.2, 0.3, 0.4, 0.5]\n";
-    test::expect_input_error([&] { load_sweep(dir.write("sweep.toml", text), [](Scenario&) {}); },
+    test::expect_input_error([&] { load_sweep(dir.write("sweep.toml", text), {}); },
                              {"sweep.toml", "cases, more than the limit of 10000"});
 }
 

@@ -120,7 +120,8 @@ TEST(ScenarioErrors, BaseSetPointAboveMaxOcSetPoint) {
 
 // Each cross-parameter rule of validate_scenario at its boundary (accepted) and just beyond
 // it (refused, naming the key): T* < base - Delta, base <= T_max - Delta, the room intervals
-// ordered, a start step dividing the day, no area twice.
+// ordered, a start step dividing the day (a value listed twice is the reader's:
+// ScenarioParams.EveryListRefusesEmptyAndRepeatedValues).
 TEST(ScenarioErrors, CrossRulesAtAndJustBeyondTheirBoundaries) {
     const Scenario paper = test::paper_scenario();  // Delta = 2.5, base 65, T_max 75
     const auto refused = [](const Scenario& s, const std::string& key) {
@@ -153,10 +154,6 @@ TEST(ScenarioErrors, CrossRulesAtAndJustBeyondTheirBoundaries) {
         s.start_step_min = step;
         refused(s, "flexibility.start_step_min");
     }
-
-    s = paper;
-    s.areas = {"Sicily", "Italy", "Sicily"};
-    refused(s, "area 'Sicily' is listed twice");
 }
 
 TEST(ScenarioErrors, InvalidToml) {

@@ -97,8 +97,8 @@ TEST(ScenarioParams, EveryKeyIsRead) {
     }
 }
 
-// Every parameter's range, at and just beyond each bound, through the reader (TOML) and
-// through the check applied after command-line overrides.
+// Every parameter's range, at and just beyond each bound, through the reader (TOML), which
+// every override goes through too (scenario_override.hpp).
 TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
     TempDir dir;
     const auto read = [&](const ScenarioParam& p, const std::string& value) {
@@ -125,7 +125,6 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
             const auto value = nlohmann::json::parse(param_value_json(p, got));
             const auto first = value.is_array() ? value[0] : value;
             EXPECT_EQ(first.get<double>(), a);
-            EXPECT_NO_THROW(check_param_range(p, got));
         }
         // Just beyond: refused, naming the key and its range.
         std::vector<std::pair<double, double>> outside;
@@ -143,35 +142,6 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
             const std::string text = test::toml_value(p, p.lo + test::beyond_step(p, p.lo), p.lo);
             SCOPED_TRACE(p.name() + " = " + text);
             test::expect_input_error([&] { read(p, text); }, {p.name(), "low is above high"});
-        }
-        // The same values set directly (as an override would), where the member can hold them.
-        Scenario s = test::paper_scenario();
-        for (double v : {below, above}) {
-            bool representable = true;
-            std::visit(Overloaded{
-                           [&](Field<double> m) { s.*m = v; },
-                           [&](Field<Range> m) {
-                               s.*m = {v, v};
-                           },
-                           [&](RealPair m) { s.*m.lo = s.*m.hi = v; },
-                           [&](IntPair m) { s.*m.lo = s.*m.hi = int(v); },
-                           [&](Field<std::vector<int>> m) { s.*m = {int(v)}; },
-                           [&](Field<std::uint32_t> m) {
-                               representable = v >= 0 && v <= 4294967295.0;
-                               if (representable) s.*m = std::uint32_t(v);
-                           },
-                           [&](Field<std::vector<std::string>>) {},
-                           [&](Field<std::filesystem::path>) {},
-                           [&](auto m) {
-                               using T = std::remove_reference_t<decltype(s.*m)>;
-                               s.*m = T(v);
-                           },
-                       },
-                       p.member);
-            if (!representable) continue;
-            SCOPED_TRACE(p.name() + " set to " + test::toml_number(p, v));
-            test::expect_input_error([&] { check_param_range(p, s); }, {p.name(), "out of range"});
-            test::expect_input_error([&] { validate_scenario(s); }, {p.name()});
         }
     }
     EXPECT_GT(checked, 15);
@@ -376,7 +346,7 @@ TEST(ScenarioParams, EveryParameterIsASweepAxis) {
                                   param_value_json(p, paper), param_value_json(p, alt)));
         SCOPED_TRACE(p.name());
         Sweep sweep;
-        ASSERT_NO_THROW(sweep = load_sweep(file, [](Scenario&) {}));
+        ASSERT_NO_THROW(sweep = load_sweep(file, {}));
         ASSERT_EQ(sweep.size(), 2u);
         EXPECT_EQ(param_value_json(p, sweep.build(0).scenario), param_value_json(p, paper));
         EXPECT_EQ(param_value_json(p, sweep.build(1).scenario), param_value_json(p, alt));

@@ -29,7 +29,7 @@ std::filesystem::path write_sweep(const test::TempDir& dir, const std::string& a
                                        axes);
 }
 
-const auto NO_OVERRIDES = [](Scenario&) {};
+const std::vector<ScenarioOverride> NO_OVERRIDES;
 
 TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     test::TempDir dir;
@@ -125,7 +125,7 @@ TEST(Sweep, ResumesAfterAnInterruptionWithIdenticalBytesAndRefusesAnotherDefinit
     const Sweep reseeded = load_sweep(
         write_sweep(dir,
                     "\"run.months\" = [[2], [8]]\n\"run.areas\" = [[\"Sicily\"], [\"Italy\"]]\n"),
-        [](Scenario& s) { s.seed += 1; });
+        {{"run", "seed", std::make_shared<toml::value<std::int64_t>>(12345), {"test", 0}}});
     skipped = ran = 0;
     run_sweep(reseeded, whole, k, 2, count);
     EXPECT_EQ(skipped, 0);

@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <tuple>
 
 #include "battery_export.hpp"
 #include "cancel.hpp"
@@ -30,7 +30,9 @@
 #include "run_errors.hpp"
 #include "run_files.hpp"
 #include "scenario.hpp"
+#include "scenario_override.hpp"
 #include "scenario_params.hpp"
+#include "scenario_toml.hpp"
 #include "stop_signals.hpp"
 #include "sweep.hpp"
 #include "thread_limits.hpp"
@@ -43,7 +45,8 @@ struct RunOptions {
     std::string scenario;
     std::string areas;
     std::string months;
-    std::string heaters, seed, threads;  // parsed by whole_option(), for its messages
+    std::string heaters, seed;  // read as the scenario keys they override
+    std::string threads;        // parsed by whole_option(), for its messages
     std::string arch;
     std::string out;
     std::string data_dir;
@@ -51,53 +54,19 @@ struct RunOptions {
     bool no_plots = false;
 };
 
-std::vector<std::string> split_list(const std::string& text) {
-    std::vector<std::string> items;
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-        const auto comma = text.find(',', begin);
-        const std::string item = text.substr(begin, comma - begin);
-        if (!item.empty()) items.push_back(item);
-        if (comma == std::string::npos) break;
-        begin = comma + 1;
-    }
-    return items;
-}
-
-void apply_overrides(const RunOptions& o, Scenario& s) {
-    if (!o.areas.empty()) {
-        s.areas = split_list(o.areas);
-        s.sources["run.areas"] = {"--areas", 0};
-        if (s.areas.empty())
-            throw InputError("--areas", 0, 0,
-                             quote_value(o.areas) + " names no area; expected A,B");
-    }
-    if (!o.months.empty()) {
-        s.months.clear();
-        for (const std::string& item : split_list(o.months)) {
-            int month = 0;
-            const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), month);
-            if (ec != std::errc{} || ptr != item.data() + item.size())
-                throw InputError("--months", 0, 0,
-                                 quote_value(item) +
-                                     " is not a month; expected numbers 1..12 "
-                                     "separated by commas, e.g. --months 2,8");
-            s.months.push_back(month);
-        }
-        if (s.months.empty()) throw InputError("--months", 0, 0, "no month given");
-        s.sources["run.months"] = {"--months", 0};
-    }
-    // The options' ranges are their scenario keys' (engine/scenario_params.cpp).
-    const auto key_option = [](const char* option, const std::string& text, const char* key) {
+// The options that set scenario parameters, as overrides of their keys: the reader's checks
+// and messages (scenario_override.hpp), with the option named as the value's place.
+std::vector<ScenarioOverride> scenario_options(const RunOptions& o) {
+    std::vector<ScenarioOverride> overrides;
+    for (const auto& [option, text, key] : {std::tuple{"--areas", &o.areas, "run.areas"},
+                                            std::tuple{"--months", &o.months, "run.months"},
+                                            std::tuple{"--heaters", &o.heaters, "run.heaters"},
+                                            std::tuple{"--seed", &o.seed, "run.seed"}}) {
+        if (text->empty()) continue;  // not given (an empty value is refused by CLI11's pass)
         const ScenarioParam& p = *find_scenario_param(key);
-        return whole_option(option, text, (long long)p.lo, (long long)p.hi);
-    };
-    if (const auto heaters = key_option("--heaters", o.heaters, "run.heaters")) {
-        s.heaters = long(*heaters);
-        s.sources["run.heaters"] = {"--heaters", 0};
+        overrides.push_back({p.table, p.key, override_from_text(p, *text, option), {option, 0}});
     }
-    if (const auto seed = key_option("--seed", o.seed, "run.seed")) s.seed = std::uint32_t(*seed);
-    validate_scenario(s);
+    return overrides;
 }
 
 // The worker threads asked for and those that can run: TBB's arena never has more workers
@@ -212,8 +181,8 @@ int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
         set_data_dir_option(o.data_dir);
         const std::filesystem::path scenario_path =
             o.scenario.empty() ? default_scenario_path() : std::filesystem::path(o.scenario);
-        s = load_scenario(scenario_path);
-        apply_overrides(o, s);
+        s = scenario_with_overrides(parse_scenario_file(scenario_path), scenario_path,
+                                    scenario_options(o));
         kernel = &kernels::select_kernel(o.arch);
         in = load_inputs(s);
         threads = thread_counts(o);
@@ -280,9 +249,8 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
         kernel = &kernels::select_kernel(o.arch);
         threads = thread_counts(o);
         SweepMemoryEstimate memory(threads.running);
-        loaded = load_sweep(
-            o.scenario, [&o](Scenario& s) { apply_overrides(o, s); },
-            [&memory](const SweepCase& c) { memory.add(c); });
+        loaded = load_sweep(o.scenario, scenario_options(o),
+                            [&memory](const SweepCase& c) { memory.add(c); });
         limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads.requested));
         check_memory(memory.estimate(), loaded->file.string(), "this sweep");
         check_figures_folder(o);

@@ -2,9 +2,9 @@
 
 Every argument is checked where the command line checks its option of the same name, and a
 bad one raises ewhflex.InputError naming the argument: scenario keys (areas, months,
-heaters, seed, set) through the scenario's descriptors and validation
-(engine/scenario_params.cpp, Scenario.set), threads and arch through the engine's ranges and
-kernel table (python/src/py_arguments.cpp)."""
+heaters, seed, set) as overrides read by the scenario's reader (engine/scenario_override.hpp,
+Scenario.set), threads and arch through the engine's ranges and kernel table
+(python/src/py_arguments.cpp)."""
 
 import json
 import numbers
@@ -75,12 +75,10 @@ def _scenario_with(scenario, areas, months, heaters, seed, overrides):
                 _input_error("set=", f"key {key!r} of type {type(key).__name__} is not a "
                                      "string; expected \"table.key\", e.g. \"room.cooled_share\"")
             s.set(key, value, _label=f"set[{json.dumps(key)}]")
-    # The CLI's options, as overrides of the same keys; whole numbers checked as --heaters
-    # and --seed are (their keys' ranges), lists by the scenario's reader.
-    for key, value, label in (("run.heaters", heaters, "heaters="), ("run.seed", seed, "seed=")):
-        if value is not None:
-            s.set(key, _ewhflex.key_argument(value, label, key), _label=label)
-    for key, value, label in (("run.areas", _as_list(areas), "areas="),
+    # The CLI's options, as overrides of the same keys through the same path (the scenario's
+    # reader: its checks and messages), each named by its argument.
+    for key, value, label in (("run.heaters", heaters, "heaters="), ("run.seed", seed, "seed="),
+                              ("run.areas", _as_list(areas), "areas="),
                               ("run.months", _as_list(months), "months=")):
         if value is not None:
             s.set(key, value, _label=label)

@@ -3,7 +3,6 @@
 #include <tbb/info.h>
 
 #include "input_error.hpp"
-#include "scenario_params.hpp"
 #include "thread_limits.hpp"
 
 namespace ewhflex::python {
@@ -59,11 +58,6 @@ const kernels::Kernel& kernel_argument(const py::handle& value) {
     } catch (const kernels::KernelChoiceError& e) {
         throw InputError(e.origin(), 0, 0, e.reason());
     }
-}
-
-long long key_argument(const py::handle& value, const std::string& label, const std::string& key) {
-    const ScenarioParam& p = *find_scenario_param(key);
-    return whole_argument(value, label, (long long)p.lo, (long long)p.hi);
 }
 
 }  // namespace ewhflex::python

@@ -56,23 +56,17 @@ py::tuple run(const PyScenario& scenario, const py::object& threads, const py::o
 }
 
 // Runs a sweep file into `out_dir` (finished cases there are kept and skipped, as in the CLI).
-// heaters= and seed= override every case as --heaters and --seed do, in the same ranges.
+// heaters= and seed= override every case as --heaters and --seed do, through the same path.
 void sweep(const std::filesystem::path& file, const std::filesystem::path& out_dir,
            const py::object& heaters, const py::object& seed, const py::object& threads,
            const py::object& arch, const py::object& progress) {
     const int n = threads_argument(threads);
     const kernels::Kernel& kernel = kernel_argument(arch);
-    std::optional<long long> heater_count, seed_value;
-    if (!heaters.is_none()) heater_count = key_argument(heaters, "heaters=", "run.heaters");
-    if (!seed.is_none()) seed_value = key_argument(seed, "seed=", "run.seed");
-    const Sweep definition = load_sweep(file, [&](Scenario& s) {
-        if (heater_count) {
-            s.heaters = long(*heater_count);
-            s.sources["run.heaters"] = {"heaters=", 0};
-        }
-        if (seed_value) s.seed = std::uint32_t(*seed_value);
-        validate_scenario(s);
-    });
+    std::vector<ScenarioOverride> every_case;
+    if (!heaters.is_none())
+        every_case.push_back(python_override("run.heaters", heaters, "heaters="));
+    if (!seed.is_none()) every_case.push_back(python_override("run.seed", seed, "seed="));
+    const Sweep definition = load_sweep(file, every_case);
     run_interruptible(
         [&](const std::atomic<bool>& cancel, ProgressSink& sink) {
             tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(n));
@@ -104,9 +98,6 @@ void bind_run(py::module_& m) {
           py::arg("progress"));
     m.def("sweep", &sweep, py::arg("file"), py::arg("out"), py::arg("heaters"), py::arg("seed"),
           py::arg("threads"), py::arg("arch"), py::arg("progress"));
-    m.def("key_argument", &key_argument, py::arg("value"), py::arg("label"), py::arg("key"),
-          "A whole-number argument for a scenario key (heaters=, seed=), checked in the key's "
-          "range as the CLI checks --heaters and --seed.");
     m.def("write_run", &write_run, py::arg("dir"), py::arg("files"), py::arg("inputs"),
           py::arg("fingerprint"),
           "Writes a run's (name, text) files into dir as the CLI does: refused if one would "

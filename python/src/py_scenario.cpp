@@ -21,8 +21,7 @@ std::unique_ptr<toml::node> integer_node(const py::handle& value, const std::str
     const long long n = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
     if (overflow != 0)
         throw InputError(label, 0, 0,
-                         "value " + quote_value(py::repr(number).cast<std::string>()) +
-                             " is out of range; expected a whole number of at most 64 bits");
+                         beyond_64_bits(quote_value(py::repr(number).cast<std::string>())));
     return std::make_unique<toml::value<std::int64_t>>(n);
 }
 
@@ -53,40 +52,40 @@ std::unique_ptr<toml::node> to_node(const py::handle& value, const std::string& 
 
 }  // namespace
 
+ScenarioOverride python_override(const std::string& dotted, const py::handle& value,
+                                 const std::string& label) {
+    const toml::value<bool> here;  // no source position: errors name `label` without a line
+    const auto [table, key] = split_override_key(dotted, here, label);
+    return {table, key, resolve_override(table, *to_node(value, label), "."), {label, 0}};
+}
+
 PyScenario PyScenario::load(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(file.string(), 0, 0, "scenario file not found");
     PyScenario s;
     s.file_ = file;
-    s.root_ = parse_toml_file(file);
+    s.root_ = parse_scenario_file(file);
     s.resolved_ = scenario_from_table(s.root_, file);
     return s;
 }
 
 void PyScenario::set(const std::string& dotted, const py::handle& value, const std::string& label) {
     const std::string where = label.empty() ? "set(\"" + dotted + "\")" : label;
-    const toml::value<bool> here;  // no source position: errors name `where` without a line
-    const auto [table, key] = split_override_key(dotted, here, where);
-    toml::table root = root_;
-    assign_override(root, table, key, *resolve_override(table, *to_node(value, where), "."));
-    std::map<std::string, std::string> labels = labels_;
-    labels[dotted] = where;
+    std::vector<ScenarioOverride> overrides = overrides_;
+    ScenarioOverride given = python_override(dotted, value, where);
+    std::erase_if(overrides, [&](const ScenarioOverride& o) {
+        return o.table == given.table && o.key == given.key;
+    });
+    overrides.push_back(std::move(given));
     try {
-        Scenario resolved = scenario_from_table(root, file_);
-        // Every value set so far keeps its label, so that a check made later (an unknown
-        // area when the inputs are read) names the call that set it, not the file.
-        for (const auto& [key, label_of_key] : labels) resolved.sources[key] = {label_of_key, 0};
-        validate_scenario(resolved);
-        resolved_ = std::move(resolved);
+        // Every value set so far keeps its call as its place, so that a check made later (an
+        // unknown area when the inputs are read) names the call that set it, not the file.
+        resolved_ = scenario_with_overrides(root_, file_, overrides);
     } catch (const InputError& e) {
-        // A value set here has no line in the file; point at the call instead. An error
-        // already located (at a line, or at the call that set its key) keeps its place.
+        // A rule between keys that fails on a key the file does not hold has no line in the
+        // file; point at the call instead. An error already located keeps its place.
         if (e.line() > 0 || e.file() != file_.string()) throw;
         throw InputError(where, 0, 0, e.message(), e.key());
     }
-    root_ = std::move(root);
-    labels_ = std::move(labels);
+    overrides_ = std::move(overrides);
 }
 
 std::vector<std::tuple<std::string, std::string, std::string, bool>> PyScenario::parameters()

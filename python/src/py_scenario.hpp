@@ -1,20 +1,26 @@
-// A scenario held as its TOML table (what the file says, plus overrides) and the validated
-// Scenario read from it. Overrides go through the sweep's override code, so
-// set("room.cooled_share", 0.4) means what the same key means in a sweep or a TOML file.
+// A scenario held as its file's TOML table and the overrides set on it, and the validated
+// Scenario read from them. Overrides go through scenario_with_overrides, as the command
+// line's and a sweep's do, so set("room.cooled_share", 0.4) means what the same key means in
+// a sweep or a TOML file, with the same checks and messages.
 #pragma once
 
 #include <pybind11/pybind11.h>
 #include <toml++/toml.h>
 
 #include <filesystem>
-#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "scenario.hpp"
+#include "scenario_override.hpp"
 
 namespace ewhflex::python {
+
+// "table.key" = a Python value (bool, int, float, str, path or a list of them) given at
+// `label`; data paths are relative to the current folder.
+ScenarioOverride python_override(const std::string& dotted, const pybind11::handle& value,
+                                 const std::string& label);
 
 class PyScenario {
   public:
@@ -33,8 +39,8 @@ class PyScenario {
   private:
     std::filesystem::path file_;
     toml::table root_;
+    std::vector<ScenarioOverride> overrides_;  // one per key, each at the call that set it
     Scenario resolved_;
-    std::map<std::string, std::string> labels_;  // "table.key" -> the call that set it
 };
 
 void bind_scenario(pybind11::module_& m);

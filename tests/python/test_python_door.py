@@ -283,6 +283,37 @@ def test_whole_number_arguments_say_what_the_cli_says(name, value, activation_to
     assert not (tmp_path / "out").exists() and not (tmp_path / "sweep").exists()
 
 
+@pytest.mark.parametrize("key,cli,python,toml", [
+    ("run.heaters", "0", 0, "0"),
+    ("run.heaters", "abc", "abc", '"abc"'),
+    ("run.months", "13", 13, "[13]"),
+    ("run.months", "2,2", [2, 2], "[2, 2]"),
+    ("run.areas", "Atlantis", "Atlantis", '["Atlantis"]'),
+])
+def test_the_three_doors_give_one_message_for_one_bad_value(key, cli, python, toml,
+                                                            activation_toml, tmp_path):
+    """--heaters/--months/--areas, Python's keyword arguments and a sweep's [set] and axes
+    are all overrides read by the scenario's reader: the same check, the same message; only
+    the place differs (the option, the argument, the sweep's line and the case)."""
+    name = key.split(".")[1]
+    expected = cli_error("run", activation_toml, f"--{name}", cli, "--out", tmp_path / "out")
+    assert expected.startswith(f"--{name}: ")
+    message = expected[len(f"--{name}: "):]
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.run(activation_toml, **{name: python})
+    assert (e.value.file, e.value.message) == (f"{name}=", message)
+    for table in ("[set]", "[axes]"):
+        value = toml if table == "[set]" else f"[{toml}]"
+        sweep = tmp_path / "sweep.toml"
+        sweep.write_text(f'scenario = "{activation_toml}"\n{table}\n"{key}" = {value}\n')
+        with pytest.raises(ewhflex.InputError) as e:
+            ewhflex.sweep(sweep, out=tmp_path / "sweep")
+        assert (e.value.file, e.value.line) == (str(sweep), 3)
+        assert e.value.message.split("): ", 1)[1] == message, e.value.message
+        assert cli_error("sweep", sweep, "--out", tmp_path / "sweep") == str(e.value)
+    assert not (tmp_path / "out").exists() and not (tmp_path / "sweep").exists()
+
+
 def test_an_unknown_kernel_names_arch_and_the_kernels():
     with pytest.raises(ewhflex.InputError) as e:
         ewhflex.run(tiny(), arch="avx9")
