@@ -16,8 +16,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   list(TRANSFORM avx512bw_isa PREPEND -m OUTPUT_VARIABLE avx512bw_flags)
   string(JOIN "," avx2_names ${avx2_isa})
   string(JOIN "," avx512bw_names ${avx512bw_isa})
-  target_compile_definitions(ewhflex_kernels PRIVATE EWHFLEX_KERNELS_X86
+  target_compile_definitions(ewhflex_kernels PRIVATE
     EWHFLEX_AVX2_ISA="${avx2_names}" EWHFLEX_AVX512BW_ISA="${avx512bw_names}")
+  set(kernel_rows avx512bw avx2)  # best first
   set_source_files_properties(kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "${avx2_flags}")
   # GCC 12 warns falsely (-Wmaybe-uninitialized) inside its own AVX-512 headers (GCC PR
   # 105593); at -O0 its avx512bw blend macros reject xsimd batches, so that TU is always
@@ -28,5 +29,15 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
   # Advanced SIMD is part of the AArch64 baseline: the NEON kernel needs no flag, and its
   # check (cpu_aarch64.cpp) verifies the fp and asimd capabilities the kernel relies on.
   target_sources(ewhflex_kernels PRIVATE kernel_neon64.cpp cpu_aarch64.cpp)
-  target_compile_definitions(ewhflex_kernels PRIVATE EWHFLEX_KERNELS_NEON64)
+  target_compile_definitions(ewhflex_kernels PRIVATE EWHFLEX_NEON64_ISA="fp,asimd")
+  set(kernel_rows neon64)
 endif()
+
+# The table's rows, best first and the reference last: each kernel_<name>.cpp defines its row
+# <name>_kernel, and kernel_table.cpp lists them in this order (the choice of "best" is the
+# first available one).
+list(APPEND kernel_rows reference)
+list(TRANSFORM kernel_rows APPEND _kernel)
+string(JOIN "," kernel_rows ${kernel_rows})
+set_property(SOURCE kernel_table.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  EWHFLEX_KERNEL_ROWS=${kernel_rows})

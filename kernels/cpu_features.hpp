@@ -1,6 +1,6 @@
 // What the processor and the operating system support, for the kernel table. One file per
 // processor family defines its function (cpu_x86.cpp, cpu_aarch64.cpp); a build compiles
-// only its own family's, and the kernel table calls only that one.
+// only its own family's, and only that family's kernel rows name it.
 #pragma once
 
 #include <string_view>
@@ -13,7 +13,8 @@ namespace ewhflex::kernels {
 // does not know: the build and this check would then disagree.
 bool x86_supports(std::string_view isa_list);
 
-// AArch64: the kernel's fp and asimd capabilities (getauxval(AT_HWCAP)).
-bool aarch64_has_asimd();
+// AArch64: every capability in the comma-separated list ("fp", "asimd") is reported by
+// getauxval(AT_HWCAP). Throws std::logic_error on a name it does not know.
+bool aarch64_supports(std::string_view isa_list);
 
 }  // namespace ewhflex::kernels

@@ -1,10 +1,12 @@
 // AVX2 kernel: this TU alone is compiled with the AVX2 flags (kernels/CMakeLists.txt). Four 8-lane
 // groups (32 heaters) stay in registers across the minutes.
-#include "kernels.hpp"
+#include "cpu_features.hpp"
+#include "kernel_table.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
+namespace {
 
 void step_block_avx2(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                      const BlockCondition* conditions, int count) {
@@ -19,5 +21,13 @@ void step_transition_avx2(const HouseholdBlock& hh, const float* flow_rows, Minu
 void philox_batch_avx2(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b);
 }
+
+}  // namespace
+
+// This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
+// only, so that nothing of the check runs with this file's instruction-set flags.
+extern constinit const Kernel avx2_kernel{
+    "avx2",          8, step_block_avx2, step_transition_avx2, philox_batch_avx2, x86_supports,
+    EWHFLEX_AVX2_ISA};
 
 }  // namespace ewhflex::kernels

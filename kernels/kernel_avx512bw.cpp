@@ -1,10 +1,12 @@
 // AVX-512 kernel: this TU alone is compiled with the AVX-512 flags (kernels/CMakeLists.txt). Four
 // 16-lane groups (the whole 64-heater block) stay in registers across the minutes.
-#include "kernels.hpp"
+#include "cpu_features.hpp"
+#include "kernel_table.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
+namespace {
 
 void step_block_avx512bw(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                          const BlockCondition* conditions, int count) {
@@ -19,5 +21,17 @@ void step_transition_avx512bw(const HouseholdBlock& hh, const float* flow_rows, 
 void philox_batch_avx512bw(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::avx512bw>>(b);
 }
+
+}  // namespace
+
+// This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
+// only, so that nothing of the check runs with this file's instruction-set flags.
+extern constinit const Kernel avx512bw_kernel{"avx512bw",
+                                              16,
+                                              step_block_avx512bw,
+                                              step_transition_avx512bw,
+                                              philox_batch_avx512bw,
+                                              x86_supports,
+                                              EWHFLEX_AVX512BW_ISA};
 
 }  // namespace ewhflex::kernels

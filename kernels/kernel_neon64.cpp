@@ -1,10 +1,12 @@
 // NEON kernel (AArch64 Advanced SIMD, part of the baseline: no extra flags). Four 4-lane
 // groups (16 heaters) stay in registers across the minutes; AArch64 has 32 vector registers.
-#include "kernels.hpp"
+#include "cpu_features.hpp"
+#include "kernel_table.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"
 
 namespace ewhflex::kernels {
+namespace {
 
 void step_block_neon64(const HouseholdBlock& hh, const float* flow_rows, MinuteRange range,
                        const BlockCondition* conditions, int count) {
@@ -19,5 +21,17 @@ void step_transition_neon64(const HouseholdBlock& hh, const float* flow_rows, Mi
 void philox_batch_neon64(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::neon64>>(b);
 }
+
+}  // namespace
+
+// This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
+// only, so that nothing of the check runs with this file's instruction-set flags.
+extern constinit const Kernel neon64_kernel{"neon64",
+                                            4,
+                                            step_block_neon64,
+                                            step_transition_neon64,
+                                            philox_batch_neon64,
+                                            aarch64_supports,
+                                            EWHFLEX_NEON64_ISA};
 
 }  // namespace ewhflex::kernels

@@ -1,4 +1,5 @@
 // The scalar reference: the templated step at width one, the target's baseline flags.
+#include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "minute_step.hpp"
 #include "philox_batch.hpp"
@@ -18,5 +19,19 @@ void step_transition_reference(const HouseholdBlock& hh, const float* flow_rows,
 void philox_batch_reference(const PhiloxBatch& b) {
     philox_batch<std::uint32_t>(b);
 }
+
+namespace {
+
+// The reference needs nothing beyond the baseline of the target.
+bool baseline(std::string_view isa_list) {
+    return isa_list.empty();
+}
+
+}  // namespace
+
+// The last row of kernel_table(), always available.
+extern constinit const Kernel reference_kernel{
+    "reference", 1, step_block_reference, step_transition_reference, philox_batch_reference,
+    baseline,    ""};
 
 }  // namespace ewhflex::kernels

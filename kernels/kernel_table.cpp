@@ -6,49 +6,22 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cpu_features.hpp"
-#include "kernels.hpp"
-
 namespace ewhflex::kernels {
-namespace {
 
-bool always() {
-    return true;
-}
-#ifdef EWHFLEX_KERNELS_X86
-// The lists are the kernels' compile flags (kernels/CMakeLists.txt).
-bool has_avx2() {
-    return x86_supports(EWHFLEX_AVX2_ISA);
-}
-bool has_avx512bw() {
-    return x86_supports(EWHFLEX_AVX512BW_ISA);
-}
-#endif
-
-// The kernels this build compiled for its processor family, best first.
-constexpr Kernel TABLE[] = {
-#ifdef EWHFLEX_KERNELS_X86
-    {"avx512bw", 16, step_block_avx512bw, step_transition_avx512bw, philox_batch_avx512bw,
-     has_avx512bw},
-    {"avx2", 8, step_block_avx2, step_transition_avx2, philox_batch_avx2, has_avx2},
-#endif
-#ifdef EWHFLEX_KERNELS_NEON64
-    {"neon64", 4, step_block_neon64, step_transition_neon64, philox_batch_neon64,
-     aarch64_has_asimd},
-#endif
-    {"reference", 1, step_block_reference, step_transition_reference, philox_batch_reference,
-     always},
-};
-
-}  // namespace
+// Each kernel file defines its row; kernels/CMakeLists.txt names this build's rows, best first
+// and the reference last (EWHFLEX_KERNEL_ROWS: "avx512bw_kernel,avx2_kernel,reference_kernel").
+extern const Kernel EWHFLEX_KERNEL_ROWS;
 
 std::span<const Kernel> kernel_table() {
-    return TABLE;
+    // Copied at the first call, from rows that are constants of their files: the same table
+    // whenever it is first asked for, even while other files' statics are initialized.
+    static const Kernel table[] = {EWHFLEX_KERNEL_ROWS};
+    return table;
 }
 
 std::string available_kernel_names() {
     std::vector<std::string_view> names;
-    for (const Kernel& k : TABLE)
+    for (const Kernel& k : kernel_table())
         if (k.available()) names.push_back(k.name);
     return fmt::format("{}", fmt::join(names, ", "));
 }
@@ -63,10 +36,10 @@ const Kernel& select_kernel(std::string_view requested, std::string_view option)
         }
     }
     if (requested.empty() || requested == "best") {
-        for (const Kernel& k : TABLE)
+        for (const Kernel& k : kernel_table())
             if (k.available()) return k;
     }
-    for (const Kernel& k : TABLE) {
+    for (const Kernel& k : kernel_table()) {
         if (k.name != requested) continue;
         if (!k.available())
             throw KernelChoiceError(origin, "kernel '" + std::string(requested) +
@@ -76,7 +49,7 @@ const Kernel& select_kernel(std::string_view requested, std::string_view option)
         return k;
     }
     std::vector<std::string_view> known{"best"};
-    for (const Kernel& k : TABLE) known.push_back(k.name);
+    for (const Kernel& k : kernel_table()) known.push_back(k.name);
     throw KernelChoiceError(origin,
                             "unknown kernel '" + std::string(requested) +
                                 "'; expected one of: " + fmt::format("{}", fmt::join(known, ", ")));

@@ -17,7 +17,11 @@ struct Kernel {
     StepBlockFn step_block;
     StepTransitionFn step_transition;
     PhiloxBatchFn philox_batch;
-    bool (*available)();  // exactly the extensions its flags enable (cpu_features.hpp)
+    // What the processor must support: `check` (cpu_features.hpp, compiled for the target's
+    // baseline) of `isa`, exactly the extensions the kernel's flags enable.
+    bool (*check)(std::string_view isa);
+    std::string_view isa;
+    bool available() const { return check(isa); }
 };
 
 // Best first; the reference is last and always available.

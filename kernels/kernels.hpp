@@ -1,6 +1,7 @@
-// Entry points of the per-instruction-set kernels. Each is defined in its own translation
-// unit, compiled with that instruction set's flags and only on its processor family
-// (kernels/CMakeLists.txt); kernel_table.hpp chooses among them.
+// Entry points of the scalar reference kernel (kernel_reference.cpp), which the tests call
+// directly as the model the vector kernels are compared with. The vector kernels have no
+// entry points of their own: each kernel_<isa>.cpp defines its row of the table
+// (kernel_table.hpp), which is how the engine reaches it.
 #pragma once
 
 #include "heater_block.hpp"
@@ -9,25 +10,8 @@ namespace ewhflex::kernels {
 
 void step_block_reference(const HouseholdBlock&, const float* flow_rows, MinuteRange,
                           const BlockCondition* conditions, int count);
-void step_block_avx2(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                     const BlockCondition* conditions, int count);
-void step_block_avx512bw(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                         const BlockCondition* conditions, int count);
-void step_block_neon64(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                       const BlockCondition* conditions, int count);
-
 void step_transition_reference(const HouseholdBlock&, const float* flow_rows, MinuteRange,
                                const TransitionCondition&);
-void step_transition_avx2(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                          const TransitionCondition&);
-void step_transition_avx512bw(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                              const TransitionCondition&);
-
 void philox_batch_reference(const PhiloxBatch&);
-void philox_batch_avx2(const PhiloxBatch&);
-void philox_batch_avx512bw(const PhiloxBatch&);
-void step_transition_neon64(const HouseholdBlock&, const float* flow_rows, MinuteRange,
-                            const TransitionCondition&);
-void philox_batch_neon64(const PhiloxBatch&);
 
 }  // namespace ewhflex::kernels
