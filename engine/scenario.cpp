@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
@@ -250,15 +249,18 @@ class Reader {
         return out;
     }
 
-    // A value as messages quote it: a string quoted and escaped, a number or bool as TOML
-    // writes it.
+    // A value as messages quote it: a string quoted and escaped, a number as its shortest
+    // round trip (with ".0" when it is whole, so that 1000.0 is not mistaken for 1000).
     static std::string shown(const toml::node& n) {
         if (n.is_string()) return quote_value(*n.value<std::string>());
-        if (n.is_array()) return "an array";
-        if (n.is_table()) return "a table";
-        std::ostringstream out;
-        n.visit([&](const auto& v) { out << v; });
-        return out.str();
+        if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
+        if (n.is_integer()) return std::to_string(*n.value<std::int64_t>());
+        if (n.is_floating_point()) {
+            std::string text = fmt::format("{}", *n.value<double>());
+            if (text.find_first_of(".eina") == std::string::npos) text += ".0";
+            return text;
+        }
+        return n.is_array() ? "an array" : "a table or date";
     }
 
     // At the value's line and column in the file, or where its key was given.

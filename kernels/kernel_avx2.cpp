@@ -26,8 +26,12 @@ void philox_batch_avx2(const PhiloxBatch& b) {
 
 // This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
 // only, so that nothing of the check runs with this file's instruction-set flags.
-extern constinit const Kernel avx2_kernel{
-    "avx2",          8, step_block_avx2, step_transition_avx2, philox_batch_avx2, x86_supports,
-    EWHFLEX_AVX2_ISA};
+extern constinit const Kernel avx2_kernel{.name = "avx2",
+                                          .lanes = 8,
+                                          .step_block = step_block_avx2,
+                                          .step_transition = step_transition_avx2,
+                                          .philox_batch = philox_batch_avx2,
+                                          .check = x86_supports,
+                                          .isa = EWHFLEX_AVX2_ISA};
 
 }  // namespace ewhflex::kernels

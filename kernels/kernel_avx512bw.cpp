@@ -26,12 +26,12 @@ void philox_batch_avx512bw(const PhiloxBatch& b) {
 
 // This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
 // only, so that nothing of the check runs with this file's instruction-set flags.
-extern constinit const Kernel avx512bw_kernel{"avx512bw",
-                                              16,
-                                              step_block_avx512bw,
-                                              step_transition_avx512bw,
-                                              philox_batch_avx512bw,
-                                              x86_supports,
-                                              EWHFLEX_AVX512BW_ISA};
+extern constinit const Kernel avx512bw_kernel{.name = "avx512bw",
+                                              .lanes = 16,
+                                              .step_block = step_block_avx512bw,
+                                              .step_transition = step_transition_avx512bw,
+                                              .philox_batch = philox_batch_avx512bw,
+                                              .check = x86_supports,
+                                              .isa = EWHFLEX_AVX512BW_ISA};
 
 }  // namespace ewhflex::kernels

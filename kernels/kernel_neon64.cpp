@@ -26,12 +26,12 @@ void philox_batch_neon64(const PhiloxBatch& b) {
 
 // This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
 // only, so that nothing of the check runs with this file's instruction-set flags.
-extern constinit const Kernel neon64_kernel{"neon64",
-                                            4,
-                                            step_block_neon64,
-                                            step_transition_neon64,
-                                            philox_batch_neon64,
-                                            aarch64_supports,
-                                            EWHFLEX_NEON64_ISA};
+extern constinit const Kernel neon64_kernel{.name = "neon64",
+                                            .lanes = 4,
+                                            .step_block = step_block_neon64,
+                                            .step_transition = step_transition_neon64,
+                                            .philox_batch = philox_batch_neon64,
+                                            .check = aarch64_supports,
+                                            .isa = EWHFLEX_NEON64_ISA};
 
 }  // namespace ewhflex::kernels

@@ -30,8 +30,12 @@ bool baseline(std::string_view isa_list) {
 }  // namespace
 
 // The last row of kernel_table(), always available.
-extern constinit const Kernel reference_kernel{
-    "reference", 1, step_block_reference, step_transition_reference, philox_batch_reference,
-    baseline,    ""};
+extern constinit const Kernel reference_kernel{.name = "reference",
+                                               .lanes = 1,
+                                               .step_block = step_block_reference,
+                                               .step_transition = step_transition_reference,
+                                               .philox_batch = philox_batch_reference,
+                                               .check = baseline,
+                                               .isa = ""};
 
 }  // namespace ewhflex::kernels

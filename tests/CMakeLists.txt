@@ -15,6 +15,7 @@ add_executable(ewhflex_tests
   test_end_to_end.cpp
   test_scenario.cpp
   test_scenario_params.cpp
+  test_scenario_override.cpp
   test_switching_timing.cpp
   test_simulation_wiring.cpp
   test_household_distributions.cpp

@@ -5,6 +5,7 @@
 // stepped in one call, alone or together with other conditions, counts the same minutes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -169,6 +170,21 @@ TEST(KernelTable, EachEntryRunsItsOwnKernel) {
         }
     EXPECT_EQ(kernels::select_kernel("reference").step_block, kernels::step_block_reference);
     EXPECT_EQ(kernels::select_kernel("reference").philox_batch, kernels::philox_batch_reference);
+}
+
+// The rows are best first (kernels/CMakeLists.txt's order: more lanes first), the reference
+// last, and "best" is the first row this processor supports.
+TEST(KernelTable, BestFirstAndTheReferenceLast) {
+    const auto table = kernels::kernel_table();
+    ASSERT_FALSE(table.empty());
+    EXPECT_EQ(table.back().name, "reference");
+    for (std::size_t i = 1; i < table.size(); ++i)
+        EXPECT_GT(table[i - 1].lanes, table[i].lanes)
+            << table[i - 1].name << " before " << table[i].name;
+    const auto best = std::find_if(table.begin(), table.end(),
+                                   [](const kernels::Kernel& k) { return k.available(); });
+    ASSERT_NE(best, table.end());
+    EXPECT_EQ(kernels::select_kernel("best").name, best->name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SwitchingTiming, test::every_kernel(), test::kernel_name);

@@ -237,28 +237,107 @@ int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
     return failure ? figures_failed(*failure, out.path()) : 0;
 }
 
-int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
-    const auto start = std::chrono::steady_clock::now();
+// What a sweep needs before its first case: the sweep loaded and every case checked, the
+// kernel, the threads, the memory and the figures' folder; under mpirun every rank checks and
+// the ranks agree on the outcome.
+struct SweepSetUp {
+    std::optional<Sweep> sweep;
     const kernels::Kernel* kernel = nullptr;
-    std::optional<Sweep> loaded;
     Threads threads{1, 1};
     std::optional<tbb::global_control> limit;
     std::optional<FigureDrawer> figures;
+};
+
+void set_up_sweep(const RunOptions& o, SweepSetUp& up) {
     run_checked_on_every_rank([&] {
         set_data_dir_option(o.data_dir);
-        kernel = &kernels::select_kernel(o.arch);
-        threads = thread_counts(o);
-        SweepMemoryEstimate memory(threads.running);
-        loaded = load_sweep(o.scenario, scenario_options(o),
-                            [&memory](const SweepCase& c) { memory.add(c); });
-        limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads.requested));
-        check_memory(memory.estimate(), loaded->file.string(), "this sweep");
+        up.kernel = &kernels::select_kernel(o.arch);
+        up.threads = thread_counts(o);
+        SweepMemoryEstimate memory(up.threads.running);
+        up.sweep = load_sweep(o.scenario, scenario_options(o),
+                              [&memory](const SweepCase& c) { memory.add(c); });
+        up.limit.emplace(tbb::global_control::max_allowed_parallelism,
+                         std::size_t(up.threads.requested));
+        check_memory(memory.estimate(), up.sweep->file.string(), "this sweep");
         check_figures_folder(o);
         // Sweep-level figures only (per-case figures on demand: tools/plot.py OUT --per-case),
         // drawn by rank 0.
-        if (cluster::is_root()) start_figures(o, o.out, figures, {"--no-per-case"});
+        if (cluster::is_root()) start_figures(o, o.out, up.figures, {"--no-per-case"});
     });
-    const Sweep& sweep = *loaded;
+}
+
+// The sweep's progress on stderr (rank 0 alone reports): on a terminal one updating line
+// (cases, and simulations within the running case), otherwise a plain line per case.
+class SweepReporter {
+  public:
+    // `start`: when the command started (elapsed times count the loading too).
+    SweepReporter(const Sweep& sweep, bool quiet, std::chrono::steady_clock::time_point start)
+        : sweep_(sweep), quiet_(quiet), start_(start) {}
+
+    SweepProgress progress(const std::atomic<bool>* stop) {
+        SweepProgress p;
+        p.on_case_done = [this](const SweepCase& c, bool skipped, int done, int total) {
+            case_done(c, skipped, done, total);
+        };
+        if (tty_)
+            p.on_simulation_done = [this](const SweepCase& c, int done, int total) {
+                simulation_done(c, done, total);
+            };
+        // Under mpirun a rank that dies ends the job: Open MPI sends SIGTERM to the other
+        // ranks. They stop their case between heater blocks (nothing of it is written), as on
+        // a signal to a single process, and rank 0 says how to go on.
+        p.cancel = stop;
+        return p;
+    }
+    int finished() const { return finished_; }
+    double elapsed() const { return ProgressPrinter::seconds_since(start_); }
+
+  private:
+    void case_done(const SweepCase& c, bool skipped, int done, int total) {
+        finished_ = done;
+        if (quiet_) return;
+        std::lock_guard lock(mutex_);
+        const std::string values = case_values(sweep_, c);
+        std::fprintf(stderr, "%scase %d/%d %s (%s), %.1f s elapsed, ~%.0f s left%s",
+                     tty_ ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
+                     values.c_str(), elapsed(), elapsed() / done * (total - done),
+                     tty_ && done < total ? "" : "\n");
+    }
+    void simulation_done(const SweepCase& c, int done, int total) {
+        if (quiet_) return;
+        std::lock_guard lock(mutex_);
+        std::fprintf(stderr, "\r\033[Kcase %d/%zu running: simulations %d/%d, %.1f s elapsed",
+                     c.index + 1, sweep_.size(), done, total, elapsed());
+    }
+
+    const Sweep& sweep_;
+    bool quiet_;
+    bool tty_ = ::isatty(STDERR_FILENO);
+    std::chrono::steady_clock::time_point start_;
+    std::mutex mutex_;
+    int finished_ = 0;
+};
+
+// A stopped sweep keeps its finished cases: rank 0 says how many and how to go on.
+int sweep_stopped(const RunOptions& o, const Sweep& sweep, int finished) {
+    if (cluster::is_root())
+        std::fprintf(stderr,
+                     "ewhflex sweep: stopped%s%s: %d of %zu cases are finished in %s, each "
+                     "checked by its manifest. Run the same command again to resume: it "
+                     "skips the finished cases and reruns the others.\n",
+                     cluster::size() > 1 ? ": a rank of the job ended or the job was stopped" : "",
+                     cluster::size() == 1 && stop_signal()
+                         ? (" by " + signal_name(stop_signal())).c_str()
+                         : "",
+                     finished, sweep.size(), o.out.c_str());
+    return EXIT_INTERNAL;
+}
+
+int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
+    const auto start = std::chrono::steady_clock::now();
+    SweepSetUp up;
+    set_up_sweep(o, up);
+    const Sweep& sweep = *up.sweep;
     // Under mpirun the cases are handed out over the ranks (sweep_schedule.hpp); rank 0 alone
     // reports.
     const int ranks = cluster::size();
@@ -269,58 +348,20 @@ int command_sweep(const RunOptions& o, const std::atomic<bool>* stop) {
                      "threads%s\n",
                      sweep.size(), sweep.axes.size(),
                      megabytes(sweep.estimated_output_bytes).c_str(),
-                     std::string(kernel->name).c_str(), threads.running,
+                     std::string(up.kernel->name).c_str(), up.threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "");
-    const bool tty = ::isatty(STDERR_FILENO);
-    // On a terminal one updating line (cases, and simulations within the running case);
-    // otherwise a plain line per case.
-    std::mutex print_mutex;
-    SweepProgress progress;
-    int finished = 0;
-    progress.on_case_done = [&](const SweepCase& c, bool skipped, int done, int total) {
-        finished = done;
-        if (quiet) return;
-        std::lock_guard lock(print_mutex);
-        const double elapsed = ProgressPrinter::seconds_since(start);
-        const std::string values = case_values(sweep, c);
-        std::fprintf(stderr, "%scase %d/%d %s (%s), %.1f s elapsed, ~%.0f s left%s",
-                     tty ? "\r\033[K" : "", done, total, skipped ? "already done" : "done",
-                     values.c_str(), elapsed, elapsed / done * (total - done),
-                     tty && done < total ? "" : "\n");
-    };
-    if (tty)
-        progress.on_simulation_done = [&](const SweepCase& c, int done, int total) {
-            if (quiet) return;
-            std::lock_guard lock(print_mutex);
-            std::fprintf(stderr, "\r\033[Kcase %d/%zu running: simulations %d/%d, %.1f s elapsed",
-                         c.index + 1, sweep.size(), done, total,
-                         ProgressPrinter::seconds_since(start));
-        };
-    // Under mpirun a rank that dies ends the job: Open MPI sends SIGTERM to the other ranks.
-    // They stop their case between heater blocks (nothing of it is written), as on a signal
-    // to a single process, and rank 0 says how to go on.
-    progress.cancel = stop;
+    SweepReporter reporter(sweep, quiet, start);
     std::vector<std::string> written;
     try {
-        written = run_sweep(sweep, o.out, *kernel, threads.running, progress);
+        written = run_sweep(sweep, o.out, *up.kernel, up.threads.running, reporter.progress(stop));
     } catch (const Cancelled&) {
-        if (cluster::is_root())
-            std::fprintf(
-                stderr,
-                "ewhflex sweep: stopped%s%s: %d of %zu cases are finished in %s, each "
-                "checked by its manifest. Run the same command again to resume: it "
-                "skips the finished cases and reruns the others.\n",
-                ranks > 1 ? ": a rank of the job ended or the job was stopped" : "",
-                ranks == 1 && stop_signal() ? (" by " + signal_name(stop_signal())).c_str() : "",
-                finished, sweep.size(), o.out.c_str());
-        return EXIT_INTERNAL;
+        return sweep_stopped(o, sweep, reporter.finished());
     }
     if (!cluster::is_root()) return 0;
-    const auto failure = figures ? figures->draw(threads.running) : std::nullopt;
+    const auto failure = up.figures ? up.figures->draw(up.threads.running) : std::nullopt;
     if (!o.quiet)
         std::cout << "wrote " << fmt::format("{}", fmt::join(written, ", "))
-                  << " and cases/NNNN/ into " << o.out << " in "
-                  << ProgressPrinter::seconds_since(start) << " s\n";
+                  << " and cases/NNNN/ into " << o.out << " in " << reporter.elapsed() << " s\n";
     return failure ? figures_failed(*failure, o.out) : 0;
 }
 
