@@ -34,7 +34,7 @@ once() {
 once "bad scenario" "cooled_share = 2 is out of range" 4 run "$tmp/bad.toml" --out "$tmp/o1" -q
 once "bad scenario" "cooled_share = 2 is out of range" 2 run "$tmp/bad.toml" --out "$tmp/o2" -q
 once "bad sweep case" "case 1 (room.cooled_share = 2)" 4 sweep "$tmp/sweep.toml" --out "$tmp/o3" -q
-once "bad option" "--heaters: value 'abc'" 4 run "$tmp/base.toml" --heaters abc --out "$tmp/o4"
+once "bad option" "--heaters: run.heaters = 'abc'" 4 run "$tmp/base.toml" --heaters abc --out "$tmp/o4"
 once "--out a file (rank 0's check)" "not a directory" 4 run "$tmp/base.toml" --out "$tmp/a-file" -q
 once "sweep --out a file (rank 0's check)" "not a directory" 3 sweep "$tmp/good.toml" --out "$tmp/a-file" -q
 [[ ! -e $tmp/o1 && ! -e $tmp/o3 ]] || fail "an output folder was created"
