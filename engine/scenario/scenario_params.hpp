@@ -76,8 +76,4 @@ std::string param_value_json(const ScenarioParam& p, const Scenario& s);
 // (run.json, Python's to_toml()).
 bool scenario_holds(const ScenarioParam& p, const Scenario& s);
 
-// Throws InputError (at the parameter's source) if its value is outside [lo, hi]: the check
-// of values set after reading, e.g. by command-line overrides.
-void check_param_range(const ScenarioParam& p, const Scenario& s);
-
 }  // namespace ewhflex
