@@ -45,6 +45,28 @@ double leakage_per_h(const Scenario& s, const Inputs& in,
     return capacity > 0.0 ? 3600.0 * conductance / capacity : 0.0;
 }
 
+// The refined battery's horizons: its power is what the heaters hold for an hour, its energy
+// what they take (give) in four hours, both from the hour's start.
+constexpr int POWER_HOURS = 1;
+constexpr int ENERGY_HOURS = 4;
+
+// The type's mean duty over `hours` from the start of `hour` (past midnight the day repeats).
+double duty_from(const ConditionTally& base, double samples, int hour, int hours) {
+    std::int64_t on = 0;
+    for (int m = hour * 60; m < (hour + hours) * 60; ++m) on += base.on[m % MINUTES_PER_DAY];
+    return double(on) / (samples * 60.0 * hours);
+}
+
+// A ladder's sum of min(margin, x) at x kelvin, linear between its caps (and 0 at 0 K): the sum
+// is concave in x, so the line between caps is below it. Beyond the last cap, the last.
+double capped_sum(const BatteryLadder& ladder, double x) {
+    const double steps = x / double(BATTERY_LADDER_STEP_K);
+    if (steps >= BATTERY_LADDER_STEPS) return double(ladder.back());
+    const int j = int(steps);  // caps j and j + 1 in steps; cap 0 is 0 K
+    const double below = j == 0 ? 0.0 : double(ladder[std::size_t(j - 1)]);
+    return below + (steps - j) * (double(ladder[std::size_t(j)]) - below);
+}
+
 // Every hourly figure of a battery, for the intervals.
 constexpr std::array<double BatteryHour::*, 5> HOUR_FIGURES{
     &BatteryHour::p_base_mw, &BatteryHour::u_up_mw, &BatteryHour::u_down_mw, &BatteryHour::e_up_mwh,
@@ -93,37 +115,93 @@ Battery identify_battery(const Scenario& s, const Inputs& in,
     return b;
 }
 
+Battery refine_battery(const Scenario& s, const Inputs& in,
+                       const std::vector<SubaggregateType>& types,
+                       const Eigen::MatrixXd& nominal_mw, const HeaterSample& sample,
+                       std::size_t area, std::size_t month, const Battery& spec) {
+    // Per type: a heater on heats at rise K/h; over d hours its losses (draws and shell)
+    // take about duty * rise * d, the heat the base gives it. Held up, it adds at most
+    // (1 - duty) * rise * d of its own or its room; held down, it saves at most
+    // duty * rise * d or its heat above T_lo, whichever is less (docs/model.md §22).
+    std::array<double, HOURS_PER_DAY> power_up{}, power_down{}, energy_up{}, energy_down{};
+    for (std::size_t t = 0; t < types.size(); ++t) {
+        const double nominal = nominal_mw(Eigen::Index(area), Eigen::Index(t));
+        const TypeWeights w = type_weights(s, in, types[t], nominal);
+        const double rise_k_h = in.classes[types[t].ewh_class].power_w * 3600.0 / w.capacity_j_k;
+        const double mwh_per_unit =
+            w.real_heaters * w.capacity_j_k / BATTERY_UNITS_PER_K / sample.samples / JOULES_PER_MWH;
+        const BatteryTally& tally = sample.tallies.battery(t, month);
+        const ConditionTally& base = sample.tallies(t, month, BASE);
+        for (int h = 0; h < HOURS_PER_DAY; ++h) {
+            const auto held = [&](int hours, int sign) {
+                const double duty = duty_from(base, sample.samples, h, hours);
+                const double kelvin = rise_k_h * hours * (sign > 0 ? 1.0 - duty : duty);
+                return mwh_per_unit * capped_sum(sign > 0 ? tally.room_capped[std::size_t(h)]
+                                                          : tally.above_capped[std::size_t(h)],
+                                                 kelvin);
+            };
+            power_up[std::size_t(h)] += held(POWER_HOURS, +1) / POWER_HOURS;
+            power_down[std::size_t(h)] += held(POWER_HOURS, -1) / POWER_HOURS;
+            energy_up[std::size_t(h)] += held(ENERGY_HOURS, +1);
+            energy_down[std::size_t(h)] += held(ENERGY_HOURS, -1);
+        }
+    }
+    Battery b = spec;
+    for (std::size_t h = 0; h < std::size_t(HOURS_PER_DAY); ++h) {
+        BatteryHour& hour = b.hours[h];
+        hour.u_up_mw = std::min(hour.u_up_mw, power_up[h]);
+        hour.u_down_mw = std::min(hour.u_down_mw, power_down[h]);
+        hour.e_up_mwh = energy_up[h];
+        hour.e_down_mwh = energy_down[h];
+    }
+    return b;
+}
+
+// The interval of every hourly figure of `value` from the replicas' `parts`, centred on it.
+void set_intervals(const Battery& value, const std::vector<Battery>& parts,
+                   const Interval& interval, Battery& lo, Battery& hi) {
+    std::vector<double> values(parts.size());
+    lo = hi = value;
+    for (int h = 0; h < HOURS_PER_DAY; ++h)
+        for (double BatteryHour::*figure : HOUR_FIGURES) {
+            for (std::size_t r = 0; r < parts.size(); ++r)
+                values[r] = parts[r].hours[std::size_t(h)].*figure;
+            const double half = interval.half_width(values);
+            lo.hours[std::size_t(h)].*figure -= half;
+            hi.hours[std::size_t(h)].*figure += half;
+        }
+}
+
 std::vector<AreaBattery> area_batteries(const Scenario& s, const Inputs& in,
                                         const std::vector<SubaggregateType>& types,
                                         const Eigen::MatrixXd& nominal_mw, const HeaterSample& full,
                                         const std::vector<HeaterSample>& replicas,
                                         const Interval& interval) {
     std::vector<AreaBattery> out;
-    std::vector<double> values(replicas.size());
     for (std::size_t a = 0; a < s.areas.size(); ++a)
         for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
-            AreaBattery ab{
-                a, s.months[mi], identify_battery(s, in, types, nominal_mw, full, a, mi), {}, {}};
-            std::vector<Battery> parts;
-            for (const HeaterSample& r : replicas)
+            AreaBattery ab{};
+            ab.area = a;
+            ab.month = s.months[mi];
+            ab.value = identify_battery(s, in, types, nominal_mw, full, a, mi);
+            ab.refined = refine_battery(s, in, types, nominal_mw, full, a, mi, ab.value);
+            std::vector<Battery> parts, refined_parts;
+            for (const HeaterSample& r : replicas) {
                 parts.push_back(identify_battery(s, in, types, nominal_mw, r, a, mi));
-            ab.lo = ab.hi = ab.value;
-            for (int h = 0; h < HOURS_PER_DAY; ++h)
-                for (double BatteryHour::*figure : HOUR_FIGURES) {
-                    for (std::size_t r = 0; r < parts.size(); ++r)
-                        values[r] = parts[r].hours[std::size_t(h)].*figure;
-                    const double half = interval.half_width(values);
-                    ab.lo.hours[std::size_t(h)].*figure -= half;
-                    ab.hi.hours[std::size_t(h)].*figure += half;
-                }
+                refined_parts.push_back(
+                    refine_battery(s, in, types, nominal_mw, r, a, mi, parts.back()));
+            }
+            set_intervals(ab.value, parts, interval, ab.lo, ab.hi);
+            set_intervals(ab.refined, refined_parts, interval, ab.refined_lo, ab.refined_hi);
             out.push_back(ab);
         }
     return out;
 }
 
-const Battery& battery_of(const std::vector<AreaBattery>& batteries, std::size_t area, int month) {
+const AreaBattery& battery_of(const std::vector<AreaBattery>& batteries, std::size_t area,
+                              int month) {
     for (const AreaBattery& b : batteries)
-        if (b.area == area && b.month == month) return b.value;
+        if (b.area == area && b.month == month) return b;
     throw std::logic_error("battery_of: no battery of that area and month");
 }
 

@@ -1,6 +1,7 @@
 // The virtual battery of every (area, month) of a run (docs/model.md §22), identified from the
 // base condition's heater states (battery_tally.hpp): for the full sample and, the same way,
-// for each replica's heaters, whose spread gives the 95 % intervals.
+// for each replica's heaters, whose spread gives the 95 % intervals; the SPEC's first-order
+// battery and the refined one beside it.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,8 @@ struct AreaBattery {
     int month;
     Battery value;   // the full sample's
     Battery lo, hi;  // 95 % interval of each hourly figure, centred on the value
+    // The refined battery (per-heater minima of what each heater holds), the same way.
+    Battery refined, refined_lo, refined_hi;
 };
 
 // One sample of the run's heaters: its tallies, its base profiles and heaters x measured days.
@@ -37,13 +40,22 @@ std::vector<AreaBattery> area_batteries(const Scenario& s, const Inputs& in,
                                         const std::vector<HeaterSample>& replicas,
                                         const Interval& interval);
 
-// The full sample's battery of an area and calendar month of `batteries`.
-const Battery& battery_of(const std::vector<AreaBattery>& batteries, std::size_t area, int month);
+// The batteries of an area and calendar month of `batteries`.
+const AreaBattery& battery_of(const std::vector<AreaBattery>& batteries, std::size_t area,
+                              int month);
 
 // The battery of one area and month of one sample.
 Battery identify_battery(const Scenario& s, const Inputs& in,
                          const std::vector<SubaggregateType>& types,
                          const Eigen::MatrixXd& nominal_mw, const HeaterSample& sample,
                          std::size_t area, std::size_t month);
+
+// The refined battery of one area and month of one sample, from its SPEC battery `spec`: the
+// power each heater can hold for an hour from the hour's start and the energy it can take
+// (give) in four hours, summed over heaters, and the SPEC battery's alpha.
+Battery refine_battery(const Scenario& s, const Inputs& in,
+                       const std::vector<SubaggregateType>& types,
+                       const Eigen::MatrixXd& nominal_mw, const HeaterSample& sample,
+                       std::size_t area, std::size_t month, const Battery& spec);
 
 }  // namespace ewhflex

@@ -72,7 +72,8 @@ std::vector<AreaMonthBattery> assemble_batteries(const std::vector<BatteryRow>& 
     return out;
 }
 
-std::vector<AreaMonthBattery> read_run_batteries(const std::filesystem::path& run_dir) {
+std::vector<AreaMonthBattery> read_run_batteries(const std::filesystem::path& run_dir,
+                                                 BatteryModel model) {
     const CsvTable t =
         CsvTable::parse(read_committed_file(run_dir, BATTERY_FILE), run_dir / BATTERY_FILE);
     const auto column = [&t](std::string_view name) {
@@ -83,10 +84,15 @@ std::vector<AreaMonthBattery> read_run_batteries(const std::filesystem::path& ru
                           "; expected the columns of battery.csv (docs/model.md §22)");
         return std::size_t(it - h.begin());
     };
+    // A limit's column: "u_up" + "_mw", or "u_up_refined" + "_mw" for the refined battery.
+    const auto limit = [&](std::string_view stem, std::string_view unit) {
+        return column(std::string(stem) + (model == BatteryModel::refined ? "_refined" : "") +
+                      std::string(unit));
+    };
     const std::size_t area = column("area"), month = column("month"), hour = column("hour"),
-                      p_base = column("p_base_mw"), u_up = column("u_up_mw"),
-                      u_down = column("u_down_mw"), e_up = column("e_up_mwh"),
-                      e_down = column("e_down_mwh"), alpha = column("alpha_per_h");
+                      p_base = column("p_base_mw"), u_up = limit("u_up", "_mw"),
+                      u_down = limit("u_down", "_mw"), e_up = limit("e_up", "_mwh"),
+                      e_down = limit("e_down", "_mwh"), alpha = column("alpha_per_h");
     constexpr double BIG = std::numeric_limits<double>::max();
     std::vector<BatteryRow> rows;
     for (const CsvRow& row : t.rows()) {

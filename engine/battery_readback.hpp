@@ -38,11 +38,16 @@ using BatteryRowFailure = std::function<void(std::size_t index, const std::strin
 std::vector<AreaMonthBattery> assemble_batteries(const std::vector<BatteryRow>& rows,
                                                  const BatteryRowFailure& fail);
 
-// The batteries of the run in `run_dir`: the folder must be a complete run (its manifest.json
-// present and every listed file with its SHA-256, as the sweep's resume and the Python
-// package check it) that lists battery.csv. Columns are found by name (later columns may be
+// Which of battery.csv's batteries to read: the SPEC's first-order one (u_up_mw, ...) or the
+// refined one (u_up_refined_mw, ...; the same p_base_mw and alpha_per_h), docs/model.md §22.
+enum class BatteryModel { spec, refined };
+
+// The batteries of the run in `run_dir` (`model`'s limits): the folder must be a complete run (its
+// manifest.json present and every listed file with its SHA-256, as the sweep's resume and the
+// Python package check it) that lists battery.csv. Columns are found by name (later columns may be
 // appended); values are checked (months 1..12, hours 0..23, limits and alpha finite and not
 // negative). Throws InputError naming the folder or the file, line, column and value.
-std::vector<AreaMonthBattery> read_run_batteries(const std::filesystem::path& run_dir);
+std::vector<AreaMonthBattery> read_run_batteries(const std::filesystem::path& run_dir,
+                                                 BatteryModel model);
 
 }  // namespace ewhflex

@@ -15,6 +15,10 @@ void BatteryTally::add(const BatteryTally& o) {
     for (int h = 0; h < HOURS_PER_DAY; ++h) {
         room_below_max[h] += o.room_below_max[h];
         heat_above_lo[h] += o.heat_above_lo[h];
+        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
+            room_capped[h][j] += o.room_capped[h][j];
+            above_capped[h][j] += o.above_capped[h][j];
+        }
     }
 }
 
@@ -33,6 +37,8 @@ void BlockBatteryCounts::clear() {
     sheddable_.fill(0);
     room_below_max_.fill(0);
     heat_above_lo_.fill(0);
+    for (auto* ladders : {&room_capped_, &above_capped_})
+        for (BatteryLadder& ladder : *ladders) ladder.fill(0);
 }
 
 kernels::SwitchCounts BlockBatteryCounts::switch_counts(SwitchLimits limits) {
@@ -43,13 +49,28 @@ void BlockBatteryCounts::count_hour_start(int hour, const kernels::ThermalBlock&
                                           SwitchLimits limits) {
     // Each heater's positive part is formed in float as the controller forms it (docs/model.md
     // §20); the block's sum, in double in lane order, is the same whatever thread runs it.
+    // The ladder's sums likewise: one accumulator per cap, each in lane order (the loop over
+    // the caps is the inner one, so it can be vectorised without reordering a sum).
     double room = 0.0, above = 0.0;
+    std::array<double, BATTERY_LADDER_STEPS> room_ladder{}, above_ladder{};
     for (int i = 0; i < active; ++i) {
-        room += double(std::max(limits.theta_max - state.theta_c[i], 0.0f));
-        above += double(std::max(state.theta_c[i] - limits.theta_lo, 0.0f));
+        const float room_i = std::max(limits.theta_max - state.theta_c[i], 0.0f);
+        const float above_i = std::max(state.theta_c[i] - limits.theta_lo, 0.0f);
+        room += double(room_i);
+        above += double(above_i);
+        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
+            const float cap = float(j + 1) * BATTERY_LADDER_STEP_K;
+            room_ladder[std::size_t(j)] += double(std::min(room_i, cap));
+            above_ladder[std::size_t(j)] += double(std::min(above_i, cap));
+        }
     }
-    room_below_max_[std::size_t(hour)] += fixed_point(room);
-    heat_above_lo_[std::size_t(hour)] += fixed_point(above);
+    const std::size_t h = std::size_t(hour);
+    room_below_max_[h] += fixed_point(room);
+    heat_above_lo_[h] += fixed_point(above);
+    for (std::size_t j = 0; j < std::size_t(BATTERY_LADDER_STEPS); ++j) {
+        room_capped_[h][j] += fixed_point(room_ladder[j]);
+        above_capped_[h][j] += fixed_point(above_ladder[j]);
+    }
 }
 
 void BlockBatteryCounts::add_to(BatteryTally& t) const {
@@ -60,6 +81,10 @@ void BlockBatteryCounts::add_to(BatteryTally& t) const {
     for (int h = 0; h < HOURS_PER_DAY; ++h) {
         t.room_below_max[h] += room_below_max_[h];
         t.heat_above_lo[h] += heat_above_lo_[h];
+        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
+            t.room_capped[h][j] += room_capped_[h][j];
+            t.above_capped[h][j] += above_capped_[h][j];
+        }
     }
 }
 

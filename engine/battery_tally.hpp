@@ -3,7 +3,8 @@
 // switched on (T < T_max) and the heaters on that may not be switched off (T <= T_lo); at
 // each hour's start, the heat room below T_max and the heat above T_lo summed over heaters,
 // each heater block's sum rounded to micro-kelvin (fixed point, so that blocks, threads and
-// ranks add in any order and give the same bits).
+// ranks add in any order and give the same bits); and, for the refined battery, the same sums
+// with each heater's margin capped at every point of a kelvin ladder.
 #pragma once
 
 #include <array>
@@ -17,6 +18,13 @@ namespace ewhflex {
 // The micro-kelvin of the fixed-point temperature sums.
 inline constexpr double BATTERY_UNITS_PER_K = 1e6;
 
+// The refined battery's ladder (docs/model.md §22): caps of 1, 2, ..., 32 K on a heater's
+// margin. Margins of more than 32 K (a tank emptied far below the comfort limit) are rare;
+// the refined battery counts 32 K of them.
+inline constexpr int BATTERY_LADDER_STEPS = 32;
+inline constexpr float BATTERY_LADDER_STEP_K = 1.0f;
+using BatteryLadder = std::array<std::int64_t, BATTERY_LADDER_STEPS>;
+
 struct BatteryTally {
     // Summed over heaters and measured days, per minute of the day at its start.
     std::array<std::int64_t, kernels::MINUTES_PER_DAY> chargeable{};  // #{T < T_max}
@@ -24,6 +32,10 @@ struct BatteryTally {
     // At each hour's start: sum of (T_max - T)+ and of (T - T_lo)+, in BATTERY_UNITS_PER_K.
     std::array<std::int64_t, kernels::HOURS_PER_DAY> room_below_max{};
     std::array<std::int64_t, kernels::HOURS_PER_DAY> heat_above_lo{};
+    // At each hour's start, for the ladder's caps x_j = (j + 1) K: sum of min((T_max - T)+, x_j)
+    // and of min((T - T_lo)+, x_j), in BATTERY_UNITS_PER_K.
+    std::array<BatteryLadder, kernels::HOURS_PER_DAY> room_capped{};
+    std::array<BatteryLadder, kernels::HOURS_PER_DAY> above_capped{};
 
     void add(const BatteryTally& other);
     // Every count in one fixed order, e.g. to pack the tally into a message and back.
@@ -33,6 +45,9 @@ struct BatteryTally {
             for (std::int64_t& v : *counts) visit(v);
         for (auto* sums : {&room_below_max, &heat_above_lo})
             for (std::int64_t& v : *sums) visit(v);
+        for (auto* ladders : {&room_capped, &above_capped})
+            for (BatteryLadder& ladder : *ladders)
+                for (std::int64_t& v : ladder) visit(v);
     }
 };
 
@@ -53,6 +68,7 @@ class BlockBatteryCounts {
   private:
     std::array<std::int32_t, kernels::MINUTES_PER_DAY> chargeable_{}, sheddable_{};
     std::array<std::int64_t, kernels::HOURS_PER_DAY> room_below_max_{}, heat_above_lo_{};
+    std::array<BatteryLadder, kernels::HOURS_PER_DAY> room_capped_{}, above_capped_{};
 };
 
 }  // namespace ewhflex

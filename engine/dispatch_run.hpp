@@ -36,6 +36,7 @@ struct DispatchResult {
     double open_loop_mw = 0.0;  // the set-point step's delivered MW for the same start, window
     double potential_mw = 0.0;  // Delta P of the steady profiles for the same start, window
     double battery_mw = 0.0;    // the virtual battery's flat bid (docs/model.md §22)
+    double battery_refined_mw = 0.0;  // the refined battery's (docs/model.md §22)
     double rebound_peak_mw = 0.0, rebound_energy_mwh = 0.0;
     int recovery_min = 0;
     double net_energy_mwh = 0.0;

@@ -23,12 +23,12 @@ std::string dispatch_rows(const Scenario& s, const ModelRun& r) {
     for (const DispatchResult& d : r.dispatches)
         out += fmt::format(
             "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f},"
-            "{},{:.6f},{},{},{:.6f}\n",
+            "{},{:.6f},{},{},{:.6f},{:.6f}\n",
             dispatch_key(s, d), d.firm_mw, d.firm_lo_mw, d.firm_hi_mw, d.open_loop_mw,
             d.potential_mw, d.rebound_peak_mw, d.rebound_energy_mwh, d.recovery_min,
             d.net_energy_mwh, d.stored_mwh_at_horizon, d.cold_share_base, d.cold_share_dispatch,
-            d.spec.horizon_min, d.replica_mean_mw, d.measured_day, d.candidate_passes,
-            d.battery_mw);
+            d.spec.horizon_min, d.replica_mean_mw, d.measured_day, d.candidate_passes, d.battery_mw,
+            d.battery_refined_mw);
     return out;
 }
 

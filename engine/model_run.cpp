@@ -60,10 +60,13 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             s,    in,    r.types, r.nominal_mw,    r.set_points,
             full, draws, kernel,  progress.cancel, progress.on_dispatch_done};
         r.dispatches = run_dispatches(context, dispatch_specs);
-        for (DispatchResult& d : r.dispatches)
-            d.battery_mw = battery_flat_bid(battery_of(r.batteries, d.area, d.month),
-                                            direction_kind(d.spec.direction).sign, d.spec.start_min,
-                                            d.spec.window_min);
+        for (DispatchResult& d : r.dispatches) {
+            const AreaBattery& b = battery_of(r.batteries, d.area, d.month);
+            const int sign = direction_kind(d.spec.direction).sign;
+            d.battery_mw = battery_flat_bid(b.value, sign, d.spec.start_min, d.spec.window_min);
+            d.battery_refined_mw =
+                battery_flat_bid(b.refined, sign, d.spec.start_min, d.spec.window_min);
+        }
         r.products = qualify_products(s, in.products, r.dispatches);
     }
     return r;

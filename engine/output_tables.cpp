@@ -82,12 +82,16 @@ const std::vector<OutputTable>& output_tables() {
         {"battery.csv",
          "area,month,hour,p_base_mw,u_up_mw,u_down_mw,e_up_mwh,e_down_mwh,alpha_per_h,"
          "p_base_lo_mw,p_base_hi_mw,u_up_lo_mw,u_up_hi_mw,u_down_lo_mw,u_down_hi_mw,e_up_lo_mwh,"
-         "e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh",
+         "e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh,u_up_refined_mw,u_down_refined_mw,"
+         "e_up_refined_mwh,e_down_refined_mwh,u_up_refined_lo_mw,u_up_refined_hi_mw,"
+         "u_down_refined_lo_mw,u_down_refined_hi_mw,e_up_refined_lo_mwh,e_up_refined_hi_mwh,"
+         "e_down_refined_lo_mwh,e_down_refined_hi_mwh",
          "the virtual battery per hour of the measured day (docs/model.md §22): base power, "
          "power limits (smallest over the hour), energy limits at the hour's start, leakage, "
-         "each with its 95 % interval",
+         "each with its 95 % interval; then the refined battery's limits (the power held for "
+         "an hour, the energy taken or given in four hours from the hour's start) and theirs",
          true, [](const TableContext& c) { return battery_rows(c.scenario, c.run); },
-         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 200},
+         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 300},
         {"events.csv",
          "area,month,direction,start_min,window_min,potential_mw,delivered_mw,delivered_lo_mw,"
          "delivered_hi_mw,delivered_mean_mw,window_energy_mwh,rebound_peak_mw,rebound_energy_mwh,"
@@ -116,11 +120,12 @@ const std::vector<OutputTable>& output_tables() {
          "area,month,direction,start_min,window_min,rebound_cap,firm_mw,firm_lo_mw,firm_hi_mw,"
          "open_loop_mw,potential_mw,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
          "net_energy_mwh,stored_mwh_at_horizon,cold_share_base,cold_share_dispatch,horizon_min,"
-         "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw",
+         "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw,battery_refined_mw",
          "per dispatch (with `[dispatch]`): the firm MW the priority controller holds and its "
          "95 % interval, beside the open-loop step and the potential ΔP±; rebound, recovery, "
          "net and stored energy, cold shares (empty `rebound_cap`: free release); `battery_mw` the "
-         "virtual battery's flat bid for the same start and window",
+         "virtual battery's flat bid for the same start and window, `battery_refined_mw` the "
+         "refined battery's",
          true, [](const TableContext& c) { return dispatch_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
              return area_months(s) * dispatches_per_area_month(s);
@@ -143,14 +148,16 @@ const std::vector<OutputTable>& output_tables() {
          75, has_dispatch},
         {"battery_check.csv",
          "area,month,direction,window_min,dispatches,ratios,mean_ratio,min_ratio,max_ratio,"
-         "over_promise_share",
+         "over_promise_share,refined_mean_ratio,refined_min_ratio,refined_max_ratio,"
+         "refined_over_promise_share",
          "per area, month, direction and window (with `[dispatch]`): the battery's flat bid over "
          "the simulated firm MW, mean, smallest and largest (`max_ratio` the worst "
          "over-promise) over the dispatches whose firm MW is above 0 (`ratios` of them), and "
          "the share of dispatches where the battery promises more than the firm MW's lower "
-         "bound",
+         "bound; then the same four for the refined battery",
          true, [](const TableContext& c) { return battery_check_rows(c.scenario, c.run); },
-         [](const Scenario& s, const Inputs&) { return area_months(s) * 2 * 8; }, 70, has_dispatch},
+         [](const Scenario& s, const Inputs&) { return area_months(s) * 2 * 8; }, 110,
+         has_dispatch},
         {"products.csv",
          "area,month,product,direction,qualified_mw,firm_lo_mw,binding_start_min,criterion,"
          "rebound_peak_mw",

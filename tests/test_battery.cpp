@@ -1,10 +1,11 @@
 // The virtual battery of docs/model.md §22: its tallies against brute-force counts over a
-// small fleet's base states minute by minute, its identification against sums formed by hand
-// from those states, its flat-bid prediction against hand-solved cases, and the energy
-// identity dx/dt = u - alpha x of the controlled fleet.
+// small fleet's base states minute by minute, its identification (the SPEC's and the refined
+// one) against sums formed by hand, its flat-bid prediction against hand-solved cases, and the
+// energy identity dx/dt = u - alpha x of the controlled fleet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -64,6 +65,7 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
             fleet.advance_to(minute, reference_kernel());
             for (const FleetBlock& b : fleet.blocks()) {
                 double room = 0.0, above = 0.0;  // the block's sums, in lane order
+                std::array<double, BATTERY_LADDER_STEPS> room_capped{}, above_capped{};
                 for (int lane = 0; lane < b.households.active_heaters; ++lane) {
                     const float theta = b.state.theta_c[lane];
                     const bool on = b.state.on[lane] == 1.0f;
@@ -74,11 +76,21 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
                     }
                     room += std::max(0.0f, limits.theta_max - theta);
                     above += std::max(0.0f, theta - limits.theta_lo);
+                    for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {  // caps of 1, 2, ... K
+                        const float cap = float(j + 1);
+                        room_capped[j] += std::min(cap, std::max(0.0f, limits.theta_max - theta));
+                        above_capped[j] += std::min(cap, std::max(0.0f, theta - limits.theta_lo));
+                    }
                 }
                 if (minute % 60 != 0) continue;
                 for (BatteryTally* tally : {&tallies[0], &tallies[std::size_t(b.replica) + 1]}) {
-                    tally->room_below_max[minute / 60] += std::llround(room * 1e6);
-                    tally->heat_above_lo[minute / 60] += std::llround(above * 1e6);
+                    const int h = minute / 60;
+                    tally->room_below_max[h] += std::llround(room * 1e6);
+                    tally->heat_above_lo[h] += std::llround(above * 1e6);
+                    for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
+                        tally->room_capped[h][j] += std::llround(room_capped[j] * 1e6);
+                        tally->above_capped[h][j] += std::llround(above_capped[j] * 1e6);
+                    }
                 }
             }
         }
@@ -92,6 +104,8 @@ void expect_same(const BatteryTally& a, const BatteryTally& b) {
     EXPECT_EQ(a.sheddable, b.sheddable);
     EXPECT_EQ(a.room_below_max, b.room_below_max);
     EXPECT_EQ(a.heat_above_lo, b.heat_above_lo);
+    EXPECT_EQ(a.room_capped, b.room_capped);
+    EXPECT_EQ(a.above_capped, b.above_capped);
 }
 
 TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) {
@@ -115,6 +129,11 @@ TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) 
         const BatteryTally& b = brute.tallies[t][0];
         EXPECT_GT(*std::max_element(b.chargeable.begin(), b.chargeable.end()), 0);
         EXPECT_GT(*std::max_element(b.heat_above_lo.begin(), b.heat_above_lo.end()), 0);
+        // Some margins lie between the caps: the capped sums grow, then stop at the full sum.
+        for (int h = 0; h < HOURS_PER_DAY; ++h) {
+            EXPECT_LT(b.above_capped[h][0], b.above_capped[h][BATTERY_LADDER_STEPS - 1]);
+            EXPECT_LE(b.above_capped[h][BATTERY_LADDER_STEPS - 1], b.heat_above_lo[h]);
+        }
     }
 }
 
@@ -218,7 +237,8 @@ TEST(BatteryTally, TablesAddAndVisitEveryBatteryCount) {
     a.for_each_count([&](std::int64_t& v) { v = next++; });
     b.for_each_count([&](std::int64_t& v) { v = 1000000 + next++; });
     const std::int64_t counted = next - 1;
-    const std::int64_t per_battery = 2 * MINUTES_PER_DAY + 2 * HOURS_PER_DAY;
+    const std::int64_t per_battery =
+        2 * MINUTES_PER_DAY + 2 * HOURS_PER_DAY + 2 * HOURS_PER_DAY * BATTERY_LADDER_STEPS;
     EXPECT_EQ(counted, 2 * (6 * per_battery + 6 * OPERATING_CONDITIONS * (MINUTES_PER_DAY + 2)));
     ConditionTallies sum = a;
     sum.add(b);
@@ -233,6 +253,11 @@ TEST(BatteryTally, TablesAddAndVisitEveryBatteryCount) {
                 EXPECT_EQ(z.room_below_max[h], x.room_below_max[h] + y.room_below_max[h]);
                 EXPECT_EQ(z.heat_above_lo[h], x.heat_above_lo[h] + y.heat_above_lo[h]);
                 EXPECT_GT(x.heat_above_lo[h], 0);  // visited, so set
+                for (int j : {0, BATTERY_LADDER_STEPS - 1}) {
+                    EXPECT_EQ(z.room_capped[h][j], x.room_capped[h][j] + y.room_capped[h][j]);
+                    EXPECT_EQ(z.above_capped[h][j], x.above_capped[h][j] + y.above_capped[h][j]);
+                    EXPECT_GT(x.above_capped[h][j], 0);
+                }
             }
         }
 }
@@ -298,6 +323,96 @@ TEST(BatteryIdentification, HourlyFiguresAreTheStatesSumsInMwAndMwh) {
         }
         EXPECT_LT(lo.e_up_mwh, hi.e_up_mwh);
     }
+}
+
+// The refined battery of a run: within the SPEC battery (the hour it holds is part of what the
+// states allow), with intervals that hold it, and its bids never above the SPEC's.
+TEST(BatteryIdentification, TheRefinedBatteryLiesWithinTheSpecBattery) {
+    const Scenario s = small_sicily();
+    const ModelRun run = run_model(s, load_inputs(s), reference_kernel());
+    ASSERT_EQ(run.batteries.size(), 1u);
+    const AreaBattery& b = run.batteries[0];
+    EXPECT_EQ(b.refined.alpha_per_h, b.value.alpha_per_h);
+    int tighter = 0;
+    for (std::size_t h = 0; h < std::size_t(HOURS_PER_DAY); ++h) {
+        SCOPED_TRACE(testing::Message() << "hour " << h);
+        const BatteryHour &spec = b.value.hours[h], &refined = b.refined.hours[h];
+        EXPECT_EQ(refined.p_base_mw, spec.p_base_mw);
+        EXPECT_LE(refined.u_up_mw, spec.u_up_mw);
+        EXPECT_LE(refined.u_down_mw, spec.u_down_mw);
+        EXPECT_LE(refined.e_up_mwh, spec.e_up_mwh * (1.0 + 1e-9));
+        EXPECT_LE(refined.e_down_mwh, spec.e_down_mwh * (1.0 + 1e-9));
+        EXPECT_GT(refined.u_up_mw, 0.0);
+        EXPECT_GT(refined.e_down_mwh, 0.0);
+        tighter += refined.u_up_mw < spec.u_up_mw;
+        for (auto f : {&BatteryHour::u_up_mw, &BatteryHour::u_down_mw, &BatteryHour::e_up_mwh,
+                       &BatteryHour::e_down_mwh}) {
+            EXPECT_LE(b.refined_lo.hours[h].*f, refined.*f);
+            EXPECT_GE(b.refined_hi.hours[h].*f, refined.*f);
+        }
+        EXPECT_LT(b.refined_lo.hours[h].e_down_mwh, b.refined_hi.hours[h].e_down_mwh);
+        for (int sign : {+1, -1})
+            for (int window : {60, 240})
+                EXPECT_LE(battery_flat_bid(b.refined, sign, int(h) * 60, window),
+                          battery_flat_bid(b.value, sign, int(h) * 60, window) * (1.0 + 1e-9));
+    }
+    EXPECT_GT(tighter, 0);  // tanks that fill within the hour limit the up power
+}
+
+// The refined battery by hand: one type of four heaters with whole-kelvin margins (so that the
+// ladder's lines between caps are exact), on a quarter of every minute; the other types have
+// none. Each heater holds min(margin, (1 - duty) rise d) up and min(margin, duty rise d) down.
+TEST(BatteryIdentification, RefinedLimitsAndFlatBidSolvedByHand) {
+    const Scenario s = small_sicily();
+    const Inputs in = load_inputs(s);
+    const ModelRun run = run_model(s, in, reference_kernel());
+    ConditionTallies hand(run.types.size(), 1);
+    const std::array<double, 4> room{2, 2, 20, 20}, above{1, 1, 10, 10};
+    BatteryTally& tally = hand.battery(0, 0);
+    for (int h = 0; h < HOURS_PER_DAY; ++h)
+        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j)
+            for (std::size_t i = 0; i < room.size(); ++i) {
+                tally.room_capped[h][j] += std::llround(std::min(room[i], j + 1.0) * 1e6);
+                tally.above_capped[h][j] += std::llround(std::min(above[i], j + 1.0) * 1e6);
+            }
+    hand(0, 0, BASE).on.fill(1);  // of 4 samples: duty 1/4
+    const AreaProfiles profiles(run.nominal_mw, hand, 4.0);
+    const HeaterSample sample{hand, profiles, 4.0};
+    Battery spec;
+    for (BatteryHour& h : spec.hours) h = {0.0, 1e9, 1e9, 1e9, 1e9};
+    spec.alpha_per_h = 0.02;
+    const Battery b = refine_battery(s, in, run.types, run.nominal_mw, sample, 0, 0, spec);
+
+    const EwhClass& c = in.classes[run.types[0].ewh_class];
+    const double capacity = s.water_density * c.capacity_l * s.water_specific_heat;  // J/K
+    const double rise = c.power_w * 3600.0 / capacity;                               // K/h
+    const double real = run.nominal_mw(0, 0) / (c.power_w * 1e-6);
+    const double mwh_per_k = real / 4.0 * capacity / 3.6e9;  // of one sample heater
+    auto held = [&](const std::array<double, 4>& margins, double kelvin) {
+        double sum = 0.0;
+        for (double m : margins) sum += std::min(m, kelvin);
+        return mwh_per_k * sum;
+    };
+    const double u_up = held(room, 0.75 * rise), u_down = held(above, 0.25 * rise);
+    const double e_up = held(room, 3.0 * rise), e_down = held(above, 1.0 * rise);
+    ASSERT_GT(0.75 * rise, 2.0);  // the hand case has heaters that fill and heaters that do not
+    ASSERT_LT(0.75 * rise, 20.0);
+    for (const BatteryHour& h : b.hours) {
+        EXPECT_NEAR(h.u_up_mw, u_up, 1e-9 * u_up);
+        EXPECT_NEAR(h.u_down_mw, u_down, 1e-9 * u_down);
+        EXPECT_NEAR(h.e_up_mwh, e_up, 1e-9 * e_up);
+        EXPECT_NEAR(h.e_down_mwh, e_down, 1e-9 * e_down);
+    }
+    EXPECT_EQ(b.alpha_per_h, 0.02);
+    // The flat bid: the power held for the hour, or the four hours' energy against the leakage.
+    auto stored = [](double hours) { return -std::expm1(-0.02 * hours) / 0.02; };
+    EXPECT_NEAR(battery_flat_bid(b, +1, 0, 60), std::min(u_up, e_up / stored(1.0)), 1e-9);
+    EXPECT_NEAR(battery_flat_bid(b, +1, 0, 240), std::min(u_up, e_up / stored(4.0)), 1e-9);
+    EXPECT_NEAR(battery_flat_bid(b, -1, 0, 240), std::min(u_down, e_down / stored(4.0)), 1e-9);
+    // A power limit of the SPEC battery below the refined one's still binds.
+    spec.hours[0].u_up_mw = 0.5 * u_up;
+    EXPECT_EQ(refine_battery(s, in, run.types, run.nominal_mw, sample, 0, 0, spec).hours[0].u_up_mw,
+              0.5 * u_up);
 }
 
 // A battery whose every hour is the same.
@@ -367,10 +482,14 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
     EXPECT_GT(r.batteries[2].value.hours[18].u_up_mw, 3.0 * r.batteries[0].value.hours[18].u_up_mw);
     ASSERT_EQ(r.dispatches.size(), 8u);
     for (const DispatchResult& d : r.dispatches) {
-        const Battery& own = battery_of(r.batteries, d.area, d.month);
+        const AreaBattery& own = battery_of(r.batteries, d.area, d.month);
         const int sign = direction_kind(d.spec.direction).sign;
-        EXPECT_EQ(d.battery_mw, battery_flat_bid(own, sign, d.spec.start_min, d.spec.window_min));
+        EXPECT_EQ(d.battery_mw,
+                  battery_flat_bid(own.value, sign, d.spec.start_min, d.spec.window_min));
+        EXPECT_EQ(d.battery_refined_mw,
+                  battery_flat_bid(own.refined, sign, d.spec.start_min, d.spec.window_min));
         EXPECT_GT(d.battery_mw, 0.0);
+        EXPECT_GT(d.battery_refined_mw, 0.0);
         for (const AreaBattery& other : r.batteries) {
             if (other.area == d.area && other.month == d.month) continue;
             EXPECT_NE(d.battery_mw,
@@ -387,12 +506,13 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
         std::istringstream cells(line);
         std::vector<std::string> c;
         for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
-        ASSERT_EQ(c.size(), 10u) << line;
+        ASSERT_EQ(c.size(), 14u) << line;
         EXPECT_EQ(c[0], s.areas[d.area]);
         EXPECT_EQ(c[1], std::to_string(d.month));
         EXPECT_EQ(c[2], direction_kind(d.spec.direction).name);
         EXPECT_EQ(c[4], "1");
         EXPECT_NEAR(test::csv_number(c[6]), d.battery_mw / d.firm_mw, 5e-7) << line;
+        EXPECT_NEAR(test::csv_number(c[10]), d.battery_refined_mw / d.firm_mw, 5e-7) << line;
     }
     EXPECT_EQ(n, r.dispatches.size());
 }
@@ -403,7 +523,7 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
 TEST(BatteryCheck, ZeroFirmMwHasNoRatioAndOverPromisesAreJudgedAgainstTheLowerBound) {
     Scenario s = small_sicily();
     ModelRun r;
-    auto dispatch = [](double firm, double firm_lo, double battery) {
+    auto dispatch = [](double firm, double firm_lo, double battery, double refined) {
         DispatchResult d{};
         d.area = 0;
         d.month = 8;
@@ -411,12 +531,16 @@ TEST(BatteryCheck, ZeroFirmMwHasNoRatioAndOverPromisesAreJudgedAgainstTheLowerBo
         d.firm_mw = firm;
         d.firm_lo_mw = firm_lo;
         d.battery_mw = battery;
+        d.battery_refined_mw = refined;
         return d;
     };
-    r.dispatches = {dispatch(0.0, 0.0, 0.0),   // no ratio, not over
-                    dispatch(2.0, 1.5, 1.8),   // ratio 0.9, over the lower bound only
-                    dispatch(4.0, NAN, 5.0)};  // ratio 1.25, over the firm MW (no bound)
-    EXPECT_EQ(battery_check_rows(s, r), "Sicily,8,up,60,3,2,1.075000,0.900000,1.250000,0.666667\n");
+    // SPEC: no ratio, not over; ratio 0.9, over the lower bound only; ratio 1.25, over the
+    // firm MW (no bound). Refined: not over; ratio 0.5, not over; ratio 1, not over.
+    r.dispatches = {dispatch(0.0, 0.0, 0.0, 0.0), dispatch(2.0, 1.5, 1.8, 1.0),
+                    dispatch(4.0, NAN, 5.0, 4.0)};
+    EXPECT_EQ(battery_check_rows(s, r),
+              "Sicily,8,up,60,3,2,1.075000,0.900000,1.250000,0.666667,0.750000,0.500000,"
+              "1.000000,0.000000\n");
 }
 
 // The controlled fleet's heat above base, x(t) = sum of C (T_dispatch - T_base), follows

@@ -138,6 +138,7 @@ TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
         {"measured_day", [](const D& d) { return double(d.measured_day); }},
         {"candidate_passes", [](const D& d) { return double(d.candidate_passes); }},
         {"battery_mw", [](const D& d) { return d.battery_mw; }},
+        {"battery_refined_mw", [](const D& d) { return d.battery_refined_mw; }},
     };
     for (std::size_t i = 0; i < r.dispatches.size(); ++i) {
         const D& d = r.dispatches[i];
@@ -204,6 +205,13 @@ TEST(OutputTables, BatteryTablesHoldEachFigureUnderItsColumn) {
             expect_written(rows[name][h], b.value.hours[h].*field, name);
             expect_written(rows[stem + "_lo" + unit][h], b.lo.hours[h].*field, stem + "_lo");
             expect_written(rows[stem + "_hi" + unit][h], b.hi.hours[h].*field, stem + "_hi");
+            if (name == "p_base_mw") continue;  // the refined battery has the same base
+            const std::string refined = stem + "_refined";
+            expect_written(rows[refined + unit][h], b.refined.hours[h].*field, refined);
+            expect_written(rows[refined + "_lo" + unit][h], b.refined_lo.hours[h].*field,
+                           refined + "_lo");
+            expect_written(rows[refined + "_hi" + unit][h], b.refined_hi.hours[h].*field,
+                           refined + "_hi");
         }
     }
     // The check: one row per direction and window, over the run's dispatches of it.
@@ -211,30 +219,35 @@ TEST(OutputTables, BatteryTablesHoldEachFigureUnderItsColumn) {
     ASSERT_FALSE(check["area"].empty());
     for (std::size_t i = 0; i < check["area"].size(); ++i) {
         const int window = std::stoi(check["window_min"][i]);
-        int dispatches = 0, ratios = 0, over = 0;
-        double sum = 0.0, lowest = INFINITY, highest = -INFINITY;
-        for (const DispatchResult& d : r.dispatches) {
-            if (direction_kind(d.spec.direction).name != check["direction"][i] ||
-                d.spec.window_min != window)
-                continue;
-            ++dispatches;
-            over += d.battery_mw > d.firm_lo_mw;
-            if (d.firm_mw <= 0.0) continue;
-            ++ratios;
-            sum += d.battery_mw / d.firm_mw;
-            lowest = std::min(lowest, d.battery_mw / d.firm_mw);
-            highest = std::max(highest, d.battery_mw / d.firm_mw);
+        // Each battery's figures under its own columns (the SPEC's, then "refined_").
+        for (const auto& [prefix, bid] :
+             {std::pair{std::string(), &DispatchResult::battery_mw},
+              std::pair{std::string("refined_"), &DispatchResult::battery_refined_mw}}) {
+            int dispatches = 0, ratios = 0, over = 0;
+            double sum = 0.0, lowest = INFINITY, highest = -INFINITY;
+            for (const DispatchResult& d : r.dispatches) {
+                if (direction_kind(d.spec.direction).name != check["direction"][i] ||
+                    d.spec.window_min != window)
+                    continue;
+                ++dispatches;
+                over += d.*bid > d.firm_lo_mw;
+                if (d.firm_mw <= 0.0) continue;
+                ++ratios;
+                sum += d.*bid / d.firm_mw;
+                lowest = std::min(lowest, d.*bid / d.firm_mw);
+                highest = std::max(highest, d.*bid / d.firm_mw);
+            }
+            SCOPED_TRACE(prefix + check["direction"][i] + " " + check["window_min"][i]);
+            ASSERT_GT(dispatches, 0);
+            EXPECT_EQ(check["dispatches"][i], std::to_string(dispatches));
+            EXPECT_EQ(check["ratios"][i], std::to_string(ratios));
+            ASSERT_GT(ratios, 0);
+            expect_written(check[prefix + "mean_ratio"][i], sum / ratios, "mean_ratio");
+            expect_written(check[prefix + "min_ratio"][i], lowest, "min_ratio");
+            expect_written(check[prefix + "max_ratio"][i], highest, "max_ratio");
+            expect_written(check[prefix + "over_promise_share"][i], double(over) / dispatches,
+                           "over_promise_share");
         }
-        SCOPED_TRACE(check["direction"][i] + " " + check["window_min"][i]);
-        ASSERT_GT(dispatches, 0);
-        EXPECT_EQ(check["dispatches"][i], std::to_string(dispatches));
-        EXPECT_EQ(check["ratios"][i], std::to_string(ratios));
-        ASSERT_GT(ratios, 0);
-        expect_written(check["mean_ratio"][i], sum / ratios, "mean_ratio");
-        expect_written(check["min_ratio"][i], lowest, "min_ratio");
-        expect_written(check["max_ratio"][i], highest, "max_ratio");
-        expect_written(check["over_promise_share"][i], double(over) / dispatches,
-                       "over_promise_share");
     }
 }
 

@@ -418,7 +418,9 @@ void refuse_battery_out(const BatteryOptions& o) {
 int command_battery(const BatteryOptions& o) {
     const int year = int(*whole_option("--year", o.year, 1, 9999));
     refuse_battery_out(o);
-    const std::vector<AreaMonthBattery> batteries = read_run_batteries(o.dir);
+    // The refined battery: it over-promises less than the SPEC one (docs/model.md §22).
+    const std::vector<AreaMonthBattery> batteries =
+        read_run_batteries(o.dir, BatteryModel::refined);
     const std::string text =
         vbat_year_csv(batteries, year, (std::filesystem::path(o.dir) / "battery.csv").string());
     write_file_atomically(o.out, text);
@@ -499,11 +501,12 @@ int main(int argc, char** argv) {
     BatteryOptions b;
     CLI::App* battery = app.add_subcommand(
         "battery",
-        "Write the virtual battery of a run (its battery.csv, docs/battery.md) as a year of\n"
-        "hours in the form of PNNL's VBAT: 8760 rows per area, hour_of_year 1..8760 and the\n"
-        "hour's timestamp on the run's clock, each day taking its month's battery hour by hour.\n"
-        "upper_power (u_up) and lower_power (u_down) in MW, upper_energy (e_up) and\n"
-        "lower_energy (e_down) in MWh, all magnitudes (a dispatch LP bounds the charging power\n"
+        "Write the refined virtual battery of a run (its battery.csv, docs/battery.md) as a\n"
+        "year of hours in the form of PNNL's VBAT: 8760 rows per area, hour_of_year 1..8760\n"
+        "and the hour's timestamp on the run's clock, each day taking its month's battery hour\n"
+        "by hour. upper_power (u_up_refined) and lower_power (u_down_refined) in MW,\n"
+        "upper_energy (e_up_refined) and lower_energy (e_down_refined) in MWh, all magnitudes (a "
+        "dispatch LP bounds the charging power\n"
         "by [-lower_power, upper_power] and the stored energy by [-lower_energy,\n"
         "upper_energy]), then base_power (MW) and alpha_per_h (leakage, 1/h). In a leap year\n"
         "29 February is left out (8760 hours, every other date kept). The run must cover all\n"
