@@ -19,7 +19,8 @@ _UNITS = {"minute": "min", "month": None, "case": None, "rebound_cap": "1",
           "candidate_passes": "1", "measured_day": "d", "criterion": None,
           "stored_mwh_at_horizon": "MWh", "hour": "h", "alpha_per_h": "1/h",
           "dispatches": "1", "ratios": "1", "mean_ratio": "1", "min_ratio": "1",
-          "max_ratio": "1"}
+          "max_ratio": "1", "refined_mean_ratio": "1", "refined_min_ratio": "1",
+          "refined_max_ratio": "1"}
 # The columns a row is about (its dimensions), wherever a table has them in front.
 _KEY_COLUMNS = ("case", "area", "zone", "class", "month", "hour", "operating_condition", "product",
                 "direction", "start_min", "window_min", "rebound_cap", "minute")

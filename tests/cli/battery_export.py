@@ -29,7 +29,12 @@ from pathlib import Path
 
 HEADER = ("area,month,hour,p_base_mw,u_up_mw,u_down_mw,e_up_mwh,e_down_mwh,alpha_per_h,"
           "p_base_lo_mw,p_base_hi_mw,u_up_lo_mw,u_up_hi_mw,u_down_lo_mw,u_down_hi_mw,"
-          "e_up_lo_mwh,e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh")
+          "e_up_lo_mwh,e_up_hi_mwh,e_down_lo_mwh,e_down_hi_mwh,u_up_refined_mw,u_down_refined_mw,"
+          "e_up_refined_mwh,e_down_refined_mwh,u_up_refined_lo_mw,u_up_refined_hi_mw,"
+          "u_down_refined_lo_mw,u_down_refined_hi_mw,e_up_refined_lo_mwh,e_up_refined_hi_mwh,"
+          "e_down_refined_lo_mwh,e_down_refined_hi_mwh")
+# The limits the export writes: the refined battery's (docs/model.md §22).
+EXPORTED = ("u_up_refined_mw", "u_down_refined_mw", "e_up_refined_mwh", "e_down_refined_mwh")
 VBAT_HEADER = ("area,hour_of_year,timestamp,upper_power,lower_power,upper_energy,lower_energy,"
                "base_power,alpha_per_h")
 AREAS = ("Sicily", "Italy")
@@ -40,6 +45,8 @@ def values(area: int, month: int, hour: int) -> dict[str, float]:
     key = area * 10000 + month * 100 + hour
     return {"p_base_mw": key + 0.5, "u_up_mw": key + 0.25, "u_down_mw": key + 0.125,
             "e_up_mwh": key + 0.0625, "e_down_mwh": key + 0.03125,
+            "u_up_refined_mw": key + 0.75, "u_down_refined_mw": key + 0.875,
+            "e_up_refined_mwh": key + 0.9375, "e_down_refined_mwh": key + 0.96875,
             "alpha_per_h": 0.01 * month + 0.001 * area}
 
 
@@ -52,8 +59,10 @@ def write_run(folder: Path, months=range(1, 13), text: str | None = None, listed
                 for h in range(24):
                     v = values(a, m, h)
                     main = [v[c] for c in HEADER.split(",")[3:9]]
+                    refined = [f"{v[c]:.6f}" for c in EXPORTED]
                     lines.append(",".join([area, str(m), str(h)]
-                                          + [f"{x:.6f}" for x in main] + ["0"] * 10 + ["7"]))
+                                          + [f"{x:.6f}" for x in main] + ["0"] * 10 + refined
+                                          + ["0"] * 8 + ["7"]))
         text = "\n".join(lines) + "\n"
     (folder / "battery.csv").write_text(text)
     files = [{"name": "battery.csv",
@@ -91,13 +100,12 @@ def check_year(exe: str, tmp: Path, year: int) -> None:
             assert r[2] == t.strftime("%Y-%m-%dT%H:00"), (r, t)
             v = values(a, t.month, t.hour)
             got = [float(x) for x in r[3:]]
-            want = [v["u_up_mw"], v["u_down_mw"], v["e_up_mwh"], v["e_down_mwh"], v["p_base_mw"],
-                    v["alpha_per_h"]]
+            want = [v[c] for c in EXPORTED] + [v["p_base_mw"], v["alpha_per_h"]]
             assert all(abs(g - w) < 1e-6 for g, w in zip(got, want)), (r, want)
             t += datetime.timedelta(hours=1)
         assert t == datetime.datetime(year + 1, 1, 1), t
     # A January hour is month 1's row for that hour of day: 10:00 on 5 January of Sicily.
-    assert body[4 * 24 + 10][3] == f"{values(0, 1, 10)['u_up_mw']:.6f}"
+    assert body[4 * 24 + 10][3] == f"{values(0, 1, 10)['u_up_refined_mw']:.6f}"
     print(f"year {year}: {len(body)} rows, {len(AREAS)} areas")
 
 
@@ -127,8 +135,10 @@ def check_real_runs(exe: str, data: str, tmp: Path) -> None:
     for r in rows:
         month, hour = int(r["timestamp"][5:7]), int(r["timestamp"][11:13])
         b = battery[str(month), str(hour)]
-        for vbat, column in (("upper_power", "u_up_mw"), ("lower_power", "u_down_mw"),
-                             ("upper_energy", "e_up_mwh"), ("lower_energy", "e_down_mwh"),
+        for vbat, column in (("upper_power", "u_up_refined_mw"),
+                             ("lower_power", "u_down_refined_mw"),
+                             ("upper_energy", "e_up_refined_mwh"),
+                             ("lower_energy", "e_down_refined_mwh"),
                              ("base_power", "p_base_mw"), ("alpha_per_h", "alpha_per_h")):
             assert float(r[vbat]) == float(b[column]), (r, column, b[column])
     run(tmp / "two", "2,8")
@@ -160,10 +170,10 @@ def main() -> int:
         refused(exe, edited, out, str(edited), "battery.csv does not match the manifest")
         refused(exe, write_run(tmp / "unlisted", listed=False), out,
                 str(tmp / "unlisted" / "battery.csv"), "not among the files")
-        bad = HEADER + "\nSicily,1,0,1,-2,1,1,1,0.01" + ",0" * 10 + "\n"
+        bad = HEADER + "\nSicily,1,0,1,2,1,1,1,0.01" + ",0" * 10 + ",-2,1,1,1" + ",0" * 8 + "\n"
         refused(exe, write_run(tmp / "negative", text=bad), out,
                 str(tmp / "negative" / "battery.csv") + ":2", "'-2'")
-        short = HEADER + "\nSicily,1,0,1,2,1,1,1,0.01" + ",0" * 10 + "\n"
+        short = HEADER + "\nSicily,1,0,1,2,1,1,1,0.01" + ",0" * 10 + ",2,1,1,1" + ",0" * 8 + "\n"
         refused(exe, write_run(tmp / "short", text=short), out, "hours 1, 2", "expected hours 0 to 23")
         good = write_run(tmp / "good")
         refused(exe, good, good / "vbat.csv", "--out", "inside the run folder")

@@ -23,7 +23,7 @@ DISPATCH_HEADER = (
     "area,month,direction,start_min,window_min,rebound_cap,firm_mw,firm_lo_mw,firm_hi_mw,"
     "open_loop_mw,potential_mw,rebound_peak_mw,rebound_energy_mwh,recovery_min,"
     "net_energy_mwh,stored_mwh_at_horizon,cold_share_base,cold_share_dispatch,horizon_min,"
-    "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw")
+    "firm_replica_mean_mw,measured_day,candidate_passes,battery_mw,battery_refined_mw")
 MINUTES_HEADER = ("area,month,direction,start_min,window_min,rebound_cap,minute,base_mw,"
                   "dispatched_mw,delta_mw,delta_se_mw")
 PRODUCTS_HEADER = ("area,month,product,direction,qualified_mw,firm_lo_mw,binding_start_min,"

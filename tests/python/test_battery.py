@@ -98,10 +98,10 @@ def test_bad_arguments_name_the_argument(folder, argument, kwargs, expected):
 def test_bad_battery_is_refused(folder):
     b = ewhflex.Result.read(folder).battery
     for battery, expected in ((42, "is not a battery"),
-                              (b.drop(columns="e_up_mwh"), "e_up_mwh"),
+                              (b.drop(columns="e_up_refined_mwh"), "e_up_refined_mwh"),
                               (b[b.hour != 5], "no rows for hours 5"),
                               (pd.concat([b, b.iloc[:1]]), "appears twice"),
-                              (b.assign(u_up_mw=-b.u_up_mw), "not below 0")):
+                              (b.assign(u_up_refined_mw=-b.u_up_refined_mw), "not below 0")):
         with pytest.raises(ewhflex.InputError) as e:
             ewhflex.battery_flat_bid(battery, "Sicily", 2, "up", 0, 60)
         assert e.value.file == "battery=" and expected in e.value.message, e.value
@@ -117,14 +117,38 @@ def dispatch_run(tmp_path_factory):
 
 
 def test_the_prediction_from_python_is_the_runs_battery_mw(dispatch_run):
-    """battery_flat_bid on battery.csv (6 decimals) gives dispatch.csv's battery_mw (the
-    engine's, from the unrounded battery) to the rounding of the table."""
+    """battery_flat_bid on battery.csv (6 decimals) gives dispatch.csv's battery_mw and
+    battery_refined_mw (the engine's, from the unrounded batteries) to the rounding of the
+    table; the refined battery is the default."""
     d = dispatch_run.dispatch
     assert len(d) > 10 and (d.battery_mw > 0).any()
+    assert (d.battery_refined_mw < d.battery_mw - 1e-3).any()  # the two differ
     for row in d.itertuples():
-        got = ewhflex.battery_flat_bid(dispatch_run, row.area, row.month, row.direction,
-                                       row.start_min, row.window_min)
-        assert got == pytest.approx(row.battery_mw, rel=1e-5, abs=2e-6), row
+        args = (dispatch_run, row.area, row.month, row.direction, row.start_min, row.window_min)
+        assert ewhflex.battery_flat_bid(*args, model="spec") == pytest.approx(
+            row.battery_mw, rel=1e-5, abs=2e-6), row
+        assert ewhflex.battery_flat_bid(*args) == pytest.approx(
+            row.battery_refined_mw, rel=1e-5, abs=2e-6), row
+
+
+def test_the_model_chooses_the_refined_or_the_spec_columns(tmp_path):
+    folder = write_run_folder(tmp_path / "run", {
+        ("Sicily", 8): (0.0, constant_hours(10.0, 6.0, 4.0, 3.0, 2.0))}, refined_share=0.5)
+    r = ewhflex.Result.read(folder)
+    assert ewhflex.battery_flat_bid(r, "Sicily", 8, "up", 0, 60, model="spec") == 3.0
+    assert ewhflex.battery_flat_bid(r, "Sicily", 8, "up", 0, 60) == 1.5
+    assert ewhflex.battery_flat_bid(r, "Sicily", 8, "down", 0, 15, model="refined") == 2.0
+    ds = r.to_xarray("battery")
+    assert ds.u_up_refined_mw.dims == ("area", "month", "hour")
+    assert ds.u_up_refined_mw.attrs["units"] == "MW"
+    assert ds.e_down_refined_hi_mwh.attrs["units"] == "MWh"
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.battery_flat_bid(r, "Sicily", 8, "up", 0, 60, model="vbat")
+    assert e.value.file == "model=" and "\"refined\" or \"spec\"" in e.value.message
+    with pytest.raises(ewhflex.InputError) as e:
+        ewhflex.battery_flat_bid(r.battery.drop(columns="e_up_refined_mwh"), "Sicily", 8, "up",
+                                 0, 60)
+    assert "e_up_refined_mwh" in e.value.message
 
 
 def test_a_real_runs_battery_as_dataframe_and_dataset(small_result):
@@ -193,14 +217,15 @@ def test_the_linear_program_of_docs_battery_md_on_a_run(cli_dir, tmp_path):
     r = ewhflex.Result.read(cli_dir)
     day = r.battery[(r.battery.area == "Sicily") & (r.battery.month == 8)].sort_values("hour")
     assert revenue > 0
-    for m, up, down in zip(moves, day.u_up_mw, day.u_down_mw):
+    for m, up, down in zip(moves, day.u_up_refined_mw, day.u_down_refined_mw):
         assert -down - 0.01 <= m <= up + 0.01  # printed to 2 decimals
     assert bid == pytest.approx(ewhflex.battery_flat_bid(r, "Sicily", 8, "down", 1080, 120))
 
 
 def test_the_envelope_draws_each_limit_on_its_side_of_the_base():
     """The envelope's lines hold p_base + u_up, p_base - u_down, e_up and -e_down hour by hour
-    (each hour's value held to its end), read off the figure handed to the saver."""
+    (each hour's value held to its end), of both batteries, read off the figure handed to the
+    saver."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -210,6 +235,11 @@ def test_the_envelope_draws_each_limit_on_its_side_of_the_base():
     month = {"p_base_mw": [10.0 + h for h in hours], "u_up_mw": [2.0 + 0.5 * h for h in hours],
              "u_down_mw": [3.0 + 0.25 * h for h in hours], "e_up_mwh": [5.0 + h for h in hours],
              "e_down_mwh": [7.0 + 2 * h for h in hours]}
+    # The refined battery's limits: smaller, and each its own, so a swapped line shows.
+    month.update({"u_up_refined_mw": [1.0 + 0.5 * h for h in hours],
+                  "u_down_refined_mw": [2.0 + 0.125 * h for h in hours],
+                  "e_up_refined_mwh": [4.0 + h for h in hours],
+                  "e_down_refined_mwh": [6.0 + h for h in hours]})
 
     class Saver:
         figures = []
@@ -236,4 +266,11 @@ def test_the_envelope_draws_each_limit_on_its_side_of_the_base():
     assert line(power, "base p_base") == held(p)
     assert line(energy, "e_up (can take)") == held(month["e_up_mwh"])
     assert line(energy, "−e_down (can give)") == held([-e for e in month["e_down_mwh"]])
+    ru_up, ru_down = month["u_up_refined_mw"], month["u_down_refined_mw"]
+    assert line(power, "refined up (held for an hour)") == held([a + b for a, b in zip(p, ru_up)])
+    assert line(power, "refined down (held for an hour)") == held(
+        [a - b for a, b in zip(p, ru_down)])
+    assert line(energy, "refined e_up (in 4 h)") == held(month["e_up_refined_mwh"])
+    assert line(energy, "refined −e_down (in 4 h)") == held(
+        [-e for e in month["e_down_refined_mwh"]])
     plt.close(fig)

@@ -43,13 +43,15 @@ UNITS = {
                      recovery_min="min", net_energy_mwh="MWh", stored_mwh_at_horizon="MWh",
                      cold_share_base="1", cold_share_dispatch="1", horizon_min="min",
                      firm_replica_mean_mw="MW", measured_day="d", candidate_passes="1",
-                     battery_mw="MW"),
+                     battery_mw="MW", battery_refined_mw="MW"),
     "dispatch_minutes": dict(base_mw="MW", dispatched_mw="MW", delta_mw="MW",
                              delta_se_mw="MW"),
     "products": dict(qualified_mw="MW", firm_lo_mw="MW", binding_start_min="min",
                      criterion=None, rebound_peak_mw="MW"),
     "battery_check": dict(dispatches="1", ratios="1", mean_ratio="1", min_ratio="1",
-                          max_ratio="1", over_promise_share="1"),
+                          max_ratio="1", over_promise_share="1", refined_mean_ratio="1",
+                          refined_min_ratio="1", refined_max_ratio="1",
+                          refined_over_promise_share="1"),
 }
 GROUP = {"dispatch": "dispatch", "dispatch_minutes": "dispatch", "products": "products",
          "battery_check": "battery"}

@@ -6,9 +6,10 @@ Per area:
   battery_envelope_<area>
       the battery over the measured day, one row per month: the power band (base power
       p_base with p_base - u_down .. p_base + u_up) and the energy band (-e_down .. e_up
-      around the base's stored heat), hour by hour;
+      around the base's stored heat), hour by hour, the refined battery's limits dashed;
   battery_check_<area>
-      the battery's flat bid (dispatch.csv's battery_mw) vs the firm MW the simulated
+      the flat bids of the SPEC battery and of the refined one (dispatch.csv's battery_mw,
+      battery_refined_mw) vs the firm MW the simulated
       controller held (with its 95 % interval) against the start τ, one panel per month,
       window (and rebound cap) and direction; drawn only when the run has dispatches.
 """
@@ -22,7 +23,8 @@ from . import dispatch
 
 BATTERY_CSV = "battery.csv"
 BATTERY_REQUIRED = ("area", "month", "hour", "p_base_mw", "u_up_mw", "u_down_mw", "e_up_mwh",
-                    "e_down_mwh")
+                    "e_down_mwh", "u_up_refined_mw", "u_down_refined_mw", "e_up_refined_mwh",
+                    "e_down_refined_mwh")
 HOURS = 24
 UP, DOWN, BASE = "#d62728", "#1f77b4", "#444444"
 
@@ -75,6 +77,12 @@ def plot_envelope(plt, saver, area, slug, months):
                            label="p_base − u_down .. p_base + u_up")
         power.step(x, hi, where="post", color=UP, linewidth=1.0, label="up power limit")
         power.step(x, lo, where="post", color=DOWN, linewidth=1.0, label="down power limit")
+        _, hi = _steps([p + u for p, u in zip(b["p_base_mw"], b["u_up_refined_mw"])])
+        _, lo = _steps([p - u for p, u in zip(b["p_base_mw"], b["u_down_refined_mw"])])
+        power.step(x, hi, where="post", color=UP, linewidth=1.0, linestyle="--",
+                   label="refined up (held for an hour)")
+        power.step(x, lo, where="post", color=DOWN, linewidth=1.0, linestyle="--",
+                   label="refined down (held for an hour)")
         power.step(x, base, where="post", color=BASE, linewidth=1.2, label="base p_base")
         power.set_ylabel("Power [MW]")
         _, e_up = _steps(b["e_up_mwh"])
@@ -84,6 +92,12 @@ def plot_envelope(plt, saver, area, slug, months):
         energy.step(x, e_up, where="post", color=UP, linewidth=1.0, label="e_up (can take)")
         energy.step(x, e_down, where="post", color=DOWN, linewidth=1.0,
                     label="−e_down (can give)")
+        _, e_up = _steps(b["e_up_refined_mwh"])
+        _, e_down = _steps([-e for e in b["e_down_refined_mwh"]])
+        energy.step(x, e_up, where="post", color=UP, linewidth=1.0, linestyle="--",
+                    label="refined e_up (in 4 h)")
+        energy.step(x, e_down, where="post", color=DOWN, linewidth=1.0, linestyle="--",
+                    label="refined −e_down (in 4 h)")
         energy.axhline(0.0, color="#888888", linewidth=0.8)
         energy.set_ylabel("Energy vs base [MWh]")
         for ax, what in ((power, "power band"), (energy, "energy band at the hour's start")):
@@ -98,28 +112,34 @@ def plot_envelope(plt, saver, area, slug, months):
     fig.tight_layout(rect=(0, 0, 1, dispatch.SUPTITLE_TOP))
     saver.save(fig, f"battery_envelope_{slug}", area,
                "virtual battery per month: power band p_base − u_down .. p_base + u_up and "
-               "energy band −e_down .. e_up over the hours of the measured day")
+               "energy band −e_down .. e_up over the hours of the measured day, the refined "
+               "battery's limits dashed")
 
 
 def has_battery_dispatch(run_dir):
-    """Whether the run's dispatch.csv has the battery's prediction (battery_mw)."""
+    """Whether the run's dispatch.csv has the batteries' predictions (battery_mw and
+    battery_refined_mw)."""
     if not (dispatch.has_dispatch(run_dir) and has_battery(run_dir)):
         return False
     with open(os.path.join(run_dir, dispatch.DISPATCH_CSV), encoding="utf-8") as f:
-        return "battery_mw" in f.readline().strip().split(",")
+        header = f.readline().strip().split(",")
+    return "battery_mw" in header and "battery_refined_mw" in header
 
 
 def plot_check(plt, saver, area, slug, dispatches):
     def panel(ax, ds, x):
         dispatch.firm_band(ax, ds, x, "firm MW (simulated controller)")
         ax.plot(x, [d["battery_mw"] for d in ds], color="#e377c2", marker="x", linestyle="--",
-                label="battery's flat bid")
+                label="SPEC battery's flat bid")
+        ax.plot(x, [d["battery_refined_mw"] for d in ds], color="#2ca02c", marker="+",
+                linestyle=":", label="refined battery's flat bid")
     fig = dispatch.start_panels(plt, dispatches, panel)
-    fig.suptitle(f"{area}: the battery's prediction vs the simulated firm MW")
+    fig.suptitle(f"{area}: the batteries' predictions vs the simulated firm MW")
     fig.tight_layout(rect=(0, 0, 1, dispatch.SUPTITLE_TOP))
     saver.save(fig, f"battery_check_{slug}", area,
-               "the battery's flat bid (battery_mw) vs the firm MW the simulated controller "
-               "held, with its 95 % interval, against the start τ")
+               "the flat bids of the SPEC battery and the refined one (battery_mw, "
+               "battery_refined_mw) vs the firm MW the simulated controller held, with its "
+               "95 % interval, against the start τ")
 
 
 def draw(plt, saver, run_dir, slugs):
@@ -128,6 +148,6 @@ def draw(plt, saver, run_dir, slugs):
     for area in sorted(batteries):
         plot_envelope(plt, saver, area, slugs.get(area, area), batteries[area])
     if has_battery_dispatch(run_dir):
-        checked = dispatch.load(run_dir, extra=("battery_mw",))
+        checked = dispatch.load(run_dir, extra=("battery_mw", "battery_refined_mw"))
         for area in sorted(checked):
             plot_check(plt, saver, area, slugs.get(area, area), checked[area])
