@@ -60,11 +60,11 @@ double duty_from(const ConditionTally& base, double samples, int hour, int hours
 // A ladder's sum of min(margin, x) at x kelvin, linear between its caps (and 0 at 0 K): the sum
 // is concave in x, so the line between caps is below it. Beyond the last cap, the last.
 double capped_sum(const BatteryLadder& ladder, double x) {
-    const double steps = x / double(BATTERY_LADDER_STEP_K);
-    if (steps >= BATTERY_LADDER_STEPS) return double(ladder.back());
-    const int j = int(steps);  // caps j and j + 1 in steps; cap 0 is 0 K
+    // The caps are 1, 2, ..., 32 K: x lies between caps j and j + 1 K (cap 0: the sum is 0).
+    if (x >= BATTERY_LADDER_STEPS) return double(ladder.back());
+    const int j = int(x);
     const double below = j == 0 ? 0.0 : double(ladder[std::size_t(j - 1)]);
-    return below + (steps - j) * (double(ladder[std::size_t(j)]) - below);
+    return below + (x - j) * (double(ladder[std::size_t(j)]) - below);
 }
 
 // Every hourly figure of a battery, for the intervals.

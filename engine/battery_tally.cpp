@@ -30,6 +30,8 @@ std::int64_t fixed_point(double kelvin) {
     return std::int64_t(kelvin * BATTERY_UNITS_PER_K + 0.5);
 }
 
+constexpr std::int64_t UNITS_PER_K = std::int64_t(BATTERY_UNITS_PER_K);
+
 }  // namespace
 
 void BlockBatteryCounts::clear() {
@@ -49,27 +51,39 @@ void BlockBatteryCounts::count_hour_start(int hour, const kernels::ThermalBlock&
                                           SwitchLimits limits) {
     // Each heater's positive part is formed in float as the controller forms it (docs/model.md
     // §20); the block's sum, in double in lane order, is the same whatever thread runs it.
-    // The ladder's sums likewise: one accumulator per cap, each in lane order (the loop over
-    // the caps is the inner one, so it can be vectorised without reordering a sum).
+    // The ladder's sums from a histogram of the margins in whole kelvin (the last bin: 32 K
+    // and more): sum of min(m, x_j) = the margins below x_j plus x_j for each margin at or
+    // above it. In integers, so exact.
+    std::array<std::int64_t, BATTERY_LADDER_STEPS + 1> room_sum{}, room_count{}, above_sum{},
+        above_count{};
     double room = 0.0, above = 0.0;
-    std::array<double, BATTERY_LADDER_STEPS> room_ladder{}, above_ladder{};
     for (int i = 0; i < active; ++i) {
         const float room_i = std::max(limits.theta_max - state.theta_c[i], 0.0f);
         const float above_i = std::max(state.theta_c[i] - limits.theta_lo, 0.0f);
         room += double(room_i);
         above += double(above_i);
-        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
-            const float cap = float(j + 1) * BATTERY_LADDER_STEP_K;
-            room_ladder[std::size_t(j)] += double(std::min(room_i, cap));
-            above_ladder[std::size_t(j)] += double(std::min(above_i, cap));
-        }
+        const std::int64_t r = fixed_point(room_i), a = fixed_point(above_i);
+        const auto bin = [](std::int64_t m) {
+            return std::size_t(std::min<std::int64_t>(m / UNITS_PER_K, BATTERY_LADDER_STEPS));
+        };
+        room_sum[bin(r)] += r;
+        ++room_count[bin(r)];
+        above_sum[bin(a)] += a;
+        ++above_count[bin(a)];
     }
     const std::size_t h = std::size_t(hour);
     room_below_max_[h] += fixed_point(room);
     heat_above_lo_[h] += fixed_point(above);
+    std::int64_t room_below = 0, above_below = 0;      // margins below the cap
+    std::int64_t room_at = active, above_at = active;  // margins at or above it
     for (std::size_t j = 0; j < std::size_t(BATTERY_LADDER_STEPS); ++j) {
-        room_capped_[h][j] += fixed_point(room_ladder[j]);
-        above_capped_[h][j] += fixed_point(above_ladder[j]);
+        room_below += room_sum[j];
+        room_at -= room_count[j];
+        above_below += above_sum[j];
+        above_at -= above_count[j];
+        const std::int64_t cap = std::int64_t(j + 1) * UNITS_PER_K;
+        room_capped_[h][j] += room_below + cap * room_at;
+        above_capped_[h][j] += above_below + cap * above_at;
     }
 }
 

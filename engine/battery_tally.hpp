@@ -4,7 +4,8 @@
 // each hour's start, the heat room below T_max and the heat above T_lo summed over heaters,
 // each heater block's sum rounded to micro-kelvin (fixed point, so that blocks, threads and
 // ranks add in any order and give the same bits); and, for the refined battery, the same sums
-// with each heater's margin capped at every point of a kelvin ladder.
+// with each heater's margin capped at every point of a kelvin ladder (each heater's margin in
+// whole micro-kelvin, so these sums are exact integers).
 #pragma once
 
 #include <array>
@@ -22,7 +23,6 @@ inline constexpr double BATTERY_UNITS_PER_K = 1e6;
 // margin. Margins of more than 32 K (a tank emptied far below the comfort limit) are rare;
 // the refined battery counts 32 K of them.
 inline constexpr int BATTERY_LADDER_STEPS = 32;
-inline constexpr float BATTERY_LADDER_STEP_K = 1.0f;
 using BatteryLadder = std::array<std::int64_t, BATTERY_LADDER_STEPS>;
 
 struct BatteryTally {
@@ -32,8 +32,8 @@ struct BatteryTally {
     // At each hour's start: sum of (T_max - T)+ and of (T - T_lo)+, in BATTERY_UNITS_PER_K.
     std::array<std::int64_t, kernels::HOURS_PER_DAY> room_below_max{};
     std::array<std::int64_t, kernels::HOURS_PER_DAY> heat_above_lo{};
-    // At each hour's start, for the ladder's caps x_j = (j + 1) K: sum of min((T_max - T)+, x_j)
-    // and of min((T - T_lo)+, x_j), in BATTERY_UNITS_PER_K.
+    // At each hour's start, for the ladder's caps x_j = (j + 1) K: sum of min(m, x_j) for the
+    // margins m = (T_max - T)+ and m = (T - T_lo)+, each rounded to BATTERY_UNITS_PER_K.
     std::array<BatteryLadder, kernels::HOURS_PER_DAY> room_capped{};
     std::array<BatteryLadder, kernels::HOURS_PER_DAY> above_capped{};
 

@@ -65,7 +65,7 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
             fleet.advance_to(minute, reference_kernel());
             for (const FleetBlock& b : fleet.blocks()) {
                 double room = 0.0, above = 0.0;  // the block's sums, in lane order
-                std::array<double, BATTERY_LADDER_STEPS> room_capped{}, above_capped{};
+                std::array<std::int64_t, BATTERY_LADDER_STEPS> room_capped{}, above_capped{};
                 for (int lane = 0; lane < b.households.active_heaters; ++lane) {
                     const float theta = b.state.theta_c[lane];
                     const bool on = b.state.on[lane] == 1.0f;
@@ -76,10 +76,15 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
                     }
                     room += std::max(0.0f, limits.theta_max - theta);
                     above += std::max(0.0f, theta - limits.theta_lo);
-                    for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {  // caps of 1, 2, ... K
-                        const float cap = float(j + 1);
-                        room_capped[j] += std::min(cap, std::max(0.0f, limits.theta_max - theta));
-                        above_capped[j] += std::min(cap, std::max(0.0f, theta - limits.theta_lo));
+                    // Each heater's margins in whole micro-kelvin, capped at 1, 2, ..., 32 K.
+                    const std::int64_t r =
+                        std::llround(std::max(0.0f, limits.theta_max - theta) * 1e6);
+                    const std::int64_t a =
+                        std::llround(std::max(0.0f, theta - limits.theta_lo) * 1e6);
+                    for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
+                        const std::int64_t cap = (j + 1) * std::int64_t(1000000);
+                        room_capped[j] += std::min(cap, r);
+                        above_capped[j] += std::min(cap, a);
                     }
                 }
                 if (minute % 60 != 0) continue;
@@ -88,8 +93,8 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
                     tally->room_below_max[h] += std::llround(room * 1e6);
                     tally->heat_above_lo[h] += std::llround(above * 1e6);
                     for (int j = 0; j < BATTERY_LADDER_STEPS; ++j) {
-                        tally->room_capped[h][j] += std::llround(room_capped[j] * 1e6);
-                        tally->above_capped[h][j] += std::llround(above_capped[j] * 1e6);
+                        tally->room_capped[h][j] += room_capped[j];
+                        tally->above_capped[h][j] += above_capped[j];
                     }
                 }
             }
@@ -129,10 +134,11 @@ TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) 
         const BatteryTally& b = brute.tallies[t][0];
         EXPECT_GT(*std::max_element(b.chargeable.begin(), b.chargeable.end()), 0);
         EXPECT_GT(*std::max_element(b.heat_above_lo.begin(), b.heat_above_lo.end()), 0);
-        // Some margins lie between the caps: the capped sums grow, then stop at the full sum.
+        // Some margins lie between the caps: the capped sums grow, then stop at the full sum
+        // (to the rounding: each heater's margin in whole micro-kelvin, the full sum a block's).
         for (int h = 0; h < HOURS_PER_DAY; ++h) {
             EXPECT_LT(b.above_capped[h][0], b.above_capped[h][BATTERY_LADDER_STEPS - 1]);
-            EXPECT_LE(b.above_capped[h][BATTERY_LADDER_STEPS - 1], b.heat_above_lo[h]);
+            EXPECT_LE(b.above_capped[h][BATTERY_LADDER_STEPS - 1], b.heat_above_lo[h] + s.heaters);
         }
     }
 }
@@ -340,8 +346,9 @@ TEST(BatteryIdentification, TheRefinedBatteryLiesWithinTheSpecBattery) {
         EXPECT_EQ(refined.p_base_mw, spec.p_base_mw);
         EXPECT_LE(refined.u_up_mw, spec.u_up_mw);
         EXPECT_LE(refined.u_down_mw, spec.u_down_mw);
-        EXPECT_LE(refined.e_up_mwh, spec.e_up_mwh * (1.0 + 1e-9));
-        EXPECT_LE(refined.e_down_mwh, spec.e_down_mwh * (1.0 + 1e-9));
+        // To the rounding of the sums (a heater's margin, a block's sum, to micro-kelvin).
+        EXPECT_LE(refined.e_up_mwh, spec.e_up_mwh * (1.0 + 1e-8));
+        EXPECT_LE(refined.e_down_mwh, spec.e_down_mwh * (1.0 + 1e-8));
         EXPECT_GT(refined.u_up_mw, 0.0);
         EXPECT_GT(refined.e_down_mwh, 0.0);
         tighter += refined.u_up_mw < spec.u_up_mw;
@@ -354,7 +361,7 @@ TEST(BatteryIdentification, TheRefinedBatteryLiesWithinTheSpecBattery) {
         for (int sign : {+1, -1})
             for (int window : {60, 240})
                 EXPECT_LE(battery_flat_bid(b.refined, sign, int(h) * 60, window),
-                          battery_flat_bid(b.value, sign, int(h) * 60, window) * (1.0 + 1e-9));
+                          battery_flat_bid(b.value, sign, int(h) * 60, window) * (1.0 + 1e-8));
     }
     EXPECT_GT(tighter, 0);  // tanks that fill within the hour limit the up power
 }
