@@ -188,6 +188,7 @@ TEST(TableColumns, DispatchTablesReadBackByName) {
     d.open_loop_mw = v();
     d.potential_mw = v();
     d.battery_mw = v();
+    d.battery_refined_mw = v();
     d.rebound_peak_mw = v();
     d.rebound_energy_mwh = v();
     d.recovery_min = 77;
@@ -219,7 +220,8 @@ TEST(TableColumns, DispatchTablesReadBackByName) {
                      {"firm_replica_mean_mw", d.replica_mean_mw},
                      {"measured_day", 3.0},
                      {"candidate_passes", 19.0},
-                     {"battery_mw", d.battery_mw}});
+                     {"battery_mw", d.battery_mw},
+                     {"battery_refined_mw", d.battery_refined_mw}});
     expect_row("dispatch.csv", x.context(), 0, dispatch);
     Wanted minute = key;
     minute.insert({{"minute", 1.0},
@@ -250,9 +252,9 @@ TEST(TableColumns, DispatchTablesReadBackByName) {
 TEST(TableColumns, BatteryTableReadsBackByName) {
     Synthetic x = synthetic();
     Distinct v;
-    AreaBattery b{1, 7, {}, {}, {}};
+    AreaBattery b{1, 7, {}, {}, {}, {}, {}, {}};
     const int hour = 5;
-    for (Battery* battery : {&b.value, &b.lo, &b.hi}) {
+    for (Battery* battery : {&b.value, &b.lo, &b.hi, &b.refined, &b.refined_lo, &b.refined_hi}) {
         BatteryHour& h = battery->hours[hour];
         h = {v(), v(), v(), v(), v()};
     }
@@ -269,7 +271,51 @@ TEST(TableColumns, BatteryTableReadsBackByName) {
         wanted[std::string("e_up") + suffix + "_mwh"] = h.e_up_mwh;
         wanted[std::string("e_down") + suffix + "_mwh"] = h.e_down_mwh;
     }
+    // The refined battery has no base power of its own (docs/model.md §22).
+    for (const auto& [suffix, battery] :
+         {std::pair{"", &b.refined}, {"_lo", &b.refined_lo}, {"_hi", &b.refined_hi}}) {
+        const BatteryHour& h = battery->hours[hour];
+        wanted[std::string("u_up_refined") + suffix + "_mw"] = h.u_up_mw;
+        wanted[std::string("u_down_refined") + suffix + "_mw"] = h.u_down_mw;
+        wanted[std::string("e_up_refined") + suffix + "_mwh"] = h.e_up_mwh;
+        wanted[std::string("e_down_refined") + suffix + "_mwh"] = h.e_down_mwh;
+    }
     expect_row("battery.csv", x.context(), hour, wanted);
+}
+
+// battery_check.csv: two dispatches of one group whose SPEC and refined bids give different
+// ratios, extremes and over-promise shares (all exact in six decimals), so that a column taken
+// from the other battery or the other statistic fails.
+TEST(TableColumns, BatteryCheckReadsBackByName) {
+    Synthetic x = synthetic();
+    const auto dispatch = [](double firm, double lo, double spec, double refined) {
+        DispatchResult d;
+        d.area = 1;
+        d.month = 7;
+        d.spec = {Direction::Down, 1080, 240, 120, -1.0};
+        d.firm_mw = firm;
+        d.firm_lo_mw = lo;
+        d.battery_mw = spec;
+        d.battery_refined_mw = refined;
+        return d;
+    };
+    // SPEC ratios 1.5 and 0.5, over the lower bound once; refined 0.75 and 1.75, twice.
+    x.r.dispatches = {dispatch(8, 4, 12, 6), dispatch(16, 12, 8, 28)};
+    expect_row("battery_check.csv", x.context(), 0,
+               {{"area", "Sardinia"},
+                {"month", 7.0},
+                {"direction", "down"},
+                {"window_min", 240.0},
+                {"dispatches", 2.0},
+                {"ratios", 2.0},
+                {"mean_ratio", 1.0},
+                {"min_ratio", 0.5},
+                {"max_ratio", 1.5},
+                {"over_promise_share", 0.5},
+                {"refined_mean_ratio", 1.25},
+                {"refined_min_ratio", 0.75},
+                {"refined_max_ratio", 1.75},
+                {"refined_over_promise_share", 1.0}});
 }
 
 // subaggregates.csv and energy.csv come from a run's tallies and set-points: a small run's,

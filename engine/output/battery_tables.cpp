@@ -21,6 +21,9 @@ struct BatteryRow {
     const BatteryHour& value() const { return b.value.hours[std::size_t(hour)]; }
     const BatteryHour& lo() const { return b.lo.hours[std::size_t(hour)]; }
     const BatteryHour& hi() const { return b.hi.hours[std::size_t(hour)]; }
+    const BatteryHour& refined() const { return b.refined.hours[std::size_t(hour)]; }
+    const BatteryHour& refined_lo() const { return b.refined_lo.hours[std::size_t(hour)]; }
+    const BatteryHour& refined_hi() const { return b.refined_hi.hours[std::size_t(hour)]; }
 };
 
 const Columns<BatteryRow>& battery_columns() {
@@ -46,6 +49,23 @@ const Columns<BatteryRow>& battery_columns() {
         fixed6<R>("e_up_hi_mwh", "MWh", [](const R& r) { return r.hi().e_up_mwh; }),
         fixed6<R>("e_down_lo_mwh", "MWh", [](const R& r) { return r.lo().e_down_mwh; }),
         fixed6<R>("e_down_hi_mwh", "MWh", [](const R& r) { return r.hi().e_down_mwh; }),
+        // The refined battery (docs/model.md §22), after the SPEC columns.
+        fixed6<R>("u_up_refined_mw", "MW", [](const R& r) { return r.refined().u_up_mw; }),
+        fixed6<R>("u_down_refined_mw", "MW", [](const R& r) { return r.refined().u_down_mw; }),
+        fixed6<R>("e_up_refined_mwh", "MWh", [](const R& r) { return r.refined().e_up_mwh; }),
+        fixed6<R>("e_down_refined_mwh", "MWh", [](const R& r) { return r.refined().e_down_mwh; }),
+        fixed6<R>("u_up_refined_lo_mw", "MW", [](const R& r) { return r.refined_lo().u_up_mw; }),
+        fixed6<R>("u_up_refined_hi_mw", "MW", [](const R& r) { return r.refined_hi().u_up_mw; }),
+        fixed6<R>("u_down_refined_lo_mw", "MW",
+                  [](const R& r) { return r.refined_lo().u_down_mw; }),
+        fixed6<R>("u_down_refined_hi_mw", "MW",
+                  [](const R& r) { return r.refined_hi().u_down_mw; }),
+        fixed6<R>("e_up_refined_lo_mwh", "MWh", [](const R& r) { return r.refined_lo().e_up_mwh; }),
+        fixed6<R>("e_up_refined_hi_mwh", "MWh", [](const R& r) { return r.refined_hi().e_up_mwh; }),
+        fixed6<R>("e_down_refined_lo_mwh", "MWh",
+                  [](const R& r) { return r.refined_lo().e_down_mwh; }),
+        fixed6<R>("e_down_refined_hi_mwh", "MWh",
+                  [](const R& r) { return r.refined_hi().e_down_mwh; }),
     };
     return columns;
 }
@@ -62,7 +82,7 @@ std::string battery_rows(const Scenario& s, const ModelRun& r) {
 
 namespace {
 
-// The battery's bids against the firm MW of the dispatches of one area, month, direction and
+// One battery's bids against the firm MW of the dispatches of one area, month, direction and
 // window (every start and rebound cap).
 struct CheckGroup {
     int dispatches = 0;
@@ -70,6 +90,17 @@ struct CheckGroup {
     double ratio_sum = 0.0;
     double min_ratio = INFINITY, max_ratio = -INFINITY;
     int over_promises = 0;  // battery above the firm MW's lower bound
+
+    void add(const DispatchResult& d, double battery_mw);
+    // Without a firm MW above zero there is no ratio: nan, as a table cell reads.
+    double ratio(double value) const { return ratios > 0 ? value : NAN; }
+    double mean_ratio() const { return ratios > 0 ? ratio_sum / ratios : NAN; }
+    double over_promise_share() const { return double(over_promises) / dispatches; }
+};
+
+// The SPEC battery's group and the refined battery's, of the same dispatches.
+struct CheckGroups {
+    CheckGroup spec, refined;
 };
 
 // One area, month, direction and window of the check.
@@ -77,11 +108,7 @@ struct CheckRow {
     const Scenario& s;
     std::size_t area;
     int month, direction, window_min;
-    const CheckGroup& g;
-
-    // Without a firm MW above zero there is no ratio: nan, as a table cell reads.
-    double ratio(double value) const { return g.ratios > 0 ? value : NAN; }
-    double mean_ratio() const { return g.ratios > 0 ? g.ratio_sum / g.ratios : NAN; }
+    const CheckGroups& g;
 };
 
 const Columns<CheckRow>& check_columns() {
@@ -92,13 +119,20 @@ const Columns<CheckRow>& check_columns() {
         key_label<R>("direction",
                      [](const R& r) { return DIRECTION_KINDS[std::size_t(r.direction)].name; }),
         key_integer<R>("window_min", "min", [](const R& r) { return r.window_min; }),
-        integer<R>("dispatches", "1", [](const R& r) { return r.g.dispatches; }),
-        integer<R>("ratios", "1", [](const R& r) { return r.g.ratios; }),
-        fixed6<R>("mean_ratio", "1", [](const R& r) { return r.mean_ratio(); }),
-        fixed6<R>("min_ratio", "1", [](const R& r) { return r.ratio(r.g.min_ratio); }),
-        fixed6<R>("max_ratio", "1", [](const R& r) { return r.ratio(r.g.max_ratio); }),
+        integer<R>("dispatches", "1", [](const R& r) { return r.g.spec.dispatches; }),
+        integer<R>("ratios", "1", [](const R& r) { return r.g.spec.ratios; }),
+        fixed6<R>("mean_ratio", "1", [](const R& r) { return r.g.spec.mean_ratio(); }),
+        fixed6<R>("min_ratio", "1", [](const R& r) { return r.g.spec.ratio(r.g.spec.min_ratio); }),
+        fixed6<R>("max_ratio", "1", [](const R& r) { return r.g.spec.ratio(r.g.spec.max_ratio); }),
         fixed6<R>("over_promise_share", "1",
-                  [](const R& r) { return double(r.g.over_promises) / r.g.dispatches; }),
+                  [](const R& r) { return r.g.spec.over_promise_share(); }),
+        fixed6<R>("refined_mean_ratio", "1", [](const R& r) { return r.g.refined.mean_ratio(); }),
+        fixed6<R>("refined_min_ratio", "1",
+                  [](const R& r) { return r.g.refined.ratio(r.g.refined.min_ratio); }),
+        fixed6<R>("refined_max_ratio", "1",
+                  [](const R& r) { return r.g.refined.ratio(r.g.refined.max_ratio); }),
+        fixed6<R>("refined_over_promise_share", "1",
+                  [](const R& r) { return r.g.refined.over_promise_share(); }),
     };
     return columns;
 }
@@ -107,6 +141,17 @@ const Columns<CheckRow>& check_columns() {
 // itself with a single replica (no interval).
 double firm_bound_mw(const DispatchResult& d) {
     return std::isnan(d.firm_lo_mw) ? d.firm_mw : d.firm_lo_mw;
+}
+
+void CheckGroup::add(const DispatchResult& d, double battery_mw) {
+    ++dispatches;
+    if (battery_mw > firm_bound_mw(d)) ++over_promises;
+    if (d.firm_mw <= 0.0) return;
+    const double ratio = battery_mw / d.firm_mw;
+    ++ratios;
+    ratio_sum += ratio;
+    min_ratio = std::min(min_ratio, ratio);
+    max_ratio = std::max(max_ratio, ratio);
 }
 
 }  // namespace
@@ -120,17 +165,11 @@ const std::vector<ColumnInfo>& battery_check_column_infos() {
 
 std::string battery_check_rows(const Scenario& s, const ModelRun& r) {
     using Key = std::tuple<std::size_t, int, int, int>;  // area, month, direction, window
-    std::map<Key, CheckGroup> groups;
+    std::map<Key, CheckGroups> groups;
     for (const DispatchResult& d : r.dispatches) {
-        CheckGroup& g = groups[{d.area, d.month, int(d.spec.direction), d.spec.window_min}];
-        ++g.dispatches;
-        if (d.battery_mw > firm_bound_mw(d)) ++g.over_promises;
-        if (d.firm_mw <= 0.0) continue;
-        const double ratio = d.battery_mw / d.firm_mw;
-        ++g.ratios;
-        g.ratio_sum += ratio;
-        g.min_ratio = std::min(g.min_ratio, ratio);
-        g.max_ratio = std::max(g.max_ratio, ratio);
+        CheckGroups& g = groups[{d.area, d.month, int(d.spec.direction), d.spec.window_min}];
+        g.spec.add(d, d.battery_mw);
+        g.refined.add(d, d.battery_refined_mw);
     }
     std::string out;
     for (const auto& [key, g] : groups) {

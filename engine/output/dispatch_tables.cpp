@@ -72,6 +72,8 @@ const Columns<DispatchRow>& dispatch_columns() {
                 integer<R>("candidate_passes", "1",
                            [](const R& r) { return r.d.candidate_passes; }),
                 fixed6<R>("battery_mw", "MW", [](const R& r) { return r.d.battery_mw; }),
+                fixed6<R>("battery_refined_mw", "MW",
+                          [](const R& r) { return r.d.battery_refined_mw; }),
             });
         return c;
     }();

@@ -82,9 +82,10 @@ const std::vector<OutputTable>& output_tables() {
         {"battery.csv", battery_column_infos(),
          "the virtual battery per hour of the measured day (docs/model.md §22): base power, "
          "power limits (smallest over the hour), energy limits at the hour's start, leakage, "
-         "each with its 95 % interval",
+         "each with its 95 % interval; then the refined battery's limits (the power held for "
+         "an hour, the energy taken or given in four hours from the hour's start) and theirs",
          true, [](const TableContext& c) { return battery_rows(c.scenario, c.run); },
-         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 200},
+         [](const Scenario& s, const Inputs&) { return area_months(s) * 24; }, 300},
         {"events.csv", events_column_infos(),
          "per activation event (with `[activation]`): delivered power (`delivered_mw`; "
          "`delivered_corrected_mw` bias-corrected, with its 95 % interval `delivered_lo_mw` … "
@@ -109,7 +110,8 @@ const std::vector<OutputTable>& output_tables() {
          "per dispatch (with `[dispatch]`): the firm MW the priority controller holds and its "
          "95 % interval, beside the open-loop step and the potential ΔP±; rebound, recovery, "
          "net and stored energy, cold shares (empty `rebound_cap`: free release); `battery_mw` the "
-         "virtual battery's flat bid for the same start and window",
+         "virtual battery's flat bid for the same start and window, `battery_refined_mw` the "
+         "refined battery's",
          true, [](const TableContext& c) { return dispatch_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
              return area_months(s) * dispatches_per_area_month(s);
@@ -133,9 +135,10 @@ const std::vector<OutputTable>& output_tables() {
          "the simulated firm MW, mean, smallest and largest (`max_ratio` the worst "
          "over-promise) over the dispatches whose firm MW is above 0 (`ratios` of them), and "
          "the share of dispatches where the battery promises more than the firm MW's lower "
-         "bound",
+         "bound; then the same four for the refined battery",
          true, [](const TableContext& c) { return battery_check_rows(c.scenario, c.run); },
-         [](const Scenario& s, const Inputs&) { return area_months(s) * 2 * 8; }, 70, has_dispatch},
+         [](const Scenario& s, const Inputs&) { return area_months(s) * 2 * 8; }, 110,
+         has_dispatch},
         {"products.csv", products_column_infos(),
          "per product of `dispatch.products` and fleet direction: the MW the fleet qualifies "
          "for (the smallest firm lower bound over the product's starts, if at least its "
