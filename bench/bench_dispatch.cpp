@@ -14,6 +14,7 @@
 
 #include "dispatch_run.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 
 namespace {

@@ -5,6 +5,7 @@
 #include <tbb/info.h>
 
 #include "bench_fixture.hpp"
+#include "scenario.hpp"
 
 namespace {
 

@@ -18,6 +18,7 @@
 #include "dispatch_run.hpp"
 #include "interval.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 #include "type_simulation.hpp"
 

@@ -10,6 +10,7 @@
 
 #include "condition_list.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

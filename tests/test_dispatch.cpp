@@ -13,6 +13,7 @@
 #include "dispatch_run.hpp"
 #include "model_run.hpp"
 #include "product_results.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

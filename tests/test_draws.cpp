@@ -13,6 +13,7 @@
 #include "draw_model.hpp"
 #include "kernel_table.hpp"
 #include "random_streams.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
 

@@ -17,6 +17,7 @@
 #include "model_run.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

@@ -21,6 +21,7 @@
 #include "kernels.hpp"
 #include "model_run.hpp"
 #include "random_streams.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"

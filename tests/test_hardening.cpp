@@ -20,6 +20,7 @@
 #include "output_guard.hpp"
 #include "run_errors.hpp"
 #include "run_files.hpp"
+#include "scenario.hpp"
 #include "suggest.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"

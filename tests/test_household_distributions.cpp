@@ -14,6 +14,7 @@
 
 #include "block_inputs.hpp"
 #include "kernel_table.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

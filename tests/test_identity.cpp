@@ -16,6 +16,7 @@
 #include "event_block.hpp"
 #include "kernel_table.hpp"
 #include "random_streams.hpp"
+#include "scenario.hpp"
 #include "set_points.hpp"
 #include "test_support.hpp"
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "inputs.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

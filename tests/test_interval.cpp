@@ -8,6 +8,7 @@
 
 #include "interval.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

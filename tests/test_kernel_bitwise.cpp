@@ -16,6 +16,7 @@
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
 

@@ -16,6 +16,7 @@
 #include "heater_block.hpp"
 #include "input_error.hpp"
 #include "memory_estimate.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"

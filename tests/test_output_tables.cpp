@@ -15,6 +15,7 @@
 #include "model_run.hpp"
 #include "output_tables.hpp"
 #include "run_files.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

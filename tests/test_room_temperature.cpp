@@ -12,6 +12,7 @@
 #include "kernels.hpp"
 #include "model_run.hpp"
 #include "random_streams.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

@@ -1,8 +1,9 @@
-// Overrides (engine/scenario/scenario_override.hpp): a command-line text becomes the TOML value of its
-// key's type, and an overridden key's errors and later checks name the override's place.
+// Overrides (engine/scenario/scenario_override.hpp): a command-line text becomes the TOML value of
+// its key's type, and an overridden key's errors and later checks name the override's place.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "scenario.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"

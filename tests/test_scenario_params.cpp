@@ -15,6 +15,7 @@
 #include "model_run.hpp"
 #include "param_values.hpp"
 #include "result_tables.hpp"
+#include "scenario.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "simulation_cache.hpp"

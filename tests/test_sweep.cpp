@@ -1,5 +1,5 @@
-// Sweeps (engine/sweep/sweep.hpp): Cartesian expansion of the axes, overrides, paths relative to the
-// sweep file, bad definitions, resume after an interruption with identical bytes, refusal to
+// Sweeps (engine/sweep/sweep.hpp): Cartesian expansion of the axes, overrides, paths relative to
+// the sweep file, bad definitions, resume after an interruption with identical bytes, refusal to
 // mix definitions, reuse of simulations between cases that differ only in areas, and cases
 // built when needed from a plan whose memory does not grow with the case count.
 #include <fmt/format.h>
@@ -13,6 +13,7 @@
 #include "file_access.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
+#include "scenario.hpp"
 #include "sha256.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"

@@ -15,6 +15,7 @@
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {

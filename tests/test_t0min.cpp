@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "draw_model.hpp"
+#include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
 

@@ -11,6 +11,7 @@
 
 #include "model_run.hpp"
 #include "output_tables.hpp"
+#include "scenario.hpp"
 #include "table_columns.hpp"
 #include "test_support.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "kernel_table.hpp"
 #include "model_run.hpp"
+#include "scenario.hpp"
 #include "test_support.hpp"
 #include "work_split.hpp"
 

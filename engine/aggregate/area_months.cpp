@@ -1,5 +1,7 @@
 #include "area_months.hpp"
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 namespace {
 

@@ -10,9 +10,10 @@
 #include "condition_kinds.hpp"
 #include "flexibility.hpp"
 #include "interval.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct AreaMonth {
     std::size_t area;  // index into Scenario::areas

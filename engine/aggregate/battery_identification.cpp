@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

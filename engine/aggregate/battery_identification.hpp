@@ -12,10 +12,11 @@
 #include "condition_tallies.hpp"
 #include "inputs.hpp"
 #include "interval.hpp"
-#include "scenario.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct AreaBattery {
     std::size_t area;  // index into Scenario::areas

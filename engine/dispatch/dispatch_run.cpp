@@ -10,6 +10,7 @@
 #include "condition_kinds.hpp"
 #include "dispatch_pass.hpp"
 #include "event_results.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 #include "type_fleet.hpp"
 

@@ -18,11 +18,12 @@
 #include "inputs.hpp"
 #include "interval.hpp"
 #include "kernel_table.hpp"
-#include "scenario.hpp"
 #include "set_points.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct DispatchResult {
     std::size_t area;  // index into Scenario::areas

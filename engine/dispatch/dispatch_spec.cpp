@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -6,9 +6,10 @@
 
 #include "activation.hpp"
 #include "products.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct DispatchSpec {
     Direction direction;

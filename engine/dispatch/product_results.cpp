@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 namespace {
 

@@ -9,9 +9,10 @@
 #include "activation.hpp"
 #include "dispatch_run.hpp"
 #include "products.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct ProductResult {
     std::size_t area = 0;

@@ -11,6 +11,7 @@
 #include "csv_table.hpp"
 #include "draw_model.hpp"
 #include "input_error.hpp"
+#include "scenario.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
 

@@ -8,9 +8,10 @@
 
 #include "hourly_profile.hpp"
 #include "products.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct EwhClass {
     std::string name;   // e.g. "80l"

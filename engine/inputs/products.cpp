@@ -9,6 +9,7 @@
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
 #include "input_error.hpp"
+#include "scenario.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"
 

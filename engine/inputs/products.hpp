@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "activation.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct Product {
     std::string name;                   // the file's stem: the products.csv key

@@ -1,5 +1,7 @@
 #include "condition_list.hpp"
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 
 TypeConditions condition_list(const Scenario& s, const Inputs& in, const SubaggregateType& type,

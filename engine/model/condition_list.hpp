@@ -10,12 +10,13 @@
 #include "activation.hpp"
 #include "condition_kinds.hpp"
 #include "inputs.hpp"
-#include "scenario.hpp"
 #include "set_points.hpp"
 #include "simulation.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct TypeConditions {
     SimulationSetup setup;

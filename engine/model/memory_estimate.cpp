@@ -11,6 +11,7 @@
 #include "activation.hpp"
 #include "condition_kinds.hpp"
 #include "input_error.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 #include "type_fleet.hpp"
 

@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "inputs.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // One part of an estimate: what it holds (with its counts) and what makes it smaller.
 struct MemoryPart {

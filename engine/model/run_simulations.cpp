@@ -9,6 +9,7 @@
 
 #include "memory_estimate.hpp"
 #include "rank_tallies.hpp"
+#include "scenario.hpp"
 #include "type_simulation.hpp"
 #include "work_split.hpp"
 

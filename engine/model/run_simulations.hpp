@@ -13,12 +13,13 @@
 #include "inputs.hpp"
 #include "kernel_table.hpp"
 #include "replica_tallies.hpp"
-#include "scenario.hpp"
 #include "set_points.hpp"
 #include "simulation_cache.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // The tallies of every type: full sample and per replica, indexed (type, month, kind).
 struct RunTallies {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 
 SetPointTable::SetPointTable(const Scenario& s, const Inputs& in,

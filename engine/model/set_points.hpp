@@ -8,11 +8,12 @@
 #include "condition_kinds.hpp"
 #include "heater_block.hpp"
 #include "inputs.hpp"
-#include "scenario.hpp"
 #include "switch_limits.hpp"
 #include "t0min.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct SetPoints {
     double t0min_c;

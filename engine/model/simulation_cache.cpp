@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "scenario.hpp"
 #include "scenario_params.hpp"
 
 namespace ewhflex {

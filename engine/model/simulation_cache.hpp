@@ -9,11 +9,12 @@
 #include <string>
 
 #include "inputs.hpp"
-#include "scenario.hpp"
 #include "subaggregate_types.hpp"
 #include "type_simulation.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 class SimulationCache {
   public:

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "random_streams.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -7,9 +7,10 @@
 #include <vector>
 
 #include "inputs.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct SubaggregateType {
     std::size_t zone;       // index into Inputs::zones

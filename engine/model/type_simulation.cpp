@@ -1,6 +1,7 @@
 #include "type_simulation.hpp"
 
 #include "condition_list.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

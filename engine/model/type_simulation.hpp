@@ -12,12 +12,13 @@
 #include "inputs.hpp"
 #include "kernel_table.hpp"
 #include "replica_tallies.hpp"
-#include "scenario.hpp"
 #include "set_points.hpp"
 #include "simulation.hpp"
 #include "subaggregate_types.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct TypeTallies {
     ConditionTallies total;                    // one type x months

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 #include "table_columns.hpp"
 
 namespace ewhflex {

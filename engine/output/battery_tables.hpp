@@ -7,9 +7,10 @@
 
 #include "column_info.hpp"
 #include "model_run.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // The columns of battery.csv and battery_check.csv, declared in battery_tables.cpp.
 const std::vector<ColumnInfo>& battery_column_infos();

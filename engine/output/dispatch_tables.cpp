@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 #include "table_columns.hpp"
 
 namespace ewhflex {

@@ -7,9 +7,10 @@
 
 #include "column_info.hpp"
 #include "model_run.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // The columns of dispatch.csv, dispatch_minutes.csv and products.csv, declared in
 // dispatch_tables.cpp.

@@ -1,6 +1,7 @@
 #include "event_tables.hpp"
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 #include "table_columns.hpp"
 
 namespace ewhflex {

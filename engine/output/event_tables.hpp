@@ -7,9 +7,10 @@
 
 #include "column_info.hpp"
 #include "model_run.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // The columns of events.csv and activation.csv, declared in event_tables.cpp.
 const std::vector<ColumnInfo>& events_column_infos();

@@ -8,6 +8,7 @@
 #include "condition_kinds.hpp"
 #include "dispatch_tables.hpp"
 #include "event_tables.hpp"
+#include "scenario.hpp"
 #include "table_columns.hpp"
 
 namespace ewhflex {

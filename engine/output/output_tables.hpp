@@ -14,9 +14,10 @@
 #include "inputs.hpp"
 #include "model_run.hpp"
 #include "result_tables.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // What a writer may use.
 struct TableContext {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "scenario.hpp"
 #include "scenario_params.hpp"
 #include "sha256.hpp"
 #include "table_columns.hpp"

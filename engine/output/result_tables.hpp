@@ -7,9 +7,10 @@
 #include "column_info.hpp"
 #include "inputs.hpp"
 #include "model_run.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct RunInfo {
     int threads;            // the worker threads that could run: min(requested, the machine's)

@@ -3,6 +3,7 @@
 #include "output_dir.hpp"
 #include "output_guard.hpp"
 #include "output_tables.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

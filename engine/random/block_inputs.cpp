@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 
 using kernels::BLOCK_HEATERS;

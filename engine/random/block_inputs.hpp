@@ -9,9 +9,10 @@
 #include "counter_batch.hpp"
 #include "draw_model.hpp"
 #include "heater_block.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct BlockId {
     std::uint32_t seed;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "input_error.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -8,9 +8,10 @@
 
 #include "hourly_profile.hpp"
 #include "random_streams.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct Draw {
     int start_minute;  // minute of the day, may be followed past midnight by the duration

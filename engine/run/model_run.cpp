@@ -3,6 +3,7 @@
 #include "cluster.hpp"
 #include "interval.hpp"
 #include "run_simulations.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -18,13 +18,14 @@
 #include "inputs.hpp"
 #include "kernel_table.hpp"
 #include "product_results.hpp"
-#include "scenario.hpp"
 #include "set_points.hpp"
 #include "simulation_cache.hpp"
 #include "subaggregate_types.hpp"
 #include "t0min.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct ModelRun {
     std::vector<SubaggregateType> types;

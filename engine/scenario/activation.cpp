@@ -1,6 +1,7 @@
 #include "activation.hpp"
 
 #include "condition_kinds.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
-
 namespace ewhflex {
+
+struct Scenario;
 
 // The directions' names, signs and held kinds are DIRECTION_KINDS (condition_kinds.hpp).
 enum class Direction { Up, Down };

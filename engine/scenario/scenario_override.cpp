@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "input_error.hpp"
+#include "scenario.hpp"
 #include "scenario_params.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"

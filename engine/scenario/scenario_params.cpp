@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario.hpp"
 
 namespace ewhflex {
 

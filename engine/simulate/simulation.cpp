@@ -10,6 +10,7 @@
 #include "block_inputs.hpp"
 #include "cancel.hpp"
 #include "event_block.hpp"
+#include "scenario.hpp"
 
 namespace ewhflex {
 

@@ -16,9 +16,10 @@
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
 #include "replica_tallies.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // A condition whose heater states the battery counts (docs/model.md §22): a month's base.
 struct BatteryCondition {

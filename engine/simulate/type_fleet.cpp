@@ -7,6 +7,7 @@
 
 #include "cancel.hpp"
 #include "parallel_items.hpp"
+#include "scenario.hpp"
 #include "simulation.hpp"
 
 namespace ewhflex {

@@ -15,9 +15,10 @@
 #include "draw_model.hpp"
 #include "heater_block.hpp"
 #include "kernel_table.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 // Minutes of a dispatch day: the measured day (0 .. 1439) and the next (1440 .. 2879).
 inline constexpr int DISPATCH_DAY_MINUTES = 2 * kernels::MINUTES_PER_DAY;

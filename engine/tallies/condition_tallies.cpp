@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 
 void ConditionTallies::add(const ConditionTallies& o) {

@@ -10,9 +10,10 @@
 #include "battery_tally.hpp"
 #include "condition_kinds.hpp"
 #include "condition_tally.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 class ConditionTallies {
   public:

@@ -19,6 +19,7 @@
 #include "py_scenario.hpp"
 #include "result_tables.hpp"
 #include "run_files.hpp"
+#include "scenario.hpp"
 #include "sweep.hpp"
 
 namespace ewhflex::python {
