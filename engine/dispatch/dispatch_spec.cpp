@@ -4,11 +4,11 @@
 #include <tuple>
 
 #include "condition_kinds.hpp"
-#include "scenario.hpp"
+#include "dispatch_table.hpp"
 
 namespace ewhflex {
 
-std::vector<DispatchSpec> scenario_dispatches(const Scenario& s,
+std::vector<DispatchSpec> scenario_dispatches(const DispatchTable& s,
                                               const std::vector<Product>& products) {
     std::vector<DispatchSpec> out;
     if (!s.dispatch) return out;

@@ -9,7 +9,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct DispatchTable;
 
 struct DispatchSpec {
     Direction direction;
@@ -23,7 +23,7 @@ struct DispatchSpec {
 
 // Ordered by direction, start, window, cap; the horizon of a product's window is the
 // scenario's, shortened so that window + horizon stays within 1440 minutes.
-std::vector<DispatchSpec> scenario_dispatches(const Scenario& s,
+std::vector<DispatchSpec> scenario_dispatches(const DispatchTable& s,
                                               const std::vector<Product>& products);
 
 }  // namespace ewhflex

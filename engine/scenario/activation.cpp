@@ -1,11 +1,11 @@
 #include "activation.hpp"
 
+#include "activation_table.hpp"
 #include "condition_kinds.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
 
-std::vector<EventSpec> scenario_events(const Scenario& s) {
+std::vector<EventSpec> scenario_events(const ActivationTable& s) {
     std::vector<EventSpec> events;
     if (!s.activation) return events;
     for (const std::string& d : s.activation_directions)

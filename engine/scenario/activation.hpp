@@ -9,7 +9,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct ActivationTable;
 
 // The directions' names, signs and held kinds are DIRECTION_KINDS (condition_kinds.hpp).
 enum class Direction { Up, Down };
@@ -23,7 +23,7 @@ struct EventSpec {
     int horizon_min;
     int length_min() const { return window_min + horizon_min; }
 };
-std::vector<EventSpec> scenario_events(const Scenario& s);
+std::vector<EventSpec> scenario_events(const ActivationTable& s);
 
 // One event of one month in a type's simulation: indices into SimulationSetup::conditions.
 struct EventCondition {

@@ -167,7 +167,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
 
 }  // namespace
 
-long heater_blocks(const Scenario& s) {
+long heater_blocks(const RunTable& s) {
     return (s.heaters + BLOCK_HEATERS - 1) / BLOCK_HEATERS;
 }
 
@@ -213,7 +213,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
     return result;
 }
 
-int replicas_used(const Scenario& s) {
+int replicas_used(const RunTable& s) {
     return int(std::min<long>(s.replicas, heater_blocks(s)));
 }
 

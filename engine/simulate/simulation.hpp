@@ -19,6 +19,7 @@
 
 namespace ewhflex {
 
+struct RunTable;
 struct Scenario;
 
 // A condition whose heater states the battery counts (docs/model.md §22): a month's base.
@@ -45,7 +46,7 @@ struct SimulationResult {
 };
 
 // Heater blocks of BLOCK_HEATERS heaters (the last may be partial) that make the N heaters.
-long heater_blocks(const Scenario& s);
+long heater_blocks(const RunTable& s);
 // Blocks [first, last) of the N heaters: a part of the simulation whose tallies, added to the
 // other parts', give the whole simulation's (each block's draws depend on its index only).
 struct BlockRange {
@@ -62,7 +63,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
                           const std::atomic<bool>* cancel = nullptr);
 
 // The replicas a run uses: as many as requested, but no more than there are heater blocks.
-int replicas_used(const Scenario& s);
+int replicas_used(const RunTable& s);
 // Heaters in each replica (blocks dealt round-robin).
 std::vector<long> replica_heaters(long heaters, int replicas);
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "scenario.hpp"
+#include "run_table.hpp"
 
 namespace ewhflex {
 
@@ -20,7 +20,7 @@ void ConditionTallies::set_type(std::size_t type, const ConditionTallies& o, std
     }
 }
 
-double mean_duty(const ConditionTally& t, const Scenario& s) {
+double mean_duty(const ConditionTally& t, const RunTable& s) {
     std::int64_t on = 0;
     for (std::int64_t v : t.on) on += v;
     return double(on) / (double(s.heaters) * s.measured_days * kernels::MINUTES_PER_DAY);

@@ -13,7 +13,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct RunTable;
 
 class ConditionTallies {
   public:
@@ -64,7 +64,7 @@ class ConditionTallies {
 };
 
 // Duty of one (type, month, kind): mean thermostat state over heaters and measured days.
-double mean_duty(const ConditionTally& t, const Scenario& s);
+double mean_duty(const ConditionTally& t, const RunTable& s);
 // Share of withdrawal episodes that started at or below T*.
 double cold_share(const ConditionTally& t);
 
