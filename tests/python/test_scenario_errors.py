@@ -1,5 +1,7 @@
 """Scenarios from Python, and bad input as ewhflex.InputError."""
 
+import os
+
 import pytest
 
 import ewhflex
@@ -96,3 +98,15 @@ def test_info_lists_the_kernels():
     assert info["version"] and info["threads"] >= 1
     assert "reference" in [k["name"] for k in info["kernels"]]
     assert info["data"] == ewhflex.data_dir()
+
+
+def test_data_dir_takes_the_environment_first_then_the_built_folder(tmp_path, monkeypatch):
+    # HACKING.md's order: EWHFLEX_DATA_DIR, then the folder the package was built with; an
+    # empty variable counts as unset.
+    monkeypatch.setenv("EWHFLEX_DATA_DIR", str(tmp_path))
+    assert ewhflex.data_dir() == str(tmp_path)
+    monkeypatch.setenv("EWHFLEX_DATA_DIR", "")
+    built = ewhflex.data_dir()
+    assert built != str(tmp_path) and os.path.isfile(os.path.join(built, "ewh_classes.csv"))
+    monkeypatch.delenv("EWHFLEX_DATA_DIR")
+    assert ewhflex.data_dir() == built

@@ -71,3 +71,17 @@ def test_sweep_returns_the_cli_tables(small_toml, tmp_path):
     ds = result.to_xarray()
     assert ds.flex_mw.dims[0] == "case"
     assert np.array_equal(ds["room.cooled_share"].values, [0.3, 0.488])
+
+
+def test_draw_and_the_command_line_have_the_same_defaults():
+    # draw() spells its defaults out and the command line takes DrawOptions': one drawing with
+    # two doors, so the two must agree, and the bands are the ±1.96 SE (about 95 %) that
+    # --help promises.
+    import inspect
+    from ewhflex.plot.cli import parse_args
+    _, options, _ = parse_args(["RUN"])
+    draw = inspect.signature(ewhflex.plot.draw).parameters
+    for name in ("dpi", "base_setpoint", "se_multiplier", "per_case"):
+        assert getattr(options, name) == draw[name].default, name
+    assert options.formats == list(draw["formats"].default)
+    assert options.se_multiplier == 1.96
