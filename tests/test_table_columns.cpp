@@ -420,6 +420,47 @@ TEST(TableColumns, UnitsAgreeWithTheirNames) {
         }
 }
 
+// A table's key columns are its dimensions (Python's Dataset dimensions, docs/model.md §9-§22):
+// each table's, by name, in front of its values; a value column flagged as a key (or a key as
+// a value) moves a dimension in every reader of the tables.
+TEST(TableColumns, EachTableHasItsKeysInFront) {
+    const std::vector<std::string_view> event{"area", "month", "direction", "start_min",
+                                              "window_min"};
+    const auto with = [](std::vector<std::string_view> keys, std::string_view more) {
+        keys.push_back(more);
+        return keys;
+    };
+    const std::vector<std::string_view> dispatch = with(event, "rebound_cap");
+    const std::map<std::string_view, std::vector<std::string_view>> keys{
+        {"profiles.csv", {"area", "month", "minute"}},
+        {"flexibility.csv", {"area", "month", "direction", "window_min", "start_min"}},
+        {"subaggregates.csv", {"area", "zone", "class", "month"}},
+        {"energy.csv", {"area", "month", "operating_condition"}},
+        {"battery.csv", {"area", "month", "hour"}},
+        {"events.csv", event},
+        {"activation.csv", with(event, "minute")},
+        {"dispatch.csv", dispatch},
+        {"dispatch_minutes.csv", with(dispatch, "minute")},
+        {"battery_check.csv", {"area", "month", "direction", "window_min"}},
+        {"products.csv", {"area", "month", "product", "direction"}},
+    };
+    std::size_t checked = 0;
+    for (const OutputTable& t : output_tables()) {
+        if (t.columns.empty()) continue;
+        SCOPED_TRACE(std::string(t.name));
+        const auto it = keys.find(t.name);
+        ASSERT_NE(it, keys.end()) << "a table with columns but no expected keys here";
+        std::vector<std::string_view> front;
+        for (const ColumnInfo& c : t.columns)
+            if (c.key) front.push_back(c.name);
+        EXPECT_EQ(front, it->second);
+        for (std::size_t i = 0; i < t.columns.size(); ++i)
+            EXPECT_EQ(t.columns[i].key, i < front.size()) << t.columns[i].name;
+        ++checked;
+    }
+    EXPECT_EQ(checked, keys.size());
+}
+
 TEST(TableColumns, AnAccessorOfAnotherKindThanItsFormatThrows) {
     std::string out;
     EXPECT_THROW(append_cell(out, {"x", "MW", CellFormat::fixed, 6}, CellValue{std::int64_t(1)}),
