@@ -40,10 +40,8 @@ struct SicilyFleet {
           in(load_inputs(s)),
           kernel(kernels::select_kernel("")),
           run(run_model(small, in, kernel)),
-          steady(run.nominal_mw, run.tallies, double(small.heaters) * small.measured_days),
           draws(s, in.hot_water_share_percent),
-          context{s,      in,    run.types, run.nominal_mw, run.set_points,
-                  steady, draws, kernel,    nullptr,        {}},
+          context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel},
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(START_MIN, kernel);
         fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
@@ -68,7 +66,6 @@ struct SicilyFleet {
     Inputs in;
     const kernels::Kernel& kernel;
     ModelRun run;
-    AreaProfiles steady;
     DrawModel draws;
     DispatchContext context;
     MonthFleets month;

@@ -49,10 +49,9 @@ struct BruteForce {
 
 BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
                        std::size_t month = 0) {
-    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
     const DrawModel draws(s, in.hot_water_share_percent);
-    const DispatchContext c{s,      in,    run.types,          run.nominal_mw, run.set_points,
-                            steady, draws, reference_kernel(), nullptr,        {}};
+    const DispatchContext c{
+        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel()};
     MonthFleets m = month_fleets(c, month, 0);
     BruteForce out;
     const int replicas = replicas_used(s);
@@ -557,10 +556,9 @@ TEST(BatteryEnergyIdentity, TheControlledFleetsHeatFollowsTheBatteryEquation) {
     const Scenario s = small_sicily();
     const Inputs in = load_inputs(s);
     const ModelRun run = run_model(s, in, reference_kernel());
-    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
     const DrawModel draws(s, in.hot_water_share_percent);
-    const DispatchContext c{s,      in,    run.types,          run.nominal_mw, run.set_points,
-                            steady, draws, reference_kernel(), nullptr,        {}};
+    const DispatchContext c{
+        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel()};
     MonthFleets m = month_fleets(c, 0, 0);
     const int start = 3 * 60;
     for (TypeFleet& f : m.fleets) f.advance_to(start, reference_kernel());

@@ -34,10 +34,8 @@ struct SmallFleet {
         : s(scenario(heaters)),
           in(load_inputs(s)),
           run(run_model(s, in, kernel)),
-          steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days),
           draws(s, in.hot_water_share_percent),
-          context{s,      in,    run.types, run.nominal_mw, run.set_points,
-                  steady, draws, kernel,    nullptr,        {}},
+          context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel},
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(start, kernel);
         fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
@@ -58,7 +56,6 @@ struct SmallFleet {
     Scenario s;
     Inputs in;
     ModelRun run;
-    AreaProfiles steady;
     DrawModel draws;
     DispatchContext context;
     MonthFleets month;

@@ -4,10 +4,12 @@
 // nothing else depends on whether MPI is compiled in (cluster_mpi.cpp or cluster_single.cpp).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace ewhflex::cluster {
 
@@ -33,6 +35,11 @@ inline bool is_root() {
 // as they were. Integer sums are exact, so the order in which ranks are added does not matter.
 // Every rank must call it with the same length.
 void sum_to_root(std::span<std::int64_t> values);
+
+// Every rank's `bytes`, in rank order (rank 0's own first), on rank 0; the other ranks get an
+// empty list. A collective: every rank calls it, with any length (the run's dispatch results,
+// docs/scale-out.md).
+std::vector<std::vector<std::byte>> gather_to_root(std::span<const std::byte> bytes);
 
 // The largest of every rank's `value`, on every rank (a collective: every rank calls it).
 int max_over_ranks(int value);

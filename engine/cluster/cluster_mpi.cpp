@@ -24,6 +24,11 @@ void check(int code, const char* what) {
     if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
 
+// The tag of gather_to_root's messages, apart from the sweep's scheduling integers (tag 0).
+constexpr int GATHER_TAG = 1;
+// MPI counts are ints: byte buffers go in pieces of at most this.
+constexpr std::size_t BYTE_PIECE = std::size_t(1) << 30;
+
 }  // namespace
 
 Session::Session(int& argc, char**& argv) {
@@ -73,6 +78,33 @@ void sum_to_root(std::span<std::int64_t> values) {
             check(MPI_Reduce(data, nullptr, count, MPI_INT64_T, MPI_SUM, 0, MPI_COMM_WORLD),
                   "MPI_Reduce");
     }
+}
+
+std::vector<std::vector<std::byte>> gather_to_root(std::span<const std::byte> bytes) {
+    const int ranks = size();
+    if (ranks == 1) return {std::vector<std::byte>(bytes.begin(), bytes.end())};
+    const std::uint64_t mine = bytes.size();
+    std::vector<std::uint64_t> lengths(is_root() ? std::size_t(ranks) : 0);
+    check(MPI_Gather(&mine, 1, MPI_UINT64_T, lengths.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD),
+          "MPI_Gather");
+    if (!is_root()) {
+        for (std::size_t first = 0; first < bytes.size(); first += BYTE_PIECE)
+            check(MPI_Send(bytes.data() + first, int(std::min(BYTE_PIECE, bytes.size() - first)),
+                           MPI_BYTE, 0, GATHER_TAG, MPI_COMM_WORLD),
+                  "MPI_Send");
+        return {};
+    }
+    std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(ranks));
+    out[0].assign(bytes.begin(), bytes.end());
+    for (int from = 1; from < ranks; ++from) {
+        std::vector<std::byte>& buffer = out[std::size_t(from)];
+        buffer.resize(std::size_t(lengths[std::size_t(from)]));
+        for (std::size_t first = 0; first < buffer.size(); first += BYTE_PIECE)
+            check(MPI_Recv(buffer.data() + first, int(std::min(BYTE_PIECE, buffer.size() - first)),
+                           MPI_BYTE, from, GATHER_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+                  "MPI_Recv");
+    }
+    return out;
 }
 
 int max_over_ranks(int value) {

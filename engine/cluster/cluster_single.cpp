@@ -18,6 +18,9 @@ int size() {
     return 1;
 }
 void sum_to_root(std::span<std::int64_t>) {}
+std::vector<std::vector<std::byte>> gather_to_root(std::span<const std::byte> bytes) {
+    return {std::vector<std::byte>(bytes.begin(), bytes.end())};
+}
 int max_over_ranks(int value) {
     return value;
 }

@@ -6,8 +6,14 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
+#include "cluster.hpp"
 #include "condition_kinds.hpp"
+#include "dispatch_assignment.hpp"
+#include "dispatch_codec.hpp"
 #include "dispatch_pass.hpp"
 #include "event_results.hpp"
 #include "simulation.hpp"
@@ -206,8 +212,6 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         for (std::size_t k = 0; k < values.size(); ++k) values[k] = replica_delta[k][t];
         r.delta_se_mw[t] = interval.standard_error(values);
     }
-    r.potential_mw = window_potential_mw(c.steady, area, mi, direction_kind(spec.direction),
-                                         spec.start_min, spec.window_min);
     return r;
 }
 
@@ -259,47 +263,131 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
     return f;
 }
 
+namespace {
+
+// Every dispatch of one unit: one area's at one start, in spec order. A longer window cannot
+// hold a bid that a shorter one of the same direction and start does not: its failing bid
+// bounds the next bracket.
+void dispatch_unit(const DispatchContext& c, const MonthFleets& m, const StartState& st,
+                   const DispatchUnit& u, const std::vector<DispatchSpec>& specs,
+                   std::vector<DispatchResult>& out) {
+    std::map<int, double> failing;
+    for (std::size_t i : u.specs) {
+        const DispatchSpec& spec = specs[i];
+        const int key = int(spec.direction);
+        const auto known = failing.find(key);
+        double hi = std::numeric_limits<double>::infinity();
+        DispatchResult r = dispatch_one(c, m, st, u.area, u.month_index, spec,
+                                        known == failing.end() ? hi : known->second, hi);
+        failing[key] = hi;
+        r.measured_day = u.day;
+        out.push_back(std::move(r));
+    }
+}
+
+// This rank's units in order, their results in unit order. The fleets of a (month, day) are
+// built when its first unit of the rank comes, and stepped forward through the rank's starts.
+std::vector<DispatchResult> rank_dispatches(const DispatchContext& c,
+                                            const std::vector<DispatchSpec>& specs,
+                                            const std::vector<DispatchUnit>& units,
+                                            const std::vector<int>& owners) {
+    const int replicas = replicas_used(c.scenario);
+    int total = 0;
+    for (std::size_t u = 0; u < units.size(); ++u)
+        if (owners[u] == c.rank) total += int(units[u].specs.size());
+    std::vector<DispatchResult> out;
+    std::optional<MonthFleets> m;
+    std::optional<StartState> st;
+    const DispatchUnit* previous = nullptr;
+    for (std::size_t ui = 0; ui < units.size(); ++ui) {
+        if (owners[ui] != c.rank) continue;
+        const DispatchUnit& u = units[ui];
+        if (!previous || previous->month_index != u.month_index || previous->day != u.day) {
+            st.reset();
+            m.reset();  // one month's fleets at a time
+            m.emplace(month_fleets(c, u.month_index, u.day));
+        }
+        if (!st || previous->start_min != u.start_min) {
+            for (TypeFleet& f : m->fleets) f.advance_to(u.start_min, c.kernel);
+            std::vector<const DispatchSpec*> at_start;
+            for (std::size_t i : u.specs) at_start.push_back(&specs[i]);
+            st.emplace(start_state(c, *m, at_start, replicas));
+        }
+        previous = &u;
+        dispatch_unit(c, *m, *st, u, specs, out);
+        if (c.on_done) c.on_done(int(out.size()), total);
+    }
+    return out;
+}
+
+// Every rank's results on rank 0, in each rank's unit order (the others get an empty list).
+std::vector<std::vector<DispatchResult>> gather_results(const DispatchContext& c,
+                                                        std::vector<DispatchResult> mine) {
+    std::vector<std::vector<DispatchResult>> all;
+    if (c.ranks == 1) {
+        all.push_back(std::move(mine));
+        return all;
+    }
+    std::vector<std::byte> bytes;
+    for (const DispatchResult& r : mine) append_dispatch_result(r, bytes);
+    const std::vector<std::vector<std::byte>> received = cluster::gather_to_root(bytes);
+    for (const std::vector<std::byte>& b : received) {
+        std::vector<DispatchResult>& results = all.emplace_back();
+        for (std::size_t at = 0; at < b.size();) results.push_back(read_dispatch_result(b, at));
+    }
+    return all;
+}
+
+}  // namespace
+
 std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
                                            const std::vector<DispatchSpec>& specs) {
     const Scenario& s = c.scenario;
-    const std::size_t areas = s.areas.size(), months = s.months.size();
-    std::vector<DispatchResult> out(areas * months * specs.size());
+    const std::vector<DispatchUnit> units = dispatch_units(s, specs);
+    std::vector<std::int64_t> costs;
+    for (const DispatchUnit& u : units) costs.push_back(u.cost);
+    const std::vector<int> owners = unit_owners(costs, c.ranks);
+    std::vector<std::vector<DispatchResult>> results =
+        gather_results(c, rank_dispatches(c, specs, units, owners));
+    if (c.rank != 0) return {};
+
+    // The units in the standalone order, each rank's results taken in turn: every slot sees
+    // its measured days in order and keeps the first day of the smallest firm MW, as a
+    // single process does.
+    const std::size_t months = s.months.size();
+    std::vector<DispatchResult> out(s.areas.size() * months * specs.size());
     std::vector<bool> filled(out.size(), false);
-    std::map<int, std::vector<std::size_t>> by_start;  // start -> spec indices, in spec order
-    for (std::size_t i = 0; i < specs.size(); ++i) by_start[specs[i].start_min].push_back(i);
-    const int replicas = replicas_used(s);
-    const int total = int(out.size()) * s.measured_days;
-    int done = 0;
-    for (std::size_t mi = 0; mi < months; ++mi)
-        for (int day = 0; day < s.measured_days; ++day) {
-            MonthFleets m = month_fleets(c, mi, day);
-            for (const auto& [start, indices] : by_start) {
-                for (TypeFleet& f : m.fleets) f.advance_to(start, c.kernel);
-                std::vector<const DispatchSpec*> at_start;
-                for (std::size_t i : indices) at_start.push_back(&specs[i]);
-                const StartState st = start_state(c, m, at_start, replicas);
-                for (std::size_t a = 0; a < areas; ++a) {
-                    // A longer window cannot hold a bid that a shorter one of the same
-                    // direction and start does not: its failing bid bounds the next bracket.
-                    std::map<int, double> failing;
-                    for (std::size_t i : indices) {
-                        const DispatchSpec& spec = specs[i];
-                        const int key = int(spec.direction);
-                        const auto known = failing.find(key);
-                        double hi = std::numeric_limits<double>::infinity();
-                        DispatchResult r = dispatch_one(
-                            c, m, st, a, mi, spec, known == failing.end() ? hi : known->second, hi);
-                        failing[key] = hi;
-                        r.measured_day = day;
-                        DispatchResult& slot = out[(a * months + mi) * specs.size() + i];
-                        const std::size_t index = (a * months + mi) * specs.size() + i;
-                        if (!filled[index] || r.firm_mw < slot.firm_mw) slot = std::move(r);
-                        filled[index] = true;
-                        if (c.on_done) c.on_done(++done, total);
-                    }
-                }
-            }
+    std::vector<std::size_t> next(results.size(), 0);
+    for (std::size_t ui = 0; ui < units.size(); ++ui) {
+        const DispatchUnit& u = units[ui];
+        const std::size_t rank = std::size_t(owners[ui]);
+        for (std::size_t i : u.specs) {
+            if (next[rank] >= results[rank].size())
+                throw std::logic_error("run_dispatches: rank " + std::to_string(rank) + " sent " +
+                                       std::to_string(results[rank].size()) +
+                                       " dispatch results, fewer than its units hold");
+            DispatchResult& r = results[rank][next[rank]++];
+            if (r.area != u.area || r.month != s.months[u.month_index] || r.measured_day != u.day ||
+                !(r.spec == specs[i]))
+                throw std::logic_error(
+                    "run_dispatches: rank " + std::to_string(rank) + " result " +
+                    std::to_string(next[rank] - 1) + " is area " + std::to_string(r.area) +
+                    ", month " + std::to_string(r.month) + ", day " +
+                    std::to_string(r.measured_day) + ", start " + std::to_string(r.spec.start_min) +
+                    "; expected area " + std::to_string(u.area) + ", month " +
+                    std::to_string(s.months[u.month_index]) + ", day " + std::to_string(u.day) +
+                    ", start " + std::to_string(u.start_min));
+            const std::size_t index = (u.area * months + u.month_index) * specs.size() + i;
+            if (!filled[index] || r.firm_mw < out[index].firm_mw) out[index] = std::move(r);
+            filled[index] = true;
         }
+    }
+    for (std::size_t rank = 0; rank < results.size(); ++rank)
+        if (next[rank] != results[rank].size())
+            throw std::logic_error("run_dispatches: rank " + std::to_string(rank) + " sent " +
+                                   std::to_string(results[rank].size()) +
+                                   " dispatch results, its units hold " +
+                                   std::to_string(next[rank]));
     return out;
 }
 

@@ -11,7 +11,6 @@
 #include <functional>
 #include <vector>
 
-#include "area_profiles.hpp"
 #include "dispatch_pass.hpp"
 #include "dispatch_spec.hpp"
 #include "draw_model.hpp"
@@ -24,6 +23,8 @@
 
 namespace ewhflex {
 
+// Every field travels from the rank that computes it to rank 0 (dispatch_codec.cpp: a field
+// added here is added there).
 struct DispatchResult {
     std::size_t area;  // index into Scenario::areas
     int month;
@@ -53,11 +54,14 @@ struct DispatchContext {
     const std::vector<SubaggregateType>& types;
     const Eigen::MatrixXd& nominal_mw;  // (area, type)
     const SetPointTable& set_points;
-    const AreaProfiles& steady;  // the full sample's profiles, for the potential
     const DrawModel& draws;
     const kernels::Kernel& kernel;
     const std::atomic<bool>* cancel = nullptr;
-    std::function<void(int done, int total)> on_done;  // after each dispatch of each day
+    // After each dispatch of each day this rank computes, out of the rank's share.
+    std::function<void(int done, int total)> on_done;
+    // This process's rank of `ranks` computing the dispatches (dispatch_assignment.hpp).
+    int rank = 0;
+    int ranks = 1;
 };
 
 // One month's type fleets for one measured day (every type of the run, in type order), with
@@ -73,6 +77,10 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
                            std::size_t month_index, int replica, long heaters);
 
 // Ordered by area, month, then the order of scenario_dispatches(); empty without [dispatch].
+// With several ranks every rank computes its units (dispatch_assignment.hpp) and sends their
+// results to rank 0 (a collective: every rank calls it), which alone returns them all; the
+// others return an empty list. potential_mw, battery_mw and battery_refined_mw are left 0:
+// rank 0 fills them from the summed tallies (model_run.cpp).
 std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
                                            const std::vector<DispatchSpec>& specs);
 

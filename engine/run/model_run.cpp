@@ -37,7 +37,23 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                               }};
     RunTallies tallies = run_simulations(s, in, jobs);
     r.tallies = std::move(tallies.total);
-    if (jobs.rank != 0) return r;  // rank 0 has every rank's tallies and writes
+    // The dispatches need no tallies: every rank computes its share, and rank 0 gets them all.
+    const std::vector<DispatchSpec> dispatch_specs = scenario_dispatches(s, in.products);
+    if (!dispatch_specs.empty()) {
+        const DispatchContext context{s,
+                                      in,
+                                      r.types,
+                                      r.nominal_mw,
+                                      r.set_points,
+                                      draws,
+                                      kernel,
+                                      progress.cancel,
+                                      progress.on_dispatch_done,
+                                      jobs.rank,
+                                      jobs.ranks};
+        r.dispatches = run_dispatches(context, dispatch_specs);
+    }
+    if (jobs.rank != 0) return r;  // rank 0 has every rank's tallies and dispatches, and writes
 
     const AreaProfiles full(r.nominal_mw, r.tallies, double(s.heaters) * s.measured_days);
     std::vector<AreaProfiles> parts;
@@ -54,13 +70,14 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
                                  {r.tallies, full, double(s.heaters) * s.measured_days},
                                  replica_samples, interval);
     if (!event_specs.empty()) r.events = event_sums.results(s.months, full, interval);
-    const std::vector<DispatchSpec> dispatch_specs = scenario_dispatches(s, in.products);
     if (!dispatch_specs.empty()) {
-        const DispatchContext context{
-            s,    in,    r.types, r.nominal_mw,    r.set_points,
-            full, draws, kernel,  progress.cancel, progress.on_dispatch_done};
-        r.dispatches = run_dispatches(context, dispatch_specs);
-        for (DispatchResult& d : r.dispatches) {
+        // What the summed tallies give: the steady profiles' potential and the batteries' bids.
+        for (std::size_t i = 0; i < r.dispatches.size(); ++i) {
+            DispatchResult& d = r.dispatches[i];
+            const std::size_t month_index = i / dispatch_specs.size() % s.months.size();
+            d.potential_mw =
+                window_potential_mw(full, d.area, month_index, direction_kind(d.spec.direction),
+                                    d.spec.start_min, d.spec.window_min);
             const AreaBattery& b = battery_of(r.batteries, d.area, d.month);
             const int sign = direction_kind(d.spec.direction).sign;
             d.battery_mw = battery_flat_bid(b.value, sign, d.spec.start_min, d.spec.window_min);
