@@ -41,7 +41,7 @@ struct SicilyFleet {
           kernel(kernels::select_kernel("")),
           run(run_model(small, in, kernel)),
           draws(s, in.hot_water_share_percent),
-          context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel},
+          context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel, nullptr, {}},
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(START_MIN, kernel);
         fleet = area_fleet(context, month, 0, 0, -1, s.heaters);

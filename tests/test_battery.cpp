@@ -51,7 +51,7 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
                        std::size_t month = 0) {
     const DrawModel draws(s, in.hot_water_share_percent);
     const DispatchContext c{
-        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel()};
+        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel(), nullptr, {}};
     MonthFleets m = month_fleets(c, month, 0);
     BruteForce out;
     const int replicas = replicas_used(s);
@@ -558,7 +558,7 @@ TEST(BatteryEnergyIdentity, TheControlledFleetsHeatFollowsTheBatteryEquation) {
     const ModelRun run = run_model(s, in, reference_kernel());
     const DrawModel draws(s, in.hot_water_share_percent);
     const DispatchContext c{
-        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel()};
+        s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel(), nullptr, {}};
     MonthFleets m = month_fleets(c, 0, 0);
     const int start = 3 * 60;
     for (TypeFleet& f : m.fleets) f.advance_to(start, reference_kernel());

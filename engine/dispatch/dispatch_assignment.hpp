@@ -30,9 +30,9 @@ struct DispatchUnit {
 // The units of a run in the standalone order: month, measured day, start (ascending), area.
 std::vector<DispatchUnit> dispatch_units(const Scenario& s, const std::vector<DispatchSpec>& specs);
 
-// The rank of each unit: contiguous ranges, rank 0 first, each unit to the rank whose equal
-// share of the total cost holds the unit's midpoint. Every rank gets units in order; a rank
-// may get none (more ranks than units, or one very costly unit).
+// The rank of each unit: contiguous ranges in rank order, each unit to the rank whose equal
+// share of the total cost holds the unit's midpoint, so that a rank's cost is within one
+// unit's of the equal share. A rank may get none (more ranks than units, or a costly unit).
 std::vector<int> unit_owners(std::span<const std::int64_t> costs, int ranks);
 
 }  // namespace ewhflex

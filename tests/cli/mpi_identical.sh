@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `mpirun -n K ewhflex run` writes the same CSV bytes as the standalone run, for K = 1..4
 # (docs/scale-out.md): with more types than ranks, with one area whose few types the ranks
-# share block by block, and with activation events (types one after the other, each type's
-# blocks over every rank); and the paper's case under 2 and 3 ranks writes its pinned bytes.
+# share block by block, with activation events (types one after the other, each type's
+# blocks over every rank) and, for K = 1..3, with dispatches (each rank its own, gathered
+# into rank 0); and the paper's case under 2 and 3 ranks writes its pinned bytes.
 # Usage: mpi_identical.sh EWHFLEX MPIEXEC
 set -euo pipefail
 bin=$1
@@ -17,7 +18,7 @@ check() {
     local name=$1
     shift
     "$bin" run -q --no-plots "$@" --out "$tmp/$name-alone"
-    for k in 1 2 3 4; do
+    for k in ${ranks:-1 2 3 4}; do
         "${launch[@]}" -n "$k" "$bin" run -q --no-plots --threads 1 "$@" --out "$tmp/$name-$k"
         grep -q "\"ranks\": $k," "$tmp/$name-$k/run.json" || {
             echo "$name: run.json of $k ranks does not say \"ranks\": $k"
@@ -38,6 +39,20 @@ sed -e 's/^start_step_min = 60 .*/start_step_min = 360/' -e 's/^windows_min = \[
     "$data/scenarios/activation.toml" >"$tmp/events.toml"
 check events "$tmp/events.toml" --areas Sicily --heaters 300 --months 8
 test -s "$tmp/events-alone/events.csv" && test -s "$tmp/events-alone/activation.csv"
+# A small dispatch scenario (docs/model.md §20-§22): products.toml with starts every 6 hours,
+# four of its products, two measured days (the day of the smallest firm MW is kept, whichever
+# rank ran it), each rank computing its own dispatches whole; under 1, 2 and 3 ranks.
+sed -e 's/^start_step_min = 60 .*/start_step_min = 360/' -e 's/^measured_days = 1 .*/measured_days = 2/' \
+    -e 's/^t0min_profiles = 500000 .*/t0min_profiles = 20000/' \
+    -e 's/^products = \[.*/products = ["uvam_evening", "uvam_afternoon_downward",/' \
+    -e 's/^            "uvam_evening_downward".*/            "afrr_block", "fcr"]/' \
+    -e "s|\"\.\./|\"$data/|" "$data/scenarios/products.toml" >"$tmp/dispatch.toml"
+ranks="1 2 3" check dispatch "$tmp/dispatch.toml" --areas Sicily --heaters 200 --months 8
+for f in dispatch.csv dispatch_minutes.csv products.csv battery_check.csv; do
+    test -s "$tmp/dispatch-alone/$f"
+done
+# Both measured days are reported: the selection of the day crosses the ranks' units.
+cut -d, -f21 "$tmp/dispatch-alone/dispatch.csv" | LC_ALL=C sort -u | tr '\n' ' ' | grep -q "0 1 measured_day"
 # The paper's case at full N under mpirun: the bytes cli_paper_bytes pins.
 for k in 2 3; do
     "${launch[@]}" -n "$k" "$bin" run -q --no-plots --threads 1 --out "$tmp/paper-$k"
