@@ -265,11 +265,11 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
 
 namespace {
 
-// Every dispatch of one unit: one area's at one start, in spec order. A longer window cannot
-// hold a bid that a shorter one of the same direction and start does not: its failing bid
-// bounds the next bracket.
+// Every dispatch of one unit: one area's at one start, in spec order, appended to `out` (the
+// rank's results, `total` when complete). A longer window cannot hold a bid that a shorter
+// one of the same direction and start does not: its failing bid bounds the next bracket.
 void dispatch_unit(const DispatchContext& c, const MonthFleets& m, const StartState& st,
-                   const DispatchUnit& u, const std::vector<DispatchSpec>& specs,
+                   const DispatchUnit& u, const std::vector<DispatchSpec>& specs, int total,
                    std::vector<DispatchResult>& out) {
     std::map<int, double> failing;
     for (std::size_t i : u.specs) {
@@ -282,6 +282,7 @@ void dispatch_unit(const DispatchContext& c, const MonthFleets& m, const StartSt
         failing[key] = hi;
         r.measured_day = u.day;
         out.push_back(std::move(r));
+        if (c.on_done) c.on_done(int(out.size()), total);
     }
 }
 
@@ -314,8 +315,7 @@ std::vector<DispatchResult> rank_dispatches(const DispatchContext& c,
             st.emplace(start_state(c, *m, at_start, replicas));
         }
         previous = &u;
-        dispatch_unit(c, *m, *st, u, specs, out);
-        if (c.on_done) c.on_done(int(out.size()), total);
+        dispatch_unit(c, *m, *st, u, specs, total, out);
     }
     return out;
 }

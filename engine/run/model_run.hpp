@@ -50,13 +50,15 @@ struct Progress {
     // When set, polled between heater blocks (and chunks of T_0^min profiles): run_model then
     // throws Cancelled (cancel.hpp).
     const std::atomic<bool>* cancel = nullptr;
-    std::function<void(int done, int total)> on_dispatch_done;  // one per dispatch and day
+    // One per dispatch and day this process computes (its share under all_ranks).
+    std::function<void(int done, int total)> on_dispatch_done;
 };
 
 // Who runs the simulations: this process alone, or every rank of the job (cluster.hpp), each
-// its part (work_split.hpp), the tallies summed into rank 0. With all_ranks only rank 0 gets
-// the full result; the other ranks return after sending their tallies, with partial tallies
-// and no area_months, and write nothing.
+// its part (work_split.hpp), the tallies summed into rank 0, and likewise its dispatches
+// (dispatch_assignment.hpp), their results sent to rank 0. With all_ranks only rank 0 gets
+// the full result; the other ranks return after sending their tallies and dispatches, with
+// partial tallies, no area_months nor dispatches, and write nothing.
 enum class Spread { this_process, all_ranks };
 
 // `progress` counts this process's simulation pieces (a whole type each when alone). The
