@@ -305,7 +305,7 @@ std::vector<DispatchResult> rank_dispatches(const DispatchContext& c,
         const DispatchUnit& u = units[ui];
         if (!previous || previous->month_index != u.month_index || previous->day != u.day) {
             st.reset();
-            m.reset();  // one month's fleets at a time
+            m.reset();  // one (month, day)'s fleets at a time
             m.emplace(month_fleets(c, u.month_index, u.day));
         }
         if (!st || previous->start_min != u.start_min) {
