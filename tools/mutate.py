@@ -138,15 +138,23 @@ def prepare_clone(work, log):
     return src, build, head, env
 
 
-def build_and_test(src, build, env, jobs, timeout, gtest_filter, log, python=False):
+def build_and_test(src, build, env, jobs, timeout, gtest_filter, log, python=False,
+                   ctest_regex=""):
     """Returns ("invalid" | "killed" | "survived", detail, seconds): the GoogleTest suite, or
-    with `python` the pytest suite."""
-    targets = PYTHON_TARGETS if python else (TEST_TARGET,)
+    with `python` the pytest suite, or with `ctest_regex` the ctests it matches (GoogleTest
+    cases, command-line and Python tests alike)."""
+    if ctest_regex:
+        targets = (TEST_TARGET, *PYTHON_TARGETS)
+    else:
+        targets = PYTHON_TARGETS if python else (TEST_TARGET,)
     code, build_s, out = run(["cmake", "--build", build, "-j", str(jobs), "--target", *targets],
                              src, log, env=env)
     if code != 0:
         return "invalid", "does not build", build_s
-    if python:
+    if ctest_regex:
+        cmd = ["ctest", "--test-dir", build, "-R", ctest_regex, "-j", str(jobs),
+               "--output-on-failure"]
+    elif python:
         cmd = ["ctest", "--test-dir", build, "-R", f"^{PYTHON_TEST}$", "--output-on-failure"]
     else:
         cmd = [os.path.join(build, "bin", TEST_TARGET), "--gtest_fail_fast", "--gtest_brief=1"]
@@ -157,7 +165,8 @@ def build_and_test(src, build, env, jobs, timeout, gtest_filter, log, python=Fal
         return "survived", "", build_s + test_s
     if code == "timeout":
         return "killed", "timeout", build_s + test_s
-    failed = re.findall(r"^(?:\[  FAILED  \] (\S+)|FAILED (\S+))", out, re.MULTILINE)
+    failed = re.findall(r"^(?:\[  FAILED  \] (\S+)|FAILED (\S+)|\s*\d+ - (\S+) \()", out,
+                        re.MULTILINE)
     detail = next((g for pair in failed for g in pair if g), f"exit {code}")
     return "killed", detail, build_s + test_s
 
@@ -186,6 +195,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=int, default=900, help="seconds per test run")
     ap.add_argument("--gtest-filter", default="", help="a focused subset of the suite")
+    ap.add_argument("--ctest", default="",
+                    help="judge every mutant by the ctests this regex matches instead (the "
+                         "GoogleTest cases, the command-line tests and python_module alike; "
+                         "what --gtest-filter cannot reach)")
     ap.add_argument("--keep", action="store_true", help="keep the clone (faster next run)")
     ap.add_argument("--check", action="store_true",
                     help="only say which mutants apply to the working tree (no clone, no build)")
@@ -218,13 +231,16 @@ def main():
             stale[m.number] = problem
             print(f"{m.number:3d} {problem}  {m.file}: {m.why}", flush=True)
 
-    suites = {is_python(m) for m in mutants if m.number not in stale}
+    # With --ctest one selection judges every mutant: one baseline.
+    suites = {is_python(m) and not args.ctest for m in mutants if m.number not in stale}
     for python in sorted(suites):
         status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
-                                                 args.gtest_filter, log, python)
+                                                 args.gtest_filter, log, python,
+                                                 args.ctest)
         if status != "survived":
             raise SystemExit(f"the unmutated suite does not pass ({detail}); see {log}")
-        print(f"baseline passes ({'pytest' if python else 'GoogleTest'}, {seconds:.0f} s)",
+        suite = f"ctest -R {args.ctest}" if args.ctest else "pytest" if python else "GoogleTest"
+        print(f"baseline passes ({suite}, {seconds:.0f} s)",
               flush=True)
 
     results = [(m, "stale", stale[m.number][len("stale: "):]) for m in mutants
@@ -241,7 +257,8 @@ def main():
             with open(path, "w", encoding="utf-8") as f:
                 f.write(original.replace(m.find, m.repl, 1))
             status, detail, seconds = build_and_test(src, build, env, args.jobs, args.timeout,
-                                                     args.gtest_filter, log, is_python(m))
+                                                     args.gtest_filter, log, is_python(m),
+                                                     args.ctest)
         finally:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(original)
