@@ -212,20 +212,29 @@ TEST(BatteryTally, EachMonthCountsItsOwnBaseAndHasItsOwnReplicasIntervals) {
         const BruteForce brute = brute_force(s, in, run, mi);
         for (std::size_t t = 0; t < run.types.size(); ++t)
             expect_same(run.tallies.battery(t, mi), brute.tallies[t][0]);
-        std::vector<Battery> parts;
-        for (int r = 0; r < replicas; ++r)
-            parts.push_back(
-                identify_battery(s, in, run.types, run.nominal_mw,
-                                 {replica_tallies[std::size_t(r)], profiles[std::size_t(r)],
-                                  double(n[std::size_t(r)]) * s.measured_days},
-                                 0, mi));
+        std::vector<Battery> parts, refined_parts;
+        for (int r = 0; r < replicas; ++r) {
+            const HeaterSample replica{replica_tallies[std::size_t(r)], profiles[std::size_t(r)],
+                                       double(n[std::size_t(r)]) * s.measured_days};
+            parts.push_back(identify_battery(s, in, run.types, run.nominal_mw, replica, 0, mi));
+            refined_parts.push_back(
+                refine_battery(s, in, run.types, run.nominal_mw, replica, 0, mi, parts.back()));
+        }
         const AreaBattery& b = run.batteries[mi];
         for (int h : {0, 7, 18}) {
-            std::vector<double> e_up, u_down;
-            for (const Battery& p : parts) {
-                e_up.push_back(p.hours[std::size_t(h)].e_up_mwh);
-                u_down.push_back(p.hours[std::size_t(h)].u_down_mw);
+            std::vector<double> e_up, u_down, refined_e_down, refined_u_up;
+            for (std::size_t r = 0; r < parts.size(); ++r) {
+                e_up.push_back(parts[r].hours[std::size_t(h)].e_up_mwh);
+                u_down.push_back(parts[r].hours[std::size_t(h)].u_down_mw);
+                refined_e_down.push_back(refined_parts[r].hours[std::size_t(h)].e_down_mwh);
+                refined_u_up.push_back(refined_parts[r].hours[std::size_t(h)].u_up_mw);
             }
+            // The refined battery's intervals from the replicas' refined batteries.
+            const BatteryHour& rv = b.refined.hours[std::size_t(h)];
+            EXPECT_NEAR(b.refined_hi.hours[std::size_t(h)].e_down_mwh - rv.e_down_mwh,
+                        interval.half_width(refined_e_down), 1e-9 * rv.e_down_mwh);
+            EXPECT_NEAR(rv.u_up_mw - b.refined_lo.hours[std::size_t(h)].u_up_mw,
+                        interval.half_width(refined_u_up), 1e-9 * std::max(1.0, rv.u_up_mw));
             const BatteryHour& v = b.value.hours[std::size_t(h)];
             EXPECT_NEAR(b.hi.hours[std::size_t(h)].e_up_mwh - v.e_up_mwh, interval.half_width(e_up),
                         1e-9 * v.e_up_mwh);
@@ -369,37 +378,59 @@ TEST(BatteryIdentification, TheRefinedBatteryLiesWithinTheSpecBattery) {
 // The refined battery by hand: one type of four heaters with whole-kelvin margins (so that the
 // ladder's lines between caps are exact), on a quarter of every minute; the other types have
 // none. Each heater holds min(margin, (1 - duty) rise d) up and min(margin, duty rise d) down.
-TEST(BatteryIdentification, RefinedLimitsAndFlatBidSolvedByHand) {
-    const Scenario s = small_sicily();
-    const Inputs in = load_inputs(s);
-    const ModelRun run = run_model(s, in, reference_kernel());
-    ConditionTallies hand(run.types.size(), 1);
-    const std::array<double, 4> room{2, 2, 20, 20}, above{1, 1, 10, 10};
-    BatteryTally& tally = hand.battery(0, 0);
-    for (int h = 0; h < HOURS_PER_DAY; ++h)
-        for (int j = 0; j < BATTERY_LADDER_STEPS; ++j)
-            for (std::size_t i = 0; i < room.size(); ++i) {
-                tally.room_capped[h][j] += std::llround(std::min(room[i], j + 1.0) * 1e6);
-                tally.above_capped[h][j] += std::llround(std::min(above[i], j + 1.0) * 1e6);
-            }
-    hand(0, 0, BASE).on.fill(1);  // of 4 samples: duty 1/4
-    const AreaProfiles profiles(run.nominal_mw, hand, 4.0);
-    const HeaterSample sample{hand, profiles, 4.0};
+// The hand case: four heaters of the first type with whole-kelvin margins at every hour's
+// start (room below T_max 2, 2, 20, 20 K, heat above T_lo 1, 1, 10, 10 K), the base's
+// on-counts left to the test, and a SPEC battery that never binds.
+struct HandCase {
+    Scenario s = small_sicily();
+    Inputs in = load_inputs(s);
+    ModelRun run = run_model(s, in, reference_kernel());
+    ConditionTallies hand{run.types.size(), 1};
+    std::array<double, 4> room{2, 2, 20, 20}, above{1, 1, 10, 10};
     Battery spec;
-    for (BatteryHour& h : spec.hours) h = {0.0, 1e9, 1e9, 1e9, 1e9};
-    spec.alpha_per_h = 0.02;
-    const Battery b = refine_battery(s, in, run.types, run.nominal_mw, sample, 0, 0, spec);
+    double rise = 0.0, mwh_per_k = 0.0;  // K/h at full power; MWh per K of one sample heater
 
-    const EwhClass& c = in.classes[run.types[0].ewh_class];
-    const double capacity = s.water_density * c.capacity_l * s.water_specific_heat;  // J/K
-    const double rise = c.power_w * 3600.0 / capacity;                               // K/h
-    const double real = run.nominal_mw(0, 0) / (c.power_w * 1e-6);
-    const double mwh_per_k = real / 4.0 * capacity / 3.6e9;  // of one sample heater
-    auto held = [&](const std::array<double, 4>& margins, double kelvin) {
+    HandCase() {
+        BatteryTally& tally = hand.battery(0, 0);
+        for (int h = 0; h < HOURS_PER_DAY; ++h)
+            for (int j = 0; j < BATTERY_LADDER_STEPS; ++j)
+                for (std::size_t i = 0; i < room.size(); ++i) {
+                    tally.room_capped[h][j] += std::llround(std::min(room[i], j + 1.0) * 1e6);
+                    tally.above_capped[h][j] += std::llround(std::min(above[i], j + 1.0) * 1e6);
+                }
+        for (BatteryHour& h : spec.hours) h = {0.0, 1e9, 1e9, 1e9, 1e9};
+        spec.alpha_per_h = 0.02;
+        const EwhClass& c = in.classes[run.types[0].ewh_class];
+        const double capacity = s.water_density * c.capacity_l * s.water_specific_heat;  // J/K
+        rise = c.power_w * 3600.0 / capacity;
+        mwh_per_k = run.nominal_mw(0, 0) / (c.power_w * 1e-6) / 4.0 * capacity / 3.6e9;
+    }
+    // The refined battery of the four heaters, with the base on-counts as set in `hand`.
+    Battery refined() const {
+        const AreaProfiles profiles(run.nominal_mw, hand, 4.0);
+        return refine_battery(s, in, run.types, run.nominal_mw, {hand, profiles, 4.0}, 0, 0, spec);
+    }
+    // The heaters' sum of min(margin, kelvin), in MWh.
+    double held(const std::array<double, 4>& margins, double kelvin) const {
         double sum = 0.0;
         for (double m : margins) sum += std::min(m, kelvin);
         return mwh_per_k * sum;
-    };
+    }
+};
+
+TEST(BatteryIdentification, RefinedLimitsAndFlatBidSolvedByHand) {
+    HandCase hc;
+    const Scenario& s = hc.s;
+    const Inputs& in = hc.in;
+    const ModelRun& run = hc.run;
+    const std::array<double, 4>&room = hc.room, &above = hc.above;
+    const double rise = hc.rise;
+    const auto held = [&hc](const std::array<double, 4>& m, double k) { return hc.held(m, k); };
+    Battery& spec = hc.spec;
+    hc.hand(0, 0, BASE).on.fill(1);  // of 4 samples: duty 1/4
+    const AreaProfiles profiles(run.nominal_mw, hc.hand, 4.0);
+    const HeaterSample sample{hc.hand, profiles, 4.0};
+    const Battery b = hc.refined();
     const double u_up = held(room, 0.75 * rise), u_down = held(above, 0.25 * rise);
     const double e_up = held(room, 3.0 * rise), e_down = held(above, 1.0 * rise);
     ASSERT_GT(0.75 * rise, 2.0);  // the hand case has heaters that fill and heaters that do not
@@ -420,6 +451,28 @@ TEST(BatteryIdentification, RefinedLimitsAndFlatBidSolvedByHand) {
     spec.hours[0].u_up_mw = 0.5 * u_up;
     EXPECT_EQ(refine_battery(s, in, run.types, run.nominal_mw, sample, 0, 0, spec).hours[0].u_up_mw,
               0.5 * u_up);
+}
+
+// Each hour's duty is that of its own window from its start, and a window past midnight takes
+// the day's first hours: the base has all four heaters on in hour 0 only.
+TEST(BatteryIdentification, RefinedDutyIsEachWindowsOwnAndWrapsPastMidnight) {
+    HandCase hc;
+    auto& on = hc.hand(0, 0, BASE).on;
+    std::fill(on.begin(), on.end(), 0);
+    std::fill(on.begin(), on.begin() + 60, 4);
+    const Battery b = hc.refined();
+    const double rise = hc.rise;
+    // Hour 0: duty 1, nothing to give up, a full hour's heat to save.
+    EXPECT_NEAR(b.hours[0].u_up_mw, 0.0, 1e-12);
+    EXPECT_NEAR(b.hours[0].u_down_mw, hc.held(hc.above, rise), 1e-9);
+    // Hour 1: duty 0 over the next hour and over the next four (hours 1-4).
+    EXPECT_NEAR(b.hours[1].u_up_mw, hc.held(hc.room, rise), 1e-9);
+    EXPECT_NEAR(b.hours[1].u_down_mw, 0.0, 1e-12);
+    EXPECT_NEAR(b.hours[1].e_down_mwh, 0.0, 1e-12);
+    // Hour 21: the four hours 21, 22, 23 and 0 of the repeated day: duty 1/4.
+    EXPECT_NEAR(b.hours[21].e_down_mwh, hc.held(hc.above, rise), 1e-9);
+    EXPECT_NEAR(b.hours[21].e_up_mwh, hc.held(hc.room, 3.0 * rise), 1e-9);
+    EXPECT_NEAR(b.hours[20].e_down_mwh, 0.0, 1e-12);  // hours 20-23: duty 0
 }
 
 // A battery whose every hour is the same.

@@ -182,10 +182,20 @@ TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
 TEST(OutputTables, BatteryTablesHoldEachFigureUnderItsColumn) {
     const Scenario s = with_dispatch();
     const Inputs in = load_inputs(s);
-    const ModelRun r = run_model(s, in, kernels::select_kernel(""));
+    ModelRun r = run_model(s, in, kernels::select_kernel(""));
+    ASSERT_EQ(r.batteries.size(), 1u);
+    // In this run the SPEC battery's minute limit binds the refined u_down in every hour (the
+    // two are equal): the refined figures moved off the SPEC's, so that a column written from
+    // the other battery shows.
+    for (BatteryHour* h :
+         {r.batteries[0].refined.hours.data(), r.batteries[0].refined_lo.hours.data(),
+          r.batteries[0].refined_hi.hours.data()})
+        for (std::size_t i = 0; i < 24; ++i)
+            for (double BatteryHour::*f : {&BatteryHour::u_up_mw, &BatteryHour::u_down_mw,
+                                           &BatteryHour::e_up_mwh, &BatteryHour::e_down_mwh})
+                h[i].*f = 0.5 * h[i].*f + 0.25;
     const TableContext context{s, in, r, {1, 1, "reference", 0.0}};
     auto rows = cells_by_column(table_text(output_table("battery.csv"), context));
-    ASSERT_EQ(r.batteries.size(), 1u);
     ASSERT_EQ(rows["area"].size(), 24u);
     using H = BatteryHour;
     const std::vector<std::pair<std::string, double H::*>> fields{{"p_base_mw", &H::p_base_mw},
