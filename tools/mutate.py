@@ -3,7 +3,8 @@
 of the repository's committed HEAD, build the test suite there and run it. A mutant is
 killed when the suite fails (or times out), survives when it passes, and is invalid when it
 does not build. The suite is the GoogleTest binary, and for a mutant of the Python package
-(python/) the pytest suite (ctest python_module). Not part of CI: run it before resolving an issue that touches the model
+(python/) the pytest suite (ctest python_module); with --ctest REGEX, the ctests it matches judge every mutant (the
+command-line tests and the pytest suite see the C++ mutants too). Not part of CI: run it before resolving an issue that touches the model
 (docs/testing.md keeps the last score and the survivors).
 
     nice -n 10 tools/mutate.py                 # every mutant
