@@ -4,6 +4,8 @@
 #include <map>
 #include <numeric>
 
+#include "scenario.hpp"
+
 namespace ewhflex {
 namespace {
 

@@ -14,9 +14,10 @@
 #include <vector>
 
 #include "dispatch_spec.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
+
+struct Scenario;
 
 struct DispatchUnit {
     std::size_t month_index;

@@ -9,22 +9,64 @@
 namespace ewhflex {
 namespace {
 
+// Every field of a DispatchResult in declaration order (dispatch_run.hpp): the one list that
+// writing and reading both walk.
+template <class Result, class Field>
+void each_field(Result& r, Field&& field) {
+    field(r.area);
+    field(r.month);
+    field(r.spec.direction);
+    field(r.spec.start_min);
+    field(r.spec.window_min);
+    field(r.spec.horizon_min);
+    field(r.spec.rebound_cap);
+    field(r.measured_day);
+    field(r.firm_mw);
+    field(r.firm_lo_mw);
+    field(r.firm_hi_mw);
+    field(r.replica_firm_mw);
+    field(r.replica_mean_mw);
+    field(r.open_loop_mw);
+    field(r.potential_mw);
+    field(r.battery_mw);
+    field(r.battery_refined_mw);
+    field(r.rebound_peak_mw);
+    field(r.rebound_energy_mwh);
+    field(r.recovery_min);
+    field(r.net_energy_mwh);
+    field(r.stored_mwh_at_horizon);
+    field(r.cold_share_base);
+    field(r.cold_share_dispatch);
+    field(r.candidate_passes);
+    field(r.base_mw);
+    field(r.dispatched_mw);
+    field(r.delta_se_mw);
+}
+
+// A field's bytes: a number's (an enum's as its underlying integer), a list's length as 8
+// bytes and then its doubles.
 class Writer {
   public:
     explicit Writer(std::vector<std::byte>& out) : out_(out) {}
     template <typename T>
-    void value(const T& v) {
-        static_assert(std::is_arithmetic_v<T>);
-        const auto* p = reinterpret_cast<const std::byte*>(&v);
-        out_.insert(out_.end(), p, p + sizeof(T));
+    void operator()(const T& v) {
+        if constexpr (std::is_enum_v<T>) {
+            (*this)(std::underlying_type_t<T>(v));
+        } else {
+            static_assert(std::is_arithmetic_v<T>);
+            append(&v, sizeof(T));
+        }
     }
-    void values(const std::vector<double>& v) {
-        value(std::uint64_t(v.size()));
-        const auto* p = reinterpret_cast<const std::byte*>(v.data());
-        out_.insert(out_.end(), p, p + v.size() * sizeof(double));
+    void operator()(const std::vector<double>& v) {
+        (*this)(std::uint64_t(v.size()));
+        append(v.data(), v.size() * sizeof(double));
     }
 
   private:
+    void append(const void* data, std::size_t n) {
+        const auto* p = static_cast<const std::byte*>(data);
+        out_.insert(out_.end(), p, p + n);
+    }
     std::vector<std::byte>& out_;
 };
 
@@ -32,18 +74,22 @@ class Reader {
   public:
     Reader(std::span<const std::byte> bytes, std::size_t& at) : bytes_(bytes), at_(at) {}
     template <typename T>
-    T value() {
-        static_assert(std::is_arithmetic_v<T>);
-        T v;
-        std::memcpy(&v, take(sizeof(T)), sizeof(T));
-        return v;
+    void operator()(T& v) {
+        if constexpr (std::is_enum_v<T>) {
+            std::underlying_type_t<T> u;
+            (*this)(u);
+            v = T(u);
+        } else {
+            static_assert(std::is_arithmetic_v<T>);
+            std::memcpy(&v, take(sizeof(T)), sizeof(T));
+        }
     }
-    std::vector<double> values() {
-        const auto n = value<std::uint64_t>();
+    void operator()(std::vector<double>& v) {
+        std::uint64_t n;
+        (*this)(n);
         if (n > (bytes_.size() - at_) / sizeof(double)) truncated(n * sizeof(double));
-        std::vector<double> v(n);
+        v.resize(n);
         std::memcpy(v.data(), take(n * sizeof(double)), n * sizeof(double));
-        return v;
     }
 
   private:
@@ -62,73 +108,18 @@ class Reader {
     std::size_t& at_;
 };
 
+// The area index travels as 8 bytes, as it always has.
+static_assert(sizeof(std::size_t) == sizeof(std::uint64_t));
+
 }  // namespace
 
-// The fields in declaration order (dispatch_run.hpp); read_dispatch_result reads them back in
-// the same order.
 void append_dispatch_result(const DispatchResult& r, std::vector<std::byte>& out) {
-    Writer w(out);
-    w.value(std::uint64_t(r.area));
-    w.value(r.month);
-    w.value(int(r.spec.direction));
-    w.value(r.spec.start_min);
-    w.value(r.spec.window_min);
-    w.value(r.spec.horizon_min);
-    w.value(r.spec.rebound_cap);
-    w.value(r.measured_day);
-    w.value(r.firm_mw);
-    w.value(r.firm_lo_mw);
-    w.value(r.firm_hi_mw);
-    w.values(r.replica_firm_mw);
-    w.value(r.replica_mean_mw);
-    w.value(r.open_loop_mw);
-    w.value(r.potential_mw);
-    w.value(r.battery_mw);
-    w.value(r.battery_refined_mw);
-    w.value(r.rebound_peak_mw);
-    w.value(r.rebound_energy_mwh);
-    w.value(r.recovery_min);
-    w.value(r.net_energy_mwh);
-    w.value(r.stored_mwh_at_horizon);
-    w.value(r.cold_share_base);
-    w.value(r.cold_share_dispatch);
-    w.value(r.candidate_passes);
-    w.values(r.base_mw);
-    w.values(r.dispatched_mw);
-    w.values(r.delta_se_mw);
+    each_field(r, Writer(out));
 }
 
 DispatchResult read_dispatch_result(std::span<const std::byte> bytes, std::size_t& at) {
-    Reader in(bytes, at);
     DispatchResult r;
-    r.area = std::size_t(in.value<std::uint64_t>());
-    r.month = in.value<int>();
-    r.spec.direction = Direction(in.value<int>());
-    r.spec.start_min = in.value<int>();
-    r.spec.window_min = in.value<int>();
-    r.spec.horizon_min = in.value<int>();
-    r.spec.rebound_cap = in.value<double>();
-    r.measured_day = in.value<int>();
-    r.firm_mw = in.value<double>();
-    r.firm_lo_mw = in.value<double>();
-    r.firm_hi_mw = in.value<double>();
-    r.replica_firm_mw = in.values();
-    r.replica_mean_mw = in.value<double>();
-    r.open_loop_mw = in.value<double>();
-    r.potential_mw = in.value<double>();
-    r.battery_mw = in.value<double>();
-    r.battery_refined_mw = in.value<double>();
-    r.rebound_peak_mw = in.value<double>();
-    r.rebound_energy_mwh = in.value<double>();
-    r.recovery_min = in.value<int>();
-    r.net_energy_mwh = in.value<double>();
-    r.stored_mwh_at_horizon = in.value<double>();
-    r.cold_share_base = in.value<double>();
-    r.cold_share_dispatch = in.value<double>();
-    r.candidate_passes = in.value<int>();
-    r.base_mw = in.values();
-    r.dispatched_mw = in.values();
-    r.delta_se_mw = in.values();
+    each_field(r, Reader(bytes, at));
     return r;
 }
 
