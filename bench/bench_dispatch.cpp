@@ -13,7 +13,9 @@
 #include <memory>
 
 #include "dispatch_run.hpp"
+#include "dispatch_table.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 
@@ -25,10 +27,10 @@ constexpr int START_MIN = 3 * 60, WINDOW_MIN = 60;
 
 Scenario sicily_august(long heaters) {
     Scenario s = load_scenario(default_scenario_path());
-    s.heaters = heaters;
-    s.t0min_profiles = 2000;
-    s.months = {8};
-    s.areas = {"Sicily"};
+    s.run().heaters = heaters;
+    s.run().t0min_profiles = 2000;
+    s.run().months = {8};
+    s.run().areas = {"Sicily"};
     return s;
 }
 
@@ -45,7 +47,7 @@ struct SicilyFleet {
           context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel, nullptr, {}},
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(START_MIN, kernel);
-        fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
+        fleet = area_fleet(context, month, 0, 0, -1, s.run().heaters);
         const std::vector<double> zero(WINDOW_MIN, 0.0);
         const PassPlan plan{+1, 0, WINDOW_MIN, -1.0, zero};
         base = run_pass(fleet, plan, {CandidateTrace::base()}, false, kernel)[0].power_mw;
@@ -118,8 +120,8 @@ void BM_event_condition(benchmark::State& state) {
             for (std::size_t t = 0; t < f.month.fleets.size(); ++t) {
                 const kernels::StepParams& held =
                     sign > 0 ? *f.month.held_up[t] : *f.month.held_down[t];
-                benchmark::DoNotOptimize(f.month.fleets[t].on_counts(held, WINDOW_MIN, WINDOW_MIN,
-                                                                     replicas_used(f.s), f.kernel));
+                benchmark::DoNotOptimize(f.month.fleets[t].on_counts(
+                    held, WINDOW_MIN, WINDOW_MIN, replicas_used(f.s.run()), f.kernel));
             }
         });
     long heaters = 0;
@@ -133,11 +135,11 @@ void BM_event_condition(benchmark::State& state) {
 // passes per dispatch.
 void BM_dispatch_run(benchmark::State& state) {
     Scenario s = sicily_august(640);
-    s.dispatch = true;
-    s.dispatch_directions = {"up", "down"};
-    s.dispatch_start_min = {START_MIN, 18 * 60};
-    s.dispatch_windows_min = {60, 240};
-    s.dispatch_horizon_min = 120;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_directions = {"up", "down"};
+    s.dispatch().dispatch_start_min = {START_MIN, 18 * 60};
+    s.dispatch().dispatch_windows_min = {60, 240};
+    s.dispatch().dispatch_horizon_min = 120;
     const Inputs in = load_inputs(s);
     const kernels::Kernel& kernel = kernels::select_kernel("");
     double passes = 0.0, dispatches = 0.0;

@@ -10,7 +10,9 @@
 #include "inputs.hpp"
 #include "kernel_table.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex::bench {
 
@@ -38,7 +40,7 @@ struct PaperBlock {
           conditions{condition(8, false),  condition(2, false), condition(5, false),
                      condition(11, false), condition(8, true),  condition(2, true),
                      condition(5, true),   condition(11, true)},
-          id{scenario.seed, subaggregate_type_id("B", "80l"), 0, kernels::BLOCK_HEATERS},
+          id{scenario.run().seed, subaggregate_type_id("B", "80l"), 0, kernels::BLOCK_HEATERS},
           flows(draws.max_duration_min()) {
         const kernels::Kernel& k = kernels::select_kernel("reference");
         sample_households(scenario, id, k.philox_batch, households, initial);
@@ -47,7 +49,8 @@ struct PaperBlock {
 
     kernels::StepParams condition(int month, bool max_oc) const {
         const double setpoint =
-            max_oc ? scenario.max_temp_c - scenario.half_band_c() : scenario.base_setpoint_c;
+            max_oc ? scenario.thermal().max_temp_c - scenario.thermal().half_band_c()
+                   : scenario.thermal().base_setpoint_c;
         return make_step_params(scenario, inputs.classes[1], inputs.cold_water_c[month - 1],
                                 inputs.ambient_c.at("B")[month - 1], setpoint);
     }

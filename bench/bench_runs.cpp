@@ -5,6 +5,7 @@
 #include <tbb/info.h>
 
 #include "bench_fixture.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace {
@@ -17,8 +18,8 @@ void BM_subaggregate_simulation(benchmark::State& state) {
     const SimulationSetup setup{b.id.type_id,
                                 {b.conditions[0], b.conditions[0], b.conditions[0]}};  // 3 OCs
     for (auto _ : state) benchmark::DoNotOptimize(simulate(b.scenario, b.draws, setup, kernel));
-    const double heater_minutes = double(b.scenario.heaters) * OPERATING_CONDITIONS *
-                                  (b.scenario.warmup_days + b.scenario.measured_days) *
+    const double heater_minutes = double(b.scenario.run().heaters) * OPERATING_CONDITIONS *
+                                  (b.scenario.run().warmup_days + b.scenario.run().measured_days) *
                                   kernels::MINUTES_PER_DAY;
     state.counters["heater_minutes_per_s"] = benchmark::Counter(
         double(state.iterations()) * heater_minutes, benchmark::Counter::kIsRate);
@@ -31,8 +32,8 @@ void BM_paper_case(benchmark::State& state) {
     bench::PaperBlock& b = bench::PaperBlock::get();
     const kernels::Kernel& kernel = kernels::select_kernel("");
     Scenario s = b.scenario;
-    if (state.range(0) == 12) s.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
-    if (state.range(0) == 12) s.areas = {"Italy"};
+    if (state.range(0) == 12) s.run().months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    if (state.range(0) == 12) s.run().areas = {"Italy"};
     for (auto _ : state) benchmark::DoNotOptimize(run_model(s, b.inputs, kernel));
     state.SetLabel(std::string(kernel.name) +
                    (state.range(0) == 12 ? ", Italy x 12 months" : ", paper.toml"));

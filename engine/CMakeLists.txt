@@ -23,7 +23,8 @@ ewhflex_layer(base
 ewhflex_layer(cluster
   SOURCES cluster_$<IF:$<BOOL:${EWHFLEX_WITH_MPI}>,mpi,single>.cpp)
 ewhflex_layer(scenario USES base
-  SOURCES activation.cpp scenario.cpp scenario_override.cpp scenario_params.cpp)
+  SOURCES activation.cpp scenario.cpp scenario_override.cpp scenario_params.cpp
+    scenario_tables.cpp)
 ewhflex_layer(random USES scenario kernels
   SOURCES block_inputs.cpp draw_model.cpp)
 ewhflex_layer(inputs USES random

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(ewhflex_tests
+  test_support.cpp
   test_minute_step.cpp
   test_inputs.cpp
   test_room_temperature.cpp

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "room_table.hpp"
 #include "scenario_params.hpp"
 
 namespace ewhflex::test {
@@ -30,37 +31,40 @@ inline Scenario nudged(const ScenarioParam& p, const Scenario& s, const Scenario
                        const std::filesystem::path& dir) {
     Scenario out = s;
     const auto num = [&](double v, bool integer) { return nudged_number(v, p.lo, p.hi, integer); };
-    std::visit(Overloaded{
-                   [&](Field<double> m) { out.*m = num(s.*m, false); },
-                   [&](Field<Range> m) {
-                       out.*m = {num((s.*m).lo, false), num((s.*m).hi, false)};
-                       if ((out.*m).lo > (out.*m).hi) (out.*m).lo = (out.*m).hi;
-                   },
-                   [&](RealPair m) {
-                       out.*m.lo = num(s.*m.lo, false);
-                       out.*m.hi = std::max(out.*m.lo, num(s.*m.hi, false));
-                   },
-                   [&](IntPair m) {
-                       out.*m.lo = int(num(s.*m.lo, true));
-                       out.*m.hi = std::max(out.*m.lo, int(num(s.*m.hi, true)));
-                   },
-                   [&](Field<std::vector<int>> m) {
-                       for (int& v : out.*m) v = int(num(v, true));
-                   },
-                   [&](Field<std::vector<std::string>> m) {
-                       out.*m = (s.*m).size() > 1 ? std::vector{(s.*m).front()} : other.*m;
-                   },
-                   [&](Field<std::filesystem::path> m) {
-                       out.*m = dir / ("copy_of_" + (s.*m).filename().string());
-                       std::filesystem::copy_file(
-                           s.*m, out.*m, std::filesystem::copy_options::overwrite_existing);
-                   },
-                   [&](auto m) {
-                       using T = std::remove_reference_t<decltype(out.*m)>;
-                       out.*m = T(num(double(s.*m), true));
-                   },
-               },
-               p.member);
+    std::visit(
+        Overloaded{
+            [&](Field<double> m) { out.tables().*m = num(s.tables().*m, false); },
+            [&](Field<Range> m) {
+                out.tables().*m = {num((s.tables().*m).lo, false), num((s.tables().*m).hi, false)};
+                if ((out.tables().*m).lo > (out.tables().*m).hi)
+                    (out.tables().*m).lo = (out.tables().*m).hi;
+            },
+            [&](RealPair m) {
+                out.tables().*m.lo = num(s.tables().*m.lo, false);
+                out.tables().*m.hi = std::max(out.tables().*m.lo, num(s.tables().*m.hi, false));
+            },
+            [&](IntPair m) {
+                out.tables().*m.lo = int(num(s.tables().*m.lo, true));
+                out.tables().*m.hi = std::max(out.tables().*m.lo, int(num(s.tables().*m.hi, true)));
+            },
+            [&](Field<std::vector<int>> m) {
+                for (int& v : out.tables().*m) v = int(num(v, true));
+            },
+            [&](Field<std::vector<std::string>> m) {
+                out.tables().*m = (s.tables().*m).size() > 1 ? std::vector{(s.tables().*m).front()}
+                                                             : other.tables().*m;
+            },
+            [&](Field<std::filesystem::path> m) {
+                out.tables().*m = dir / ("copy_of_" + (s.tables().*m).filename().string());
+                std::filesystem::copy_file(s.tables().*m, out.tables().*m,
+                                           std::filesystem::copy_options::overwrite_existing);
+            },
+            [&](auto m) {
+                using T = std::remove_reference_t<decltype(out.tables().*m)>;
+                out.tables().*m = T(num(double(s.tables().*m), true));
+            },
+        },
+        p.member);
     return out;
 }
 

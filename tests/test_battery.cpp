@@ -16,11 +16,15 @@
 #include "condition_kinds.hpp"
 #include "condition_tallies.hpp"
 #include "dispatch_run.hpp"
+#include "dispatch_table.hpp"
 #include "interval.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
 #include "type_simulation.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -36,8 +40,8 @@ const kernels::Kernel& reference_kernel() {
 // Sicily in August, 200 heaters a type (three full blocks and one of 8), three replicas.
 Scenario small_sicily() {
     Scenario s = test::small_paper_scenario(200, 2000, {8});
-    s.areas = {"Sicily"};
-    s.replicas = 3;
+    s.run().areas = {"Sicily"};
+    s.run().replicas = 3;
     return s;
 }
 
@@ -55,7 +59,7 @@ BruteForce brute_force(const Scenario& s, const Inputs& in, const ModelRun& run,
         s, in, run.types, run.nominal_mw, run.set_points, draws, reference_kernel(), nullptr, {}};
     MonthFleets m = month_fleets(c, month, 0);
     BruteForce out;
-    const int replicas = replicas_used(s);
+    const int replicas = replicas_used(s.run());
     for (std::size_t t = 0; t < run.types.size(); ++t) {
         const SwitchLimits limits =
             switch_limits(s, run.set_points.at(run.types[t].ewh_class, month));
@@ -122,9 +126,9 @@ TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) 
     for (std::size_t t = 0; t < run.types.size(); ++t) {
         SCOPED_TRACE(testing::Message() << "type " << t);
         expect_same(run.tallies.battery(t, 0), brute.tallies[t][0]);
-        const TypeTallies alone = simulate_type(s, in, run.types[t], run.set_points, {},
-                                                DrawModel(s, in.hot_water_share_percent),
-                                                reference_kernel(), {0, heater_blocks(s)}, nullptr);
+        const TypeTallies alone = simulate_type(
+            s, in, run.types[t], run.set_points, {}, DrawModel(s, in.hot_water_share_percent),
+            reference_kernel(), {0, heater_blocks(s.run())}, nullptr);
         ASSERT_EQ(alone.replicas.size(), 3u);
         for (std::size_t r = 0; r < alone.replicas.size(); ++r) {
             SCOPED_TRACE(testing::Message() << "replica " << r);
@@ -138,7 +142,8 @@ TEST(BatteryTally, CountsEveryMinutesBaseStatesOfTheFullSampleAndOfEachReplica) 
         // (to the rounding: each heater's margin in whole micro-kelvin, the full sum a block's).
         for (int h = 0; h < HOURS_PER_DAY; ++h) {
             EXPECT_LT(b.above_capped[h][0], b.above_capped[h][BATTERY_LADDER_STEPS - 1]);
-            EXPECT_LE(b.above_capped[h][BATTERY_LADDER_STEPS - 1], b.heat_above_lo[h] + s.heaters);
+            EXPECT_LE(b.above_capped[h][BATTERY_LADDER_STEPS - 1],
+                      b.heat_above_lo[h] + s.run().heaters);
         }
     }
 }
@@ -158,11 +163,11 @@ TEST(BatteryTally, SwitchLimitsAreTmaxAndT0minAboveTheBaseSetPoint) {
     Scenario s = small_sicily();
     SetPoints sp{};
     sp.t0min_c = 47.25;
-    sp.min_unclamped_c = sp.t0min_c + s.half_band_c();
+    sp.min_unclamped_c = sp.t0min_c + s.thermal().half_band_c();
     sp.base_c = 55.5;
-    sp.max_c = s.max_temp_c - s.half_band_c();
+    sp.max_c = s.thermal().max_temp_c - s.thermal().half_band_c();
     const SwitchLimits l = switch_limits(s, sp);
-    EXPECT_FLOAT_EQ(l.theta_max, float(s.max_temp_c - 55.5));
+    EXPECT_FLOAT_EQ(l.theta_max, float(s.thermal().max_temp_c - 55.5));
     EXPECT_FLOAT_EQ(l.theta_lo, float(47.25 - 55.5));
 }
 
@@ -171,7 +176,7 @@ TEST(BatteryTally, SwitchLimitsAreTmaxAndT0minAboveTheBaseSetPoint) {
 // have no room, they do not take any away).
 TEST(BatteryTally, HeatersAboveTmaxHaveNoRoomBelowIt) {
     Scenario s = small_sicily();
-    s.base_setpoint_c = s.max_temp_c - s.half_band_c();
+    s.thermal().base_setpoint_c = s.thermal().max_temp_c - s.thermal().half_band_c();
     const Inputs in = load_inputs(s);
     const ModelRun run = run_model(s, in, reference_kernel());
     const BruteForce brute = brute_force(s, in, run);
@@ -186,36 +191,36 @@ TEST(BatteryTally, HeatersAboveTmaxHaveNoRoomBelowIt) {
 // tallies), not another month's.
 TEST(BatteryTally, EachMonthCountsItsOwnBaseAndHasItsOwnReplicasIntervals) {
     Scenario s = small_sicily();
-    s.months = {1, 8};
+    s.run().months = {1, 8};
     const Inputs in = load_inputs(s);
     const ModelRun run = run_model(s, in, reference_kernel());
-    const int replicas = replicas_used(s);
+    const int replicas = replicas_used(s.run());
     ASSERT_EQ(replicas, 3);
     std::vector<ConditionTallies> replica_tallies(std::size_t(replicas),
                                                   ConditionTallies(run.types.size(), 2));
     for (std::size_t t = 0; t < run.types.size(); ++t) {
-        const TypeTallies alone = simulate_type(s, in, run.types[t], run.set_points, {},
-                                                DrawModel(s, in.hot_water_share_percent),
-                                                reference_kernel(), {0, heater_blocks(s)}, nullptr);
+        const TypeTallies alone = simulate_type(
+            s, in, run.types[t], run.set_points, {}, DrawModel(s, in.hot_water_share_percent),
+            reference_kernel(), {0, heater_blocks(s.run())}, nullptr);
         for (int r = 0; r < replicas; ++r)
             replica_tallies[std::size_t(r)].set_type(t, alone.replicas[std::size_t(r)]);
     }
-    const std::vector<long> n = replica_heaters(s.heaters, replicas);
+    const std::vector<long> n = replica_heaters(s.run().heaters, replicas);
     std::vector<AreaProfiles> profiles;
     for (int r = 0; r < replicas; ++r)
         profiles.emplace_back(run.nominal_mw, replica_tallies[std::size_t(r)],
-                              double(n[std::size_t(r)]) * s.measured_days);
+                              double(n[std::size_t(r)]) * s.run().measured_days);
     const Interval interval(replicas);
     ASSERT_EQ(run.batteries.size(), 2u);
     for (std::size_t mi = 0; mi < 2; ++mi) {
-        SCOPED_TRACE(testing::Message() << "month " << s.months[mi]);
+        SCOPED_TRACE(testing::Message() << "month " << s.run().months[mi]);
         const BruteForce brute = brute_force(s, in, run, mi);
         for (std::size_t t = 0; t < run.types.size(); ++t)
             expect_same(run.tallies.battery(t, mi), brute.tallies[t][0]);
         std::vector<Battery> parts, refined_parts;
         for (int r = 0; r < replicas; ++r) {
             const HeaterSample replica{replica_tallies[std::size_t(r)], profiles[std::size_t(r)],
-                                       double(n[std::size_t(r)]) * s.measured_days};
+                                       double(n[std::size_t(r)]) * s.run().measured_days};
             parts.push_back(identify_battery(s, in, run.types, run.nominal_mw, replica, 0, mi));
             refined_parts.push_back(
                 refine_battery(s, in, run.types, run.nominal_mw, replica, 0, mi, parts.back()));
@@ -284,15 +289,16 @@ TEST(BatteryIdentification, HourlyFiguresAreTheStatesSumsInMwAndMwh) {
     const BruteForce brute = brute_force(s, in, run);
     ASSERT_EQ(run.batteries.size(), 1u);
     const Battery& b = run.batteries[0].value;
-    const AreaProfiles steady(run.nominal_mw, run.tallies, double(s.heaters) * s.measured_days);
+    const AreaProfiles steady(run.nominal_mw, run.tallies,
+                              double(s.run().heaters) * s.run().measured_days);
     const std::span<const double> base = steady(0, 0, BASE);
-    const double n = double(s.heaters);
+    const double n = double(s.run().heaters);
     double conductance = 0.0, capacity = 0.0;
     for (std::size_t t = 0; t < run.types.size(); ++t) {
         const EwhClass& c = in.classes[run.types[t].ewh_class];
         const double real = run.nominal_mw(0, Eigen::Index(t)) / (c.power_w * 1e-6);
         conductance += real / c.shell_resistance_c_per_w;
-        capacity += real * s.water_density * c.capacity_l * s.water_specific_heat;
+        capacity += real * s.water().water_density * c.capacity_l * s.water().water_specific_heat;
     }
     EXPECT_NEAR(b.alpha_per_h, 3600.0 * conductance / capacity, 1e-12);
     EXPECT_GT(b.alpha_per_h, 0.005);  // a day's standing loss is a few per cent of the heat
@@ -314,8 +320,8 @@ TEST(BatteryIdentification, HourlyFiguresAreTheStatesSumsInMwAndMwh) {
             const EwhClass& c = in.classes[run.types[t].ewh_class];
             const double real_per_heater =
                 run.nominal_mw(0, Eigen::Index(t)) / (c.power_w * 1e-6) / n;
-            const double mwh_per_k =
-                real_per_heater * s.water_density * c.capacity_l * s.water_specific_heat / 3.6e9;
+            const double mwh_per_k = real_per_heater * s.water().water_density * c.capacity_l *
+                                     s.water().water_specific_heat / 3.6e9;
             e_up += mwh_per_k * double(brute.tallies[t][0].room_below_max[h]) * 1e-6;
             e_down += mwh_per_k * double(brute.tallies[t][0].heat_above_lo[h]) * 1e-6;
         }
@@ -401,7 +407,8 @@ struct HandCase {
         for (BatteryHour& h : spec.hours) h = {0.0, 1e9, 1e9, 1e9, 1e9};
         spec.alpha_per_h = 0.02;
         const EwhClass& c = in.classes[run.types[0].ewh_class];
-        const double capacity = s.water_density * c.capacity_l * s.water_specific_heat;  // J/K
+        const double capacity =
+            s.water().water_density * c.capacity_l * s.water().water_specific_heat;  // J/K
         rise = c.power_w * 3600.0 / capacity;
         mwh_per_k = run.nominal_mw(0, 0) / (c.power_w * 1e-6) / 4.0 * capacity / 3.6e9;
     }
@@ -524,18 +531,18 @@ TEST(BatteryFlatBid, NeverNegative) {
 // table, and each dispatch's prediction and check row take its own.
 TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
     Scenario s = test::small_paper_scenario(128, 500, {2, 8});
-    s.areas = {"Sicily", "Italy"};
-    s.replicas = 3;
-    s.dispatch = true;
-    s.dispatch_directions = {"up", "down"};
-    s.dispatch_start_min = {1080};
-    s.dispatch_windows_min = {60};
-    s.dispatch_horizon_min = 30;
+    s.run().areas = {"Sicily", "Italy"};
+    s.run().replicas = 3;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_directions = {"up", "down"};
+    s.dispatch().dispatch_start_min = {1080};
+    s.dispatch().dispatch_windows_min = {60};
+    s.dispatch().dispatch_horizon_min = 30;
     const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
     ASSERT_EQ(r.batteries.size(), 4u);
     for (std::size_t i = 0; i < 4; ++i) {
         EXPECT_EQ(r.batteries[i].area, i / 2);
-        EXPECT_EQ(r.batteries[i].month, s.months[i % 2]);
+        EXPECT_EQ(r.batteries[i].month, s.run().months[i % 2]);
     }
     // The months and the areas differ, so a battery taken from the wrong one shows.
     EXPECT_NE(r.batteries[0].value.hours[18].u_up_mw, r.batteries[1].value.hours[18].u_up_mw);
@@ -567,7 +574,7 @@ TEST(BatteryPrediction, EachDispatchTakesTheBatteryOfItsAreaAndMonth) {
         std::vector<std::string> c;
         for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
         ASSERT_EQ(c.size(), 14u) << line;
-        EXPECT_EQ(c[0], s.areas[d.area]);
+        EXPECT_EQ(c[0], s.run().areas[d.area]);
         EXPECT_EQ(c[1], std::to_string(d.month));
         EXPECT_EQ(c[2], direction_kind(d.spec.direction).name);
         EXPECT_EQ(c[4], "1");
@@ -616,7 +623,7 @@ TEST(BatteryEnergyIdentity, TheControlledFleetsHeatFollowsTheBatteryEquation) {
     MonthFleets m = month_fleets(c, 0, 0);
     const int start = 3 * 60;
     for (TypeFleet& f : m.fleets) f.advance_to(start, reference_kernel());
-    const ControlledFleet fleet = area_fleet(c, m, 0, 0, -1, s.heaters);
+    const ControlledFleet fleet = area_fleet(c, m, 0, 0, -1, s.run().heaters);
     const double alpha = run.batteries[0].value.alpha_per_h;
     const double bid = 0.5 * battery_flat_bid(run.batteries[0].value, +1, start, 30);
     ASSERT_GT(bid, 0.0);

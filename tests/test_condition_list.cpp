@@ -8,8 +8,10 @@
 
 #include <cstring>
 
+#include "activation_table.hpp"
 #include "condition_list.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -20,9 +22,9 @@ namespace {
 // horizon that stays inside the measured day.
 Scenario event_scenario(long heaters) {
     Scenario s = test::with_events(test::small_paper_scenario(heaters, 2000, {2, 8}), 600, 60, 120);
-    s.areas = {"Sicily"};
-    s.warmup_days = 1;
-    s.replicas = 2;
+    s.run().areas = {"Sicily"};
+    s.run().warmup_days = 1;
+    s.run().replicas = 2;
     return s;
 }
 
@@ -30,7 +32,7 @@ const SetPointTable& set_points(const Scenario& s) {
     static const SetPointTable table = [&] {
         const DrawModel draws(s, test::paper_inputs().hot_water_share_percent);
         return SetPointTable(s, test::paper_inputs(),
-                             quarter_volume_p99_l(draws, s.seed, s.t0min_profiles));
+                             quarter_volume_p99_l(draws, s.run().seed, s.run().t0min_profiles));
     }();
     return table;
 }
@@ -41,13 +43,13 @@ const SetPointTable& set_points(const Scenario& s) {
 TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
     const Scenario s = event_scenario(128);
     const Inputs& in = test::paper_inputs();
-    const std::vector<EventSpec> events = scenario_events(s);
+    const std::vector<EventSpec> events = scenario_events(s.activation());
     bool clamped_seen = false;
     for (const SubaggregateType& type : subaggregate_types(s, in)) {
         const TypeConditions tc = condition_list(s, in, type, set_points(s), events);
-        ASSERT_EQ(tc.setup.activation.events.size(), s.months.size() * events.size());
+        ASSERT_EQ(tc.setup.activation.events.size(), s.run().months.size() * events.size());
         std::size_t distinct = 0;
-        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+        for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
             const SetPoints& sp = set_points(s).at(type.ewh_class, mi);
             EXPECT_EQ(kind_setpoint_c(sp, BASE), sp.base_c);
             EXPECT_EQ(kind_setpoint_c(sp, MAX), sp.max_c);
@@ -82,7 +84,7 @@ TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
 TEST(ConditionList, AnEventsBaseIsTheConstantBaseSchedule) {
     const Scenario s = event_scenario(256);
     const Inputs& in = test::paper_inputs();
-    const std::vector<EventSpec> events = scenario_events(s);
+    const std::vector<EventSpec> events = scenario_events(s.activation());
     const DrawModel draws(s, in.hot_water_share_percent);
     const auto& kernel = kernels::select_kernel("");
     for (const SubaggregateType& type : subaggregate_types(s, in)) {
@@ -142,7 +144,7 @@ TEST(ConditionList, EventRunsAreParallelAndCached) {
     EXPECT_EQ(cache.hits(), int(one.types.size()));
     EXPECT_TRUE(same_events(one.events, cached.events)) << "fresh vs cached";
     Scenario later = s;
-    later.activation_start_min = {660};
+    later.activation().activation_start_min = {660};
     const ModelRun moved = run_on(2, later, &cache);
     EXPECT_EQ(cache.hits(), int(one.types.size())) << "another event set must not hit";
     EXPECT_FALSE(same_events(one.events, moved.events));
@@ -150,7 +152,7 @@ TEST(ConditionList, EventRunsAreParallelAndCached) {
     // serve the run with them.
     SimulationCache plain_first;
     Scenario plain = s;
-    plain.activation = false;
+    plain.activation().present = false;
     run_on(2, plain, &plain_first);
     const ModelRun with = run_on(2, s, &plain_first);
     EXPECT_EQ(plain_first.hits(), 0) << "a simulation without events served one with them";

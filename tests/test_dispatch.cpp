@@ -11,8 +11,10 @@
 
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
+#include "dispatch_table.hpp"
 #include "model_run.hpp"
 #include "product_results.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -39,12 +41,12 @@ struct SmallFleet {
           context{s, in, run.types, run.nominal_mw, run.set_points, draws, kernel, nullptr, {}},
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(start, kernel);
-        fleet = area_fleet(context, month, 0, 0, -1, s.heaters);
+        fleet = area_fleet(context, month, 0, 0, -1, s.run().heaters);
     }
     static Scenario scenario(long heaters) {
         Scenario s = test::small_paper_scenario(heaters, 2000, {8});
-        s.areas = {"Sicily"};
-        s.replicas = 3;
+        s.run().areas = {"Sicily"};
+        s.run().replicas = 3;
         return s;
     }
     // The base's power from the start on, by the controller's own expression.
@@ -234,12 +236,12 @@ TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
 // A tiny dispatch run: Sicily, August, one start, up and down.
 ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0) {
     Scenario s = SmallFleet::scenario(192);
-    s.dispatch = true;
-    s.dispatch_directions = {"up", "down"};
-    s.dispatch_start_min = {19 * 60};
-    s.dispatch_windows_min = {30, 90};
-    s.dispatch_horizon_min = 120;
-    s.dispatch_rebound_cap = cap;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_directions = {"up", "down"};
+    s.dispatch().dispatch_start_min = {19 * 60};
+    s.dispatch().dispatch_windows_min = {30, 90};
+    s.dispatch().dispatch_horizon_min = 120;
+    s.dispatch().dispatch_rebound_cap = cap;
     const Inputs in = load_inputs(s);
     return run_model(s, in, kernel);
 }
@@ -297,10 +299,10 @@ TEST(Dispatch, ReplicaSubFleetsStandForTheWholeArea) {
 // after an up bid, less after a down one.
 TEST(Dispatch, TheStoredHeatHasTheBidsSign) {
     Scenario s = SmallFleet::scenario(192);
-    s.dispatch = true;
-    s.dispatch_start_min = {19 * 60};
-    s.dispatch_windows_min = {60};
-    s.dispatch_horizon_min = 0;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_start_min = {19 * 60};
+    s.dispatch().dispatch_windows_min = {60};
+    s.dispatch().dispatch_horizon_min = 0;
     const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
     ASSERT_EQ(r.dispatches.size(), 2u);
     for (const DispatchResult& d : r.dispatches) {
@@ -316,12 +318,12 @@ TEST(Dispatch, TheStoredHeatHasTheBidsSign) {
 TEST(Dispatch, SeveralMeasuredDaysReportTheDayOfTheSmallestFirmBid) {
     auto run = [](int warmup, int days) {
         Scenario s = SmallFleet::scenario(128);
-        s.warmup_days = warmup;
-        s.measured_days = days;
-        s.dispatch = true;
-        s.dispatch_start_min = {19 * 60};
-        s.dispatch_windows_min = {60};
-        s.dispatch_horizon_min = 30;
+        s.run().warmup_days = warmup;
+        s.run().measured_days = days;
+        s.dispatch().present = true;
+        s.dispatch().dispatch_start_min = {19 * 60};
+        s.dispatch().dispatch_windows_min = {60};
+        s.dispatch().dispatch_horizon_min = 30;
         return run_model(s, load_inputs(s), reference_kernel()).dispatches;
     };
     const auto both = run(2, 2), first = run(2, 1), second = run(3, 1);
@@ -341,10 +343,10 @@ TEST(Dispatch, SeveralMeasuredDaysReportTheDayOfTheSmallestFirmBid) {
 // start (docs/model.md §19, §20), and its open-loop step is the event's delivered power.
 TEST(Dispatch, RunsPastMidnightOnTheEventsBaseAndStep) {
     Scenario s = test::with_events(SmallFleet::scenario(128), 23 * 60, 60, 120);
-    s.dispatch = true;
-    s.dispatch_start_min = {23 * 60};
-    s.dispatch_windows_min = {60};
-    s.dispatch_horizon_min = 120;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_start_min = {23 * 60};
+    s.dispatch().dispatch_windows_min = {60};
+    s.dispatch().dispatch_horizon_min = 120;
     const ModelRun r = run_model(s, load_inputs(s), reference_kernel());
     ASSERT_EQ(r.dispatches.size(), r.events.size());
     for (std::size_t i = 0; i < r.events.size(); ++i) {
@@ -384,7 +386,7 @@ TEST(Products, QualifyAtTheSmallestLowerBoundOverTheStarts) {
     auto dispatch = [&](int start, double firm, double peak) {
         DispatchResult d;
         d.area = 0;
-        d.month = s.months[0];
+        d.month = s.run().months[0];
         d.spec = {Direction::Down, start, 60, 30, -1.0};
         d.firm_mw = firm;
         d.replica_firm_mw = {firm - 1.0, firm + 1.0, firm};

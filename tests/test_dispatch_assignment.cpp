@@ -15,6 +15,7 @@
 
 #include "dispatch_assignment.hpp"
 #include "dispatch_codec.hpp"
+#include "run_table.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -62,18 +63,18 @@ TEST(DispatchAssignment, ContiguousRangesOfNearlyEqualCost) {
 
 TEST(DispatchAssignment, UnitsInTheStandaloneOrder) {
     Scenario s = test::small_paper_scenario(128, 1000, {2, 8});
-    s.measured_days = 2;
+    s.run().measured_days = 2;
     const std::vector<DispatchSpec> specs = {{Direction::Up, 600, 60, 120},
                                              {Direction::Up, 60, 240, 120},
                                              {Direction::Down, 600, 15, 360},
                                              {Direction::Down, 60, 60, 120}};
     const std::vector<DispatchUnit> units = dispatch_units(s, specs);
-    ASSERT_EQ(units.size(), s.months.size() * 2 * 2 * s.areas.size());
+    ASSERT_EQ(units.size(), s.run().months.size() * 2 * 2 * s.run().areas.size());
     std::size_t u = 0;
-    for (std::size_t mi = 0; mi < s.months.size(); ++mi)
+    for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)
         for (int day = 0; day < 2; ++day)
             for (int start : {60, 600})
-                for (std::size_t a = 0; a < s.areas.size(); ++a, ++u) {
+                for (std::size_t a = 0; a < s.run().areas.size(); ++a, ++u) {
                     EXPECT_EQ(units[u].month_index, mi);
                     EXPECT_EQ(units[u].day, day);
                     EXPECT_EQ(units[u].start_min, start);

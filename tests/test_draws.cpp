@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "block_inputs.hpp"
+#include "demand_table.hpp"
 #include "draw_model.hpp"
 #include "kernel_table.hpp"
 #include "random_streams.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -50,9 +52,9 @@ TEST_F(Draws, MeanDrawsFollowEquation5) {
     // eq. (5): n(h) = w_d w%(h)/100 * 4 / ((tau_s + tau_l)(w_min + w_max)).
     double daily = 0.0;
     for (int h = 0; h < 24; ++h) {
-        const double n = s.daily_volume_l * in.hot_water_share_percent[h] / 100.0 * 4.0 /
-                         ((s.draw_min_duration_min + s.draw_max_duration_min) *
-                          (s.draw_min_flow_lpm + s.draw_max_flow_lpm));
+        const double n = s.demand().daily_volume_l * in.hot_water_share_percent[h] / 100.0 * 4.0 /
+                         ((s.demand().draw_min_duration_min + s.demand().draw_max_duration_min) *
+                          (s.demand().draw_min_flow_lpm + s.demand().draw_max_flow_lpm));
         EXPECT_NEAR(model.mean_draws(h), n, 1e-12 * (1.0 + n)) << "hour " << h;
         daily += model.mean_draws(h);
     }
@@ -69,8 +71,8 @@ TEST_F(Draws, CountsVolumeAndRangesOverManyHeaterDays) {
     double flow_sum = 0.0;
     for (int j = 0; j < HEATER_DAYS; ++j) {
         // Heaters and days both vary: 2000 heaters x 10 days.
-        const DayDraws d = draws_of(model, s.seed, Stream::HeaterDraws, type, std::uint32_t(j / 10),
-                                    std::uint32_t(j % 10));
+        const DayDraws d = draws_of(model, s.run().seed, Stream::HeaterDraws, type,
+                                    std::uint32_t(j / 10), std::uint32_t(j % 10));
         int previous_hour = 0;
         for (const Draw& x : d.draws) {
             ASSERT_GE(x.start_minute, 0);
@@ -107,7 +109,7 @@ TEST_F(Draws, CountsVolumeAndRangesOverManyHeaterDays) {
         const double se = std::max(standard_error(sum[h], sum_sq[h]), std::sqrt(expected / n));
         EXPECT_NEAR(sum[h] / n, expected, 5 * se) << "hour " << h;
     }
-    EXPECT_NEAR(volume / n, s.daily_volume_l, 5 * standard_error(volume, volume_sq));
+    EXPECT_NEAR(volume / n, s.demand().daily_volume_l, 5 * standard_error(volume, volume_sq));
     // Durations uniform on 1..10 (binomial SE per value), flows uniform on [4, 12].
     for (int k = 1; k <= 10; ++k)
         EXPECT_NEAR(double(duration_count[std::size_t(k)]) / total, 0.1,
@@ -120,7 +122,7 @@ TEST_F(Draws, StartMinutesAreUniformWithinTheHour) {
     std::array<long, 60> offset{};
     long total = 0;
     for (int j = 0; j < HEATER_DAYS; ++j)
-        model.for_each_draw(s.seed, Stream::HeaterDraws, type, std::uint32_t(j), 0,
+        model.for_each_draw(s.run().seed, Stream::HeaterDraws, type, std::uint32_t(j), 0,
                             [&](const Draw& x) {
                                 ++offset[std::size_t(x.start_minute % 60)];
                                 ++total;
@@ -134,9 +136,9 @@ TEST_F(Draws, StartMinutesAreUniformWithinTheHour) {
 
 TEST_F(Draws, SameIdentitySameDraws) {
     for (std::uint32_t heater : {0u, 1u, 777u, 123456u}) {
-        const DayDraws a = draws_of(model, s.seed, Stream::HeaterDraws, type, heater, 3);
+        const DayDraws a = draws_of(model, s.run().seed, Stream::HeaterDraws, type, heater, 3);
         const DrawModel other(s, in.hot_water_share_percent);
-        const DayDraws b = draws_of(other, s.seed, Stream::HeaterDraws, type, heater, 3);
+        const DayDraws b = draws_of(other, s.run().seed, Stream::HeaterDraws, type, heater, 3);
         ASSERT_EQ(a.draws.size(), b.draws.size());
         for (std::size_t k = 0; k < a.draws.size(); ++k) {
             EXPECT_EQ(a.draws[k].start_minute, b.draws[k].start_minute);
@@ -155,11 +157,12 @@ TEST_F(Draws, DifferentIdentitiesGiveIndependentDraws) {
             v += draws_of(model, seed, stream, t, j, day).volume_l;
         return v;
     };
-    const double base = signature(s.seed, Stream::HeaterDraws, type, 0);
-    EXPECT_NE(base, signature(s.seed + 1, Stream::HeaterDraws, type, 0));
-    EXPECT_NE(base, signature(s.seed, Stream::T0minDraws, type, 0));
-    EXPECT_NE(base, signature(s.seed, Stream::HeaterDraws, subaggregate_type_id("C", "80l"), 0));
-    EXPECT_NE(base, signature(s.seed, Stream::HeaterDraws, type, 1));
+    const double base = signature(s.run().seed, Stream::HeaterDraws, type, 0);
+    EXPECT_NE(base, signature(s.run().seed + 1, Stream::HeaterDraws, type, 0));
+    EXPECT_NE(base, signature(s.run().seed, Stream::T0minDraws, type, 0));
+    EXPECT_NE(base,
+              signature(s.run().seed, Stream::HeaterDraws, subaggregate_type_id("C", "80l"), 0));
+    EXPECT_NE(base, signature(s.run().seed, Stream::HeaterDraws, type, 1));
 }
 
 TEST_F(Draws, PoissonInversionMatchesTheCumulativeDistribution) {
@@ -193,14 +196,14 @@ TEST_P(FlowRowsKernel, RowsAreTheSumOfEachHeatersDraws) {
     const int rows = kernels::MINUTES_PER_DAY + tail;
     constexpr int B = kernels::BLOCK_HEATERS;
     for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{192L, 50}}) {
-        const BlockId id{s.seed, subaggregate_type_id("D", "100l"), first, active};
+        const BlockId id{s.run().seed, subaggregate_type_id("D", "100l"), first, active};
         FlowRows flows(tail);
         std::vector<std::vector<float>> expected(B, std::vector<float>(std::size_t(rows), 0.0f));
         int past_midnight = 0;
         for (std::uint32_t day = 0; day < 4; ++day) {
             flows.add_day(model, id, day, k.philox_batch);
             for (int i = 0; i < active; ++i)
-                model.for_each_draw(s.seed, Stream::HeaterDraws, id.type_id,
+                model.for_each_draw(s.run().seed, Stream::HeaterDraws, id.type_id,
                                     std::uint32_t(first + i), day, [&](const Draw& d) {
                                         for (int m = d.start_minute;
                                              m < d.start_minute + d.duration_min; ++m)

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flexibility_table.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex {
 namespace {
@@ -30,7 +33,7 @@ const ModelRun& run() {
 }
 
 std::size_t month_index(int month) {
-    const auto& m = scenario().months;
+    const auto& m = scenario().run().months;
     return std::size_t(std::find(m.begin(), m.end(), month) - m.begin());
 }
 
@@ -38,17 +41,17 @@ TEST(EndToEnd, ShapesOfTheResult) {
     const ModelRun& r = run();
     const Scenario& s = scenario();
     EXPECT_EQ(r.types.size(), 15u);  // zones B..F (Italy uses all five) x 3 classes
-    EXPECT_EQ(r.area_months.size(), s.areas.size() * s.months.size());
+    EXPECT_EQ(r.area_months.size(), s.run().areas.size() * s.run().months.size());
     for (const AreaMonth& am : r.area_months) {
         for (const auto& p : am.profile_mw) EXPECT_EQ(p.size(), std::size_t(MINUTES_PER_DAY));
         for (const std::vector<FlexPoint>& points : am.flex)
-            EXPECT_EQ(points.size(), s.windows_min.size() * 96);
+            EXPECT_EQ(points.size(), s.flexibility().windows_min.size() * 96);
     }
     // Nominal powers: P_area * zone% * class%; classes sum to 100 %, so a row sums to
     // P_area times the area's zone shares (Sicily's sum to 99).
     const Inputs& in = test::paper_inputs();
-    for (std::size_t a = 0; a < s.areas.size(); ++a) {
-        const Area& area = in.area(s.areas[a]);
+    for (std::size_t a = 0; a < s.run().areas.size(); ++a) {
+        const Area& area = in.area(s.run().areas[a]);
         double zones = 0;
         for (double z : area.zone_percent) zones += z;
         EXPECT_NEAR(r.nominal_mw.row(Eigen::Index(a)).sum(), area.installed_mw * zones / 100.0,
@@ -59,9 +62,9 @@ TEST(EndToEnd, ShapesOfTheResult) {
 TEST(EndToEnd, DailyEnergyOrderedMinBaseMax) {
     const ModelRun& r = run();
     const Scenario& s = scenario();
-    const double samples = double(s.heaters) * s.measured_days;
+    const double samples = double(s.run().heaters) * s.run().measured_days;
     for (const AreaMonth& am : r.area_months) {
-        SCOPED_TRACE(testing::Message() << s.areas[am.area] << ", month " << am.month);
+        SCOPED_TRACE(testing::Message() << s.run().areas[am.area] << ", month " << am.month);
         const std::size_t mi = month_index(am.month);
         double energy[3] = {0, 0, 0}, se[3] = {0, 0, 0};
         for (int oc = 0; oc < 3; ++oc) {
@@ -71,7 +74,7 @@ TEST(EndToEnd, DailyEnergyOrderedMinBaseMax) {
             // nominal power and the 1440 minutes.
             double var = 0;
             for (std::size_t t = 0; t < r.types.size(); ++t) {
-                const double d = mean_duty(r.tallies(t, mi, oc), s);
+                const double d = mean_duty(r.tallies(t, mi, oc), s.run());
                 const double nominal = r.nominal_mw(Eigen::Index(am.area), Eigen::Index(t));
                 var += nominal * nominal * d * (1 - d) / samples;
             }
@@ -88,7 +91,7 @@ TEST(EndToEnd, DailyEnergyOrderedMinBaseMax) {
 TEST(EndToEnd, ShortWindowsOfferAtLeastAsMuchAsLongOnes) {
     const ModelRun& r = run();
     const Scenario& s = scenario();
-    const auto& w = s.windows_min;
+    const auto& w = s.flexibility().windows_min;
     const std::size_t i15 = std::size_t(std::find(w.begin(), w.end(), 15) - w.begin());
     const std::size_t i60 = std::size_t(std::find(w.begin(), w.end(), 60) - w.begin());
     ASSERT_LT(i15, w.size());
@@ -128,8 +131,8 @@ TEST(EndToEnd, ColdEpisodesOfTheMinOcAtMostAboutOnePercent) {
             // One-sided binomial bound: share <= 1 % + Z SE at p = 1 %.
             EXPECT_LE(cold_share(tally), P + Z * std::sqrt(P * (1 - P) / double(n)))
                 << in.zones[r.types[t].zone] << "/" << in.classes[r.types[t].ewh_class].name
-                << ", month " << scenario().months[mi] << ": " << tally.cold_episodes << " of "
-                << n;
+                << ", month " << scenario().run().months[mi] << ": " << tally.cold_episodes
+                << " of " << n;
         }
     ASSERT_GT(unclamped, 0);
     EXPECT_LE(double(all_cold) / double(all), P + Z * std::sqrt(P * (1 - P) / double(all)));
@@ -139,18 +142,20 @@ TEST(EndToEnd, SetPoints) {
     const ModelRun& r = run();
     const Scenario& s = scenario();
     const Inputs& in = test::paper_inputs();
-    const double delta = s.half_band_c();
+    const double delta = s.thermal().half_band_c();
     ASSERT_EQ(r.set_points.classes(), in.classes.size());
     for (std::size_t c = 0; c < in.classes.size(); ++c)
-        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
-            SCOPED_TRACE(testing::Message() << in.classes[c].name << ", month " << s.months[mi]);
+        for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
+            SCOPED_TRACE(testing::Message()
+                         << in.classes[c].name << ", month " << s.run().months[mi]);
             const SetPoints& sp = r.set_points.at(c, mi);
-            const double t0min = t0min_c(r.quarter_p99_l, in.classes[c].capacity_l,
-                                         in.cold_water_c[s.months[mi] - 1], s.desired_temp_c);
+            const double t0min =
+                t0min_c(r.quarter_p99_l, in.classes[c].capacity_l,
+                        in.cold_water_c[s.run().months[mi] - 1], s.thermal().desired_temp_c);
             EXPECT_EQ(sp.t0min_c, t0min);
-            EXPECT_GE(sp.t0min_c, s.desired_temp_c);
+            EXPECT_GE(sp.t0min_c, s.thermal().desired_temp_c);
             EXPECT_EQ(sp.min_unclamped_c, sp.t0min_c + delta);
-            EXPECT_EQ(sp.min_c, std::min(sp.min_unclamped_c, s.base_setpoint_c));
+            EXPECT_EQ(sp.min_c, std::min(sp.min_unclamped_c, s.thermal().base_setpoint_c));
             EXPECT_EQ(sp.base_c, 65.0);
             EXPECT_EQ(sp.max_c, 72.5);
             EXPECT_LE(sp.min_c, sp.base_c);
@@ -158,7 +163,7 @@ TEST(EndToEnd, SetPoints) {
         }
     // A bigger tank needs a lower initial temperature for the same draws; warmer mains water
     // (August) too.
-    for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+    for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
         EXPECT_GE(r.set_points.at(0, mi).t0min_c, r.set_points.at(1, mi).t0min_c);  // 50 l vs 80 l
         EXPECT_GE(r.set_points.at(1, mi).t0min_c, r.set_points.at(2, mi).t0min_c);  // 80 l vs 100 l
     }

@@ -13,10 +13,12 @@
 #include <sstream>
 #include <tuple>
 
+#include "activation_table.hpp"
 #include "condition_kinds.hpp"
 #include "model_run.hpp"
 #include "output_tables.hpp"
 #include "result_tables.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -57,12 +59,12 @@ std::string text_of(const char* table, const Scenario& s, const ModelRun& r) {
 // grid (every 15 minutes, windows of 15 .. 60), so that each event has its ΔP± point.
 Scenario several_events() {
     Scenario s = test::small_paper_scenario(256, 200, {8, 2});
-    s.activation = true;
-    s.activation_directions = {"down", "up"};
-    s.activation_start_min = {1410, 600};
-    s.activation_start_step_min = 0;
-    s.activation_windows_min = {60, 30};
-    s.activation_horizon_min = 45;
+    s.activation().present = true;
+    s.activation().activation_directions = {"down", "up"};
+    s.activation().activation_start_min = {1410, 600};
+    s.activation().activation_start_step_min = 0;
+    s.activation().activation_windows_min = {60, 30};
+    s.activation().activation_horizon_min = 45;
     return s;
 }
 
@@ -105,7 +107,7 @@ TEST(EventTables, ActivationMinutesIntegrateToTheEventsEnergies) {
         SCOPED_TRACE(key_of(e));
         const std::vector<Row>& rows = minutes[key_of(e)];
         const int window = std::stoi(e.at("window_min"));
-        ASSERT_EQ(rows.size(), std::size_t(window + s.activation_horizon_min));
+        ASSERT_EQ(rows.size(), std::size_t(window + s.activation().activation_horizon_min));
         const double sign = e.at("direction") == "up" ? 1.0 : -1.0;
         double delivered = INFINITY, window_mwh = 0, peak = 0, rebound_mwh = 0, net_mwh = 0;
         for (std::size_t t = 0; t < rows.size(); ++t) {
@@ -142,9 +144,9 @@ TEST(EventTables, ActivationMinutesIntegrateToTheEventsEnergies) {
 // `s` with one direction, start and window of several_events().
 Scenario one_event(const std::string& direction, int start, int window) {
     Scenario s = several_events();
-    s.activation_directions = {direction};
-    s.activation_start_min = {start};
-    s.activation_windows_min = {window};
+    s.activation().activation_directions = {direction};
+    s.activation().activation_start_min = {start};
+    s.activation().activation_windows_min = {window};
     return s;
 }
 
@@ -154,9 +156,9 @@ TEST(EventTables, RowsComeInTheDocumentedOrderEachTheOneOfItsEventAlone) {
     const std::vector<Row> events = rows_of(text_of("events.csv", s, r));
     const std::vector<Row> minutes = rows_of(text_of("activation.csv", s, r));
     std::size_t row = 0, minute_row = 0;
-    const int horizon = s.activation_horizon_min;
-    for (const std::string& area : s.areas)
-        for (int month : s.months)
+    const int horizon = s.activation().activation_horizon_min;
+    for (const std::string& area : s.run().areas)
+        for (int month : s.run().months)
             for (const char* direction : {"down", "up"})
                 for (int start : {600, 1410})
                     for (int window : {60, 30}) {

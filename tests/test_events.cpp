@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "activation_table.hpp"
 #include "block_inputs.hpp"
 #include "event_results.hpp"
 #include "file_access.hpp"
@@ -21,10 +22,13 @@
 #include "kernels.hpp"
 #include "model_run.hpp"
 #include "random_streams.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "sweep.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -55,7 +59,7 @@ struct TypeCase {
     StepParams params(double setpoint_c) const {
         return make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at(zone)[7], setpoint_c);
     }
-    double max_c() const { return s.max_temp_c - s.half_band_c(); }
+    double max_c() const { return s.thermal().max_temp_c - s.thermal().half_band_c(); }
     double min_c() const { return 52.0; }  // a min-OC below base, as T_0^min gives for 80 l
 };
 
@@ -82,7 +86,7 @@ class EventKernel : public ::testing::TestWithParam<std::size_t> {
     const kernels::Kernel& kernel = kernels::kernel_table()[GetParam()];
     const TypeCase tc;
     const DrawModel model{tc.s, tc.in.hot_water_share_percent};
-    const StepParams base = tc.params(tc.s.base_setpoint_c), up = tc.params(tc.max_c()),
+    const StepParams base = tc.params(tc.s.thermal().base_setpoint_c), up = tc.params(tc.max_c()),
                      down = tc.params(tc.min_c());
 };
 
@@ -91,7 +95,8 @@ class EventKernel : public ::testing::TestWithParam<std::size_t> {
 TEST_P(EventKernel, StaggeredTransitionMatchesReferenceBitForBit) {
     const kernels::Kernel& ref = kernels::select_kernel("reference");
     for (const auto& [first, active] : {std::pair{0L, 64}, std::pair{64L, 37}}) {
-        const FirstDay day(tc, model, {tc.s.seed, tc.type_id, first, active}, ref.philox_batch);
+        const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, first, active},
+                           ref.philox_batch);
         const auto& [hh, initial, flows] = day;
         alignas(64) float switch_minute[BLOCK_HEATERS];
         for (int i = 0; i < BLOCK_HEATERS; ++i)
@@ -118,7 +123,7 @@ TEST_P(EventKernel, StaggeredTransitionMatchesReferenceBitForBit) {
 // set-point equals the base (a clamped min-OC) cannot move anything.
 TEST_P(EventKernel, TransitionToTheSameSetPointIsTheUniformStep) {
     const StepParams copy = base;
-    const FirstDay day(tc, model, {tc.s.seed, tc.type_id, 128, 64}, kernel.philox_batch);
+    const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, 128, 64}, kernel.philox_batch);
     const auto& [hh, initial, flows] = day;
     alignas(64) float switch_minute[BLOCK_HEATERS];
     for (int i = 0; i < BLOCK_HEATERS; ++i) switch_minute[i] = float(100 + 7 * i);
@@ -136,7 +141,7 @@ TEST_P(EventKernel, TransitionToTheSameSetPointIsTheUniformStep) {
 // applied to the unchanged tank temperature against the new band, whatever the thermostat
 // held before. Stepping on to the end of the minute first would count the old state.
 TEST_P(EventKernel, TheThermostatDecidesAgainBeforeTheMinutesPowerIsCounted) {
-    const FirstDay day(tc, model, {tc.s.seed, tc.type_id, 0, 64}, kernel.philox_batch);
+    const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, 0, 64}, kernel.philox_batch);
     const auto& [hh, initial, flows] = day;
     alignas(64) float switch_minute[BLOCK_HEATERS];
     std::fill(std::begin(switch_minute), std::end(switch_minute), 600.0f);
@@ -145,7 +150,7 @@ TEST_P(EventKernel, TheThermostatDecidesAgainBeforeTheMinutesPowerIsCounted) {
         std::array<std::int32_t, MINUTES_PER_DAY> on{};
         const kernels::BlockCondition before{&base, &st, on.data()};
         kernel.step_block(hh, flows.data(), {0, 600}, &before, 1);
-        const double half_band = tc.s.half_band_c();
+        const double half_band = tc.s.thermal().half_band_c();
         int expected = 0, unchanged = 0;
         for (int i = 0; i < 64; ++i) {
             const double t_c = double(st.theta_c[i]) + base.setpoint_c - to->setpoint_c;
@@ -167,7 +172,7 @@ TEST_P(EventKernel, TheThermostatDecidesAgainBeforeTheMinutesPowerIsCounted) {
 // T* test of eq. (6) against the new set-point), in a partial block.
 TEST_P(EventKernel, TransitionIsTheUniformStepOnEachSideOfTheSwitch) {
     constexpr int ACTIVE = 41, SWITCH = 515;
-    const FirstDay day(tc, model, {tc.s.seed, tc.type_id, 64, ACTIVE}, kernel.philox_batch);
+    const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, 64, ACTIVE}, kernel.philox_batch);
     const auto& [hh, initial, flows] = day;
     alignas(64) float switch_minute[BLOCK_HEATERS];
     std::fill(std::begin(switch_minute), std::end(switch_minute), float(SWITCH));
@@ -197,7 +202,7 @@ TEST_P(EventKernel, TransitionIsTheUniformStepOnEachSideOfTheSwitch) {
 // set-point's offset (T* - T_sp,base with theta against T_sp,max) would call it cold.
 TEST_P(EventKernel, AnEpisodeStartingInTheSwitchMinuteIsJudgedOnTheNewSetPoint) {
     constexpr int ACTIVE = 64;
-    const FirstDay day(tc, model, {tc.s.seed, tc.type_id, 128, ACTIVE}, kernel.philox_batch);
+    const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, 128, ACTIVE}, kernel.philox_batch);
     const auto& [hh, initial, flows] = day;
     const auto starts = [&](int m, int i) {
         return flows.data()[m * BLOCK_HEATERS + i] > 0.0f &&
@@ -212,8 +217,8 @@ TEST_P(EventKernel, AnEpisodeStartingInTheSwitchMinuteIsJudgedOnTheNewSetPoint) 
     ASSERT_GT(most, 1);
     ThermalBlock st = initial;
     alignas(64) float switch_minute[BLOCK_HEATERS];
-    const float t_c = float(tc.s.desired_temp_c) + 5.0f;
-    ASSERT_LT(t_c, float(tc.s.desired_temp_c) + up.setpoint_c - base.setpoint_c);
+    const float t_c = float(tc.s.thermal().desired_temp_c) + 5.0f;
+    ASSERT_LT(t_c, float(tc.s.thermal().desired_temp_c) + up.setpoint_c - base.setpoint_c);
     for (int i = 0; i < BLOCK_HEATERS; ++i) {
         switch_minute[i] = float(minute);
         st.theta_c[i] = t_c - base.setpoint_c;
@@ -236,11 +241,11 @@ struct EventRun {
     TypeCase tc;
     SimulationSetup setup;
     EventRun(int warmup, std::vector<EventCondition> events, int ramp = 0, int release = 0) {
-        tc.s.warmup_days = warmup;
-        tc.s.replicas = 2;
+        tc.s.run().warmup_days = warmup;
+        tc.s.run().replicas = 2;
         setup.type_id = tc.type_id;
-        setup.conditions = {tc.params(tc.s.base_setpoint_c), tc.params(tc.max_c()),
-                            tc.params(tc.min_c()), tc.params(tc.s.base_setpoint_c)};
+        setup.conditions = {tc.params(tc.s.thermal().base_setpoint_c), tc.params(tc.max_c()),
+                            tc.params(tc.min_c()), tc.params(tc.s.thermal().base_setpoint_c)};
         setup.activation = {std::move(events), ramp, release};
     }
     SimulationResult run(const kernels::Kernel& k, int threads = 2) const {
@@ -321,7 +326,7 @@ TEST(EventSimulation, SwitchAndReleaseDelaysAreUniformAndIndependent) {
             b.push_back(int(release[i]) - 720);
         }
     }
-    ASSERT_GE(a.size(), std::size_t(run.tc.s.heaters));
+    ASSERT_GE(a.size(), std::size_t(run.tc.s.run().heaters));
     const double n = double(a.size()), mean_se = std::sqrt((60.0 * 60.0 - 1.0) / 12.0 / n);
     double mean_a = 0, mean_b = 0;
     int equal = 0;
@@ -343,7 +348,7 @@ TEST(EventSimulation, SwitchAndReleaseDelaysAreUniformAndIndependent) {
 // episodes than episodes (as it would with the day's earlier cold episodes left in).
 TEST(EventSimulation, ColdEpisodesAreCountedFromTheStartForEventAndBaseApart) {
     EventRun run(1, {{0, 1, 1200, 120, 240}});
-    run.setup.conditions[0] = run.tc.params(run.tc.s.desired_temp_c + 2.0);
+    run.setup.conditions[0] = run.tc.params(run.tc.s.thermal().desired_temp_c + 2.0);
     const EventTally t = total(run.run(kernels::select_kernel("")), 0);
     EXPECT_GT(t.base_cold, 0);
     EXPECT_LE(t.base_cold, t.base_episodes);
@@ -353,7 +358,7 @@ TEST(EventSimulation, ColdEpisodesAreCountedFromTheStartForEventAndBaseApart) {
     // continuation is the base-OC itself: the same episodes and cold episodes, none of the
     // previous day's carried in.
     EventRun whole_day(1, {{0, 1, 0, 60, MINUTES_PER_DAY}});
-    whole_day.tc.s.measured_days = 2;
+    whole_day.tc.s.run().measured_days = 2;
     whole_day.setup.conditions[0] = run.setup.conditions[0];
     const SimulationResult r = whole_day.run(kernels::select_kernel(""));
     const EventTally day = total(r, 0);
@@ -418,10 +423,10 @@ TEST(EventSimulation, PastMidnightTheBaseRunsOnTheNextDaysDraws) {
 TEST(EventPhysics, ALongHoldTendsToTheSteadyOperatingCondition) {
     const int hold = MINUTES_PER_DAY - 1;
     EventRun run(2, {{0, 1, 0, hold, hold + 1}, {0, 2, 0, hold, hold + 1}});
-    run.tc.s.heaters = 4096;
-    run.tc.s.replicas = 4;
+    run.tc.s.run().heaters = 4096;
+    run.tc.s.run().replicas = 4;
     const SimulationResult r = run.run(kernels::select_kernel(""));
-    const double n = double(run.tc.s.heaters);
+    const double n = double(run.tc.s.run().heaters);
     auto mean_duty = [&](const auto& on, int from, int to) {
         double sum = 0;
         for (int m = from; m < to; ++m) sum += double(on[std::size_t(m)]);
@@ -459,9 +464,9 @@ TEST(EventPhysics, ALongHoldTendsToTheSteadyOperatingCondition) {
 // six-hour means have standard errors of about 0.2 MW: they must agree within 1 MW.
 TEST(EventPhysics, AgreesWithAnIndependentModelOfALongHold) {
     Scenario s = test::with_events(test::paper_scenario(), 0, MINUTES_PER_DAY - 1, 1);
-    s.areas = {"Sicily"};
-    s.months = {8};
-    s.heaters = 20000;
+    s.run().areas = {"Sicily"};
+    s.run().months = {8};
+    s.run().heaters = 20000;
     validate_scenario(s);
     const ModelRun r = run_model(s, test::paper_inputs(), kernels::select_kernel(""));
     ASSERT_EQ(r.events.size(), 2u);
@@ -500,13 +505,14 @@ TEST(EventPhysics, EnergyBalancePerHeaterForEventAndBase) {
     const kernels::Kernel& ref = kernels::select_kernel("reference");
     const TypeCase tc;
     const DrawModel model(tc.s, tc.in.hot_water_share_percent);
-    const StepParams base = tc.params(tc.s.base_setpoint_c);
-    const double heat_capacity = tc.s.water_specific_heat * tc.c.capacity_l * tc.s.water_density;
+    const StepParams base = tc.params(tc.s.thermal().base_setpoint_c);
+    const double heat_capacity =
+        tc.s.water().water_specific_heat * tc.c.capacity_l * tc.s.water().water_density;
     const double cold_c = tc.in.cold_water_c[7];
     for (long heater : {3L, 17L, 40L}) {
-        const FirstDay day(tc, model, {tc.s.seed, tc.type_id, heater, 1}, ref.philox_batch);
+        const FirstDay day(tc, model, {tc.s.run().seed, tc.type_id, heater, 1}, ref.philox_batch);
         const auto& [hh, initial, flows] = day;
-        for (const double held_c : {tc.max_c(), tc.min_c(), tc.s.base_setpoint_c}) {
+        for (const double held_c : {tc.max_c(), tc.min_c(), tc.s.thermal().base_setpoint_c}) {
             const StepParams held = tc.params(held_c);
             ThermalBlock st = initial;
             alignas(64) float on_at[BLOCK_HEATERS], off_at[BLOCK_HEATERS];
@@ -516,7 +522,7 @@ TEST(EventPhysics, EnergyBalancePerHeaterForEventAndBase) {
             double element_j = 0, loss_j = 0, drawn_j = 0;
             // The set-point heater 0 holds in minute m; theta is relative to it after the step.
             auto setpoint = [&](int m) {
-                return m >= 300 && m < 900 ? held_c : tc.s.base_setpoint_c;
+                return m >= 300 && m < 900 ? held_c : tc.s.thermal().base_setpoint_c;
             };
             const double t_start = double(st.theta_c[0]) + setpoint(-1);
             double worst_j = 0;
@@ -541,11 +547,12 @@ TEST(EventPhysics, EnergyBalancePerHeaterForEventAndBase) {
                                         ? hh.room_max_c[0]
                                         : ambient;
                 const double flow = flows.data()[m * BLOCK_HEATERS];
-                element_j += on[std::size_t(m)] * tc.c.power_w * tc.s.step_s;
-                loss_j += (t_before - room) / tc.c.shell_resistance_c_per_w * tc.s.step_s;
+                element_j += on[std::size_t(m)] * tc.c.power_w * tc.s.water().step_s;
+                loss_j += (t_before - room) / tc.c.shell_resistance_c_per_w * tc.s.water().step_s;
                 if (flow > 0)
-                    drawn_j += tc.s.water_specific_heat * tc.s.water_density * tc.s.step_s / 60.0 *
-                               double(st.hot_fraction[0]) * flow * (t_before - cold_c);
+                    drawn_j += tc.s.water().water_specific_heat * tc.s.water().water_density *
+                               tc.s.water().step_s / 60.0 * double(st.hot_fraction[0]) * flow *
+                               (t_before - cold_c);
                 const double stored_j =
                     heat_capacity * (double(st.theta_c[0]) + setpoint(m) - t_start);
                 worst_j = std::max(worst_j, std::abs(element_j - (stored_j + loss_j + drawn_j)));
@@ -655,16 +662,17 @@ TEST(EventScenario, ActivationTableIsReadAndChecked) {
     const Scenario s = load_scenario(dir.write(
         "a.toml", head + "directions = [\"down\"]\nstart_min = [1020, 60]\nwindows_min = [240]\n"
                          "horizon_min = 600\nramp_min = 30\nrelease_min = 15\n"));
-    EXPECT_TRUE(s.activation);
-    EXPECT_EQ(s.activation_starts(), (std::vector<int>{60, 1020}));
-    const std::vector<EventSpec> events = scenario_events(s);
+    EXPECT_TRUE(s.activation().present);
+    EXPECT_EQ(s.activation().activation_starts(), (std::vector<int>{60, 1020}));
+    const std::vector<EventSpec> events = scenario_events(s.activation());
     ASSERT_EQ(events.size(), 2u);
     EXPECT_EQ(events[1].direction, Direction::Down);
     EXPECT_EQ(events[1].length_min(), 840);
-    EXPECT_FALSE(load_scenario(dir.write("b.toml", "[run]\nheaters = 64\n")).activation);
-    EXPECT_EQ(
-        load_scenario(dir.write("c.toml", head + "start_step_min = 360\n")).activation_starts(),
-        (std::vector<int>{0, 360, 720, 1080}));
+    EXPECT_FALSE(load_scenario(dir.write("b.toml", "[run]\nheaters = 64\n")).activation().present);
+    EXPECT_EQ(load_scenario(dir.write("c.toml", head + "start_step_min = 360\n"))
+                  .activation()
+                  .activation_starts(),
+              (std::vector<int>{0, 360, 720, 1080}));
     test::expect_input_error(
         [&] { load_scenario(dir.write("d.toml", head + "windows_min = [30]\nramp_min = 40\n")); },
         {"d.toml", "ramp_min = 40", "window of 30"});
@@ -712,7 +720,8 @@ TEST(EventSweep, AxesOverActivationKeysAndCombinedEventTables) {
                            "[axes]\n\"activation.windows_min\" = [[30], [60, 120]]\n";
     const Sweep sw = load_sweep(dir.write("ok.toml", ok), {});
     ASSERT_EQ(sw.size(), 2u);
-    EXPECT_EQ(sw.build(1).scenario.activation_windows_min, (std::vector<int>{60, 120}));
+    EXPECT_EQ(sw.build(1).scenario.activation().activation_windows_min,
+              (std::vector<int>{60, 120}));
     run_sweep(sw, dir.path() / "out", kernels::select_kernel(""), 2, {});
     const std::string events = read_file(dir.path() / "out" / "events.csv");
     EXPECT_EQ(events.substr(0, events.find('\n')),

@@ -11,10 +11,12 @@
 #include <optional>
 #include <tuple>
 
+#include "data_table.hpp"
 #include "inputs.hpp"
 #include "memory_estimate.hpp"
 #include "output_guard.hpp"
 #include "run_files.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
@@ -113,13 +115,13 @@ TEST(Guards, TheUnknownAreaHintListsAllFiveOrTheClosestFiveOfSix) {
     std::string table = "area,installed_mw,B,C,D,E,F\nSicily,934.76,85,6,5,3,0\n";
     for (int i = 2; i <= 5; ++i) table += "Area" + std::to_string(i) + ",100,85,6,5,3,0\n";
     Scenario s = test::paper_scenario();
-    s.areas = {"Sicliy"};
-    s.areas_csv = dir.write("five.csv", table);
+    s.run().areas = {"Sicliy"};
+    s.data().areas_csv = dir.write("five.csv", table);
     const std::string all = "'Sicily', 'Area2', 'Area3', 'Area4', 'Area5'";
     const std::string five = test::expect_input_error(
         [&] { load_inputs(s); }, {"did you mean 'Sicily'", "(it has " + all + ")"});
     EXPECT_EQ(five.find("closest"), std::string::npos) << five;
-    s.areas_csv = dir.write("six.csv", table + "Area6,100,85,6,5,3,0\n");
+    s.data().areas_csv = dir.write("six.csv", table + "Area6,100,85,6,5,3,0\n");
     const std::string six = test::expect_input_error(
         [&] { load_inputs(s); }, {"(it has 6 areas; the closest: " + all + ")"});
     EXPECT_EQ(six.find("Area6"), std::string::npos) << six;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "activation_table.hpp"
 #include "csv_table.hpp"
 #include "data_location.hpp"
 #include "file_access.hpp"
@@ -20,6 +21,7 @@
 #include "output_guard.hpp"
 #include "run_errors.hpp"
 #include "run_files.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "suggest.hpp"
 #include "sweep.hpp"
@@ -259,17 +261,17 @@ TEST(DataLocation, TheEnvironmentMustNameAFolderWithTheData) {
 TEST(Memory, TheEstimateGrowsWithReplicasMonthsAndTypesAndRefusesWhatCannotFit) {
     const Scenario small = test::small_paper_scenario(64, 200, {2});
     Scenario large = small;
-    large.replicas = 1000;
-    large.heaters = 100000000;
-    large.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    large.run().replicas = 1000;
+    large.run().heaters = 100000000;
+    large.run().months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
     const Inputs& in = test::paper_inputs();
     EXPECT_LT(estimated_run_bytes(small, in, 2), estimated_run_bytes(large, in, 2));
     // What a sweep's cache keeps of a run: every type's tallies of every month and operating
     // condition, for the full sample and for each replica.
     Scenario two_months = small;
-    two_months.months = {2, 8};
+    two_months.run().months = {2, 8};
     const ModelRun r = run_model(two_months, in, kernels::select_kernel(""));
-    const double kept = (replicas_used(two_months) + 1.0) * double(r.tallies.types()) *
+    const double kept = (replicas_used(two_months.run()) + 1.0) * double(r.tallies.types()) *
                         double(r.tallies.months()) * OPERATING_CONDITIONS *
                         double(sizeof(ConditionTally));
     EXPECT_GE(double(estimated_cached_bytes(two_months, in)), kept);
@@ -292,20 +294,20 @@ TEST(Memory, TheEstimateGrowsWithReplicasMonthsAndTypesAndRefusesWhatCannotFit) 
 TEST(Memory, EventsCountTheirTalliesAndBoundTheTypesInFlight) {
     Scenario plain = test::small_paper_scenario(100000, 200, {2, 5, 8, 11});
     Scenario events = plain;
-    events.activation = true;
-    events.activation_start_step_min = 60;
-    events.activation_windows_min = {60, 240};
+    events.activation().present = true;
+    events.activation().activation_start_step_min = 60;
+    events.activation().activation_windows_min = {60, 240};
     const Inputs& in = test::paper_inputs();
     EXPECT_LT(estimated_run_bytes(plain, in, 2), estimated_run_bytes(events, in, 2));
     EXPECT_LT(estimated_cached_bytes(plain, in), estimated_cached_bytes(events, in));
     Scenario few = events;  // a few MB of event tallies per type
-    few.activation_start_step_min = 0;
+    few.activation().activation_start_step_min = 0;
     EXPECT_EQ(event_types_in_flight(few, in, 1), 1);
     EXPECT_EQ(event_types_in_flight(few, in, 2), 2);
     Scenario huge = events;
-    huge.replicas = 100000;
-    huge.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
-    huge.activation_start_step_min = 1;
+    huge.run().replicas = 100000;
+    huge.run().months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    huge.activation().activation_start_step_min = 1;
     EXPECT_EQ(event_types_in_flight(huge, in, 64), 1);
 }
 
@@ -314,13 +316,13 @@ TEST(Memory, EventsCountTheirTalliesAndBoundTheTypesInFlight) {
 TEST(Memory, TheLargestPartIsNamedAndProcessLimitsCount) {
     const Inputs& in = test::paper_inputs();
     Scenario replicas = test::small_paper_scenario(64000, 200, {2, 8});
-    replicas.replicas = 1000;
+    replicas.run().replicas = 1000;
     EXPECT_NE(run_memory_estimate(replicas, in, 2).largest().what.find("replica sets"),
               std::string::npos);
     Scenario events = test::small_paper_scenario(640, 200, {2, 8});
-    events.activation = true;
-    events.activation_start_step_min = 1;
-    events.activation_windows_min = {60, 120, 180, 240};
+    events.activation().present = true;
+    events.activation().activation_start_step_min = 1;
+    events.activation().activation_windows_min = {60, 120, 180, 240};
     const MemoryEstimate e = run_memory_estimate(events, in, 2);
     EXPECT_NE(e.largest().what.find("event tallies of"), std::string::npos) << e.largest().what;
     EXPECT_NE(e.largest().reduce.find("activation.start_step_min"), std::string::npos);
@@ -381,7 +383,9 @@ TEST(Activation, StartStepZeroBesideStartMinUsesTheList) {
     test::TempDir dir;
     const std::string data = data_dir().path.string();
     const std::string head = "[run]\nheaters = 64\n[activation]\nstart_min = [60, 1020]\n";
-    EXPECT_EQ(load_scenario(dir.write("a.toml", head + "start_step_min = 0\n")).activation_starts(),
+    EXPECT_EQ(load_scenario(dir.write("a.toml", head + "start_step_min = 0\n"))
+                  .activation()
+                  .activation_starts(),
               (std::vector<int>{60, 1020}));
     test::expect_input_error(
         [&] { load_scenario(dir.write("b.toml", head + "start_step_min = 720\n")); },
@@ -393,7 +397,7 @@ TEST(Activation, StartStepZeroBesideStartMinUsesTheList) {
                                 "\"activation.start_step_min\" = [0]\n\"run.seed\" = [1, 2]\n"),
         {});
     ASSERT_EQ(sweep.size(), 2u);
-    EXPECT_EQ(sweep.build(1).scenario.activation_starts(), (std::vector<int>{1020}));
+    EXPECT_EQ(sweep.build(1).scenario.activation().activation_starts(), (std::vector<int>{1020}));
 }
 
 // Issue 20 class 11: messages name what is at fault, and stay bounded.

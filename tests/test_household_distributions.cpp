@@ -13,9 +13,13 @@
 #include <vector>
 
 #include "block_inputs.hpp"
+#include "demand_table.hpp"
 #include "kernel_table.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex {
 namespace {
@@ -81,26 +85,26 @@ void expect_uncorrelated(const std::vector<double>& x, const std::vector<double>
 // bound taken from the wrong parameter shows.
 std::vector<Scenario> scenarios() {
     Scenario other = test::paper_scenario();
-    other.room_min_c = {15.0, 19.0};
-    other.room_max_c = {23.0, 24.0};
-    other.cooled_share = 0.65;
-    other.deadband_c = 7.0;
-    other.base_setpoint_c = 60.0;
+    other.room().room_min_c = {15.0, 19.0};
+    other.room().room_max_c = {23.0, 24.0};
+    other.room().cooled_share = 0.65;
+    other.thermal().deadband_c = 7.0;
+    other.thermal().base_setpoint_c = 60.0;
     return {test::paper_scenario(), other};
 }
 
 TEST(HouseholdDistributions, EverySampledHouseholdQuantity) {
     constexpr int BLOCKS = 400;  // 25 600 households
     for (const Scenario& s : scenarios()) {
-        SCOPED_TRACE(testing::Message() << "deadband " << s.deadband_c);
+        SCOPED_TRACE(testing::Message() << "deadband " << s.thermal().deadband_c);
         std::vector<double> room_min, room_max, cooled, theta, on;
         for (int b = 0; b < BLOCKS; ++b) {
             kernels::HouseholdBlock hh;
             kernels::ThermalBlock st;
-            sample_households(
-                s,
-                {s.seed, subaggregate_type_id("C", "100l"), long(b) * BLOCK_HEATERS, BLOCK_HEATERS},
-                kernels::select_kernel("reference").philox_batch, hh, st);
+            sample_households(s,
+                              {s.run().seed, subaggregate_type_id("C", "100l"),
+                               long(b) * BLOCK_HEATERS, BLOCK_HEATERS},
+                              kernels::select_kernel("reference").philox_batch, hh, st);
             for (int i = 0; i < BLOCK_HEATERS; ++i) {
                 room_min.push_back(hh.room_min_c[i]);
                 room_max.push_back(hh.room_max_c[i]);
@@ -113,11 +117,11 @@ TEST(HouseholdDistributions, EverySampledHouseholdQuantity) {
                 ASSERT_EQ(st.cold_episodes[i], 0.0f);
             }
         }
-        expect_uniform(room_min, s.room_min_c.lo, s.room_min_c.hi, "T_e,min");
-        expect_uniform(room_max, s.room_max_c.lo, s.room_max_c.hi, "T_e,max");
-        expect_bernoulli(cooled, s.cooled_share, "cooled");
+        expect_uniform(room_min, s.room().room_min_c.lo, s.room().room_min_c.hi, "T_e,min");
+        expect_uniform(room_max, s.room().room_max_c.lo, s.room().room_max_c.hi, "T_e,max");
+        expect_bernoulli(cooled, s.room().cooled_share, "cooled");
         // Initial temperature uniform in the dead band around the set-point.
-        expect_uniform(theta, -s.half_band_c(), s.half_band_c(), "theta_0");
+        expect_uniform(theta, -s.thermal().half_band_c(), s.thermal().half_band_c(), "theta_0");
         expect_bernoulli(on, 0.5, "q_0");
         const std::vector<std::pair<std::string, const std::vector<double>*>> all{
             {"T_e,min", &room_min},
@@ -138,10 +142,10 @@ TEST(HouseholdDistributions, EverySampledHouseholdQuantity) {
 // uncorrelated.
 TEST(HouseholdDistributions, EverySampledDrawQuantity) {
     Scenario s = test::paper_scenario();
-    s.draw_min_duration_min = 2;
-    s.draw_max_duration_min = 7;
-    s.draw_min_flow_lpm = 3.0;
-    s.draw_max_flow_lpm = 15.0;
+    s.demand().draw_min_duration_min = 2;
+    s.demand().draw_max_duration_min = 7;
+    s.demand().draw_min_flow_lpm = 3.0;
+    s.demand().draw_max_flow_lpm = 15.0;
     const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
     constexpr int HEATER_DAYS = 8000;
     const std::uint32_t type = subaggregate_type_id("D", "80l");
@@ -149,7 +153,7 @@ TEST(HouseholdDistributions, EverySampledDrawQuantity) {
     std::vector<double> start, duration, flow;
     for (int j = 0; j < HEATER_DAYS; ++j) {
         std::array<int, 24> count{};
-        model.for_each_draw(s.seed, Stream::HeaterDraws, type, std::uint32_t(j / 6),
+        model.for_each_draw(s.run().seed, Stream::HeaterDraws, type, std::uint32_t(j / 6),
                             std::uint32_t(j % 6), [&](const Draw& d) {
                                 ++count[std::size_t(d.start_minute / 60)];
                                 start.push_back(d.start_minute % 60);
@@ -185,8 +189,9 @@ TEST(HouseholdDistributions, EverySampledDrawQuantity) {
         EXPECT_EQ(std::count_if(x.begin(), x.end(), [&](double v) { return v < lo || v > hi; }), 0);
     };
     expect_each_value(start, 0, 59, "start minute within the hour");
-    expect_each_value(duration, s.draw_min_duration_min, s.draw_max_duration_min, "duration");
-    expect_uniform(flow, s.draw_min_flow_lpm, s.draw_max_flow_lpm, "flow");
+    expect_each_value(duration, s.demand().draw_min_duration_min, s.demand().draw_max_duration_min,
+                      "duration");
+    expect_uniform(flow, s.demand().draw_min_flow_lpm, s.demand().draw_max_flow_lpm, "flow");
     expect_uncorrelated(start, duration, "start vs duration");
     expect_uncorrelated(start, flow, "start vs flow");
     expect_uncorrelated(duration, flow, "duration vs flow");

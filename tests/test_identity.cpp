@@ -13,12 +13,16 @@
 
 #include "activation.hpp"
 #include "block_inputs.hpp"
+#include "demand_table.hpp"
 #include "event_block.hpp"
 #include "kernel_table.hpp"
 #include "random_streams.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "set_points.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex {
 namespace {
@@ -39,30 +43,33 @@ std::vector<BlockId> blocks(std::uint32_t seed) {
 // formulas of docs/model.md §3 (the engine's float arithmetic, -ffp-contract=off).
 TEST(Identity, EachHouseholdIsSampledFromItsOwnCounter) {
     Scenario s = test::paper_scenario();
-    s.room_min_c = {15.0, 19.0};  // every interval distinct, so a swapped bound shows
-    s.room_max_c = {23.0, 26.5};
-    s.cooled_share = 0.45;
-    const float delta = float(s.half_band_c());
+    s.room().room_min_c = {15.0, 19.0};  // every interval distinct, so a swapped bound shows
+    s.room().room_max_c = {23.0, 26.5};
+    s.room().cooled_share = 0.45;
+    const float delta = float(s.thermal().half_band_c());
     for (const kernels::Kernel& k : kernels::kernel_table()) {
         if (!k.available()) continue;
-        for (const BlockId& id : blocks(s.seed)) {
+        for (const BlockId& id : blocks(s.run().seed)) {
             kernels::HouseholdBlock hh;
             kernels::ThermalBlock st;
             sample_households(s, id, k.philox_batch, hh, st);
             for (int i = 0; i < id.active_heaters; ++i) {
                 SCOPED_TRACE(testing::Message() << k.name << ", heater " << id.first_heater + i);
                 const std::uint32_t heater = std::uint32_t(id.first_heater + i);
-                const PhiloxWords room =
-                    philox(s.seed, Stream::Household, id.type_id, heater, 0, HOUSEHOLD_SLOT_ROOM);
-                const PhiloxWords state =
-                    philox(s.seed, Stream::Household, id.type_id, heater, 0, HOUSEHOLD_SLOT_STATE);
+                const PhiloxWords room = philox(s.run().seed, Stream::Household, id.type_id, heater,
+                                                0, HOUSEHOLD_SLOT_ROOM);
+                const PhiloxWords state = philox(s.run().seed, Stream::Household, id.type_id,
+                                                 heater, 0, HOUSEHOLD_SLOT_STATE);
                 EXPECT_EQ(bits(hh.room_min_c[i]),
-                          bits(float(s.room_min_c.lo) +
-                               float(s.room_min_c.hi - s.room_min_c.lo) * uniform01(room[0])));
+                          bits(float(s.room().room_min_c.lo) +
+                               float(s.room().room_min_c.hi - s.room().room_min_c.lo) *
+                                   uniform01(room[0])));
                 EXPECT_EQ(bits(hh.room_max_c[i]),
-                          bits(float(s.room_max_c.lo) +
-                               float(s.room_max_c.hi - s.room_max_c.lo) * uniform01(room[1])));
-                EXPECT_EQ(hh.cooled[i], uniform01_double(room[2]) < s.cooled_share ? 1.0f : 0.0f);
+                          bits(float(s.room().room_max_c.lo) +
+                               float(s.room().room_max_c.hi - s.room().room_max_c.lo) *
+                                   uniform01(room[1])));
+                EXPECT_EQ(hh.cooled[i],
+                          uniform01_double(room[2]) < s.room().cooled_share ? 1.0f : 0.0f);
                 EXPECT_EQ(bits(st.theta_c[i]), bits(-delta + (2.0f * delta) * uniform01(room[3])));
                 EXPECT_EQ(st.on[i], float(state[0] >> 31));
             }
@@ -75,7 +82,7 @@ TEST(Identity, EachHouseholdIsSampledFromItsOwnCounter) {
         sample_households(s, id, kernels::select_kernel("reference").philox_batch, hh, st);
         return std::vector<float>(hh.room_min_c, hh.room_min_c + 30);
     };
-    const std::vector<BlockId> ids = blocks(s.seed);
+    const std::vector<BlockId> ids = blocks(s.run().seed);
     EXPECT_NE(room_min(ids[0]), room_min(ids[1]));
     EXPECT_NE(room_min(ids[1]), room_min(ids[3]));
 }
@@ -85,8 +92,8 @@ TEST(Identity, EachHouseholdIsSampledFromItsOwnCounter) {
 // start minute of the hour and every duration of the range occurs, and nothing outside it.
 TEST(Identity, DrawsAreTheirCountersWordsAndReachEveryValueOfTheirRange) {
     Scenario s = test::paper_scenario();
-    s.draw_min_duration_min = 3;
-    s.draw_max_duration_min = 7;
+    s.demand().draw_min_duration_min = 3;
+    s.demand().draw_max_duration_min = 7;
     const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
     const std::uint32_t type = subaggregate_type_id("C", "100l");
     std::set<int> starts, durations;
@@ -94,21 +101,23 @@ TEST(Identity, DrawsAreTheirCountersWordsAndReachEveryValueOfTheirRange) {
     for (std::uint32_t heater = 500; heater < 650; ++heater)
         for (std::uint32_t day : {0u, 3u}) {
             int previous_hour = -1, j = 0;
-            model.for_each_draw(s.seed, Stream::HeaterDraws, type, heater, day, [&](const Draw& d) {
-                const int hour = d.start_minute / 60;
-                j = hour == previous_hour ? j + 1 : 0;
-                previous_hour = hour;
-                const PhiloxWords w =
-                    philox(s.seed, Stream::HeaterDraws, type, heater, day, draw_slot(hour, j));
-                EXPECT_EQ(d.start_minute, 60 * hour + int((std::uint64_t(w[0]) * 60) >> 32));
-                EXPECT_EQ(d.duration_min, 3 + int((std::uint64_t(w[1]) * 5) >> 32));
-                EXPECT_EQ(bits(d.flow_lpm),
-                          bits(float(s.draw_min_flow_lpm) +
-                               float(s.draw_max_flow_lpm - s.draw_min_flow_lpm) * uniform01(w[2])));
-                starts.insert(d.start_minute % 60);
-                durations.insert(d.duration_min);
-                ++checked;
-            });
+            model.for_each_draw(
+                s.run().seed, Stream::HeaterDraws, type, heater, day, [&](const Draw& d) {
+                    const int hour = d.start_minute / 60;
+                    j = hour == previous_hour ? j + 1 : 0;
+                    previous_hour = hour;
+                    const PhiloxWords w = philox(s.run().seed, Stream::HeaterDraws, type, heater,
+                                                 day, draw_slot(hour, j));
+                    EXPECT_EQ(d.start_minute, 60 * hour + int((std::uint64_t(w[0]) * 60) >> 32));
+                    EXPECT_EQ(d.duration_min, 3 + int((std::uint64_t(w[1]) * 5) >> 32));
+                    EXPECT_EQ(bits(d.flow_lpm), bits(float(s.demand().draw_min_flow_lpm) +
+                                                     float(s.demand().draw_max_flow_lpm -
+                                                           s.demand().draw_min_flow_lpm) *
+                                                         uniform01(w[2])));
+                    starts.insert(d.start_minute % 60);
+                    durations.insert(d.duration_min);
+                    ++checked;
+                });
         }
     ASSERT_GT(checked, 1000);
     EXPECT_EQ(starts.size(), 60u);
@@ -147,9 +156,10 @@ std::pair<std::vector<float>, std::vector<float>> staggered(const Scenario& s, c
     const Inputs& in = test::paper_inputs();
     const EwhClass& c = test::class_named(in, "80l");
     const std::vector<kernels::StepParams> conditions{
-        make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at("B")[7], s.base_setpoint_c),
         make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at("B")[7],
-                         s.max_temp_c - s.half_band_c())};
+                         s.thermal().base_setpoint_c),
+        make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at("B")[7],
+                         s.thermal().max_temp_c - s.thermal().half_band_c())};
     const ActivationSetup setup{{{0, 1, START, WINDOW, WINDOW + 60}}, ramp, release};
     BlockEvents events(setup, conditions);
     events.start_block(id, philox_batch);
@@ -182,13 +192,13 @@ TEST(Identity, EachHeatersStaggerDelaysComeFromItsOwnCounter) {
         if (!k.available()) continue;
         std::set<int> ramp_seen, release_seen;
         std::vector<std::vector<float>> per_block;
-        for (const BlockId& id : blocks(s.seed)) {
+        for (const BlockId& id : blocks(s.run().seed)) {
             SCOPED_TRACE(testing::Message() << k.name << ", block " << id.first_heater);
             const auto [on, off] = staggered(s, id, RAMP, RELEASE, k.philox_batch);
             ASSERT_EQ(on.size(), std::size_t(id.active_heaters));
             ASSERT_EQ(off.size(), std::size_t(id.active_heaters));
             for (int i = 0; i < id.active_heaters; ++i) {
-                const PhiloxWords w = philox(s.seed, Stream::Activation, id.type_id,
+                const PhiloxWords w = philox(s.run().seed, Stream::Activation, id.type_id,
                                              std::uint32_t(id.first_heater + i), 0, 0);
                 const int a = int((std::uint64_t(w[0]) * RAMP) >> 32);
                 const int b = int((std::uint64_t(w[1]) * RELEASE) >> 32);
@@ -205,8 +215,8 @@ TEST(Identity, EachHeatersStaggerDelaysComeFromItsOwnCounter) {
         EXPECT_EQ(release_seen.size(), std::size_t(RELEASE));
     }
     for (int none : {0, 1}) {
-        const auto [on, off] =
-            staggered(s, blocks(s.seed)[1], none, none, kernels::select_kernel("").philox_batch);
+        const auto [on, off] = staggered(s, blocks(s.run().seed)[1], none, none,
+                                         kernels::select_kernel("").philox_batch);
         EXPECT_EQ(on, std::vector<float>(64, float(START))) << none;
         EXPECT_EQ(off, std::vector<float>(64, float(START + WINDOW))) << none;
     }

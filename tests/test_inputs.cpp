@@ -7,7 +7,9 @@
 #include <sstream>
 #include <string>
 
+#include "data_table.hpp"
 #include "inputs.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -108,29 +110,30 @@ std::string hot_water_csv(double scale = 1.0, int duplicate_hour = -1,
 TEST(InputsErrors, MissingColumn) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.classes_csv =
+    s.data().classes_csv =
         dir.write("classes.csv",
                   "class,model,capacity_l,power_kw,standing_loss_kwh_per_day,loss_test_water_c,"
                   "loss_test_ambient_c\n"
                   "80l,X,80,1.2,1.35,65,20\n");
     expect_input_error([&] { load_inputs(s); },
-                       {s.classes_csv.string() + ":1", "header", "diffusion_percent"});
+                       {s.data().classes_csv.string() + ":1", "header", "diffusion_percent"});
 }
 
 TEST(InputsErrors, RowWithTooFewCells) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "4"));
-    expect_input_error([&] { load_inputs(s); }, {s.cold_water_csv.string() + ":6", "cells"});
+    s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "4"));
+    expect_input_error([&] { load_inputs(s); }, {s.data().cold_water_csv.string() + ":6", "cells"});
 }
 
 TEST(InputsErrors, NonNumericCellNamesLineAndColumn) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "4,warm"));
+    s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "4,warm"));
     // Line 6 (comment, header, months 1..3), column 2.
-    expect_input_error([&] { load_inputs(s); }, {s.cold_water_csv.string() + ":6:2:", "'warm'",
-                                                 "cold_water_c", "not a number"});
+    expect_input_error(
+        [&] { load_inputs(s); },
+        {s.data().cold_water_csv.string() + ":6:2:", "'warm'", "cold_water_c", "not a number"});
 }
 
 // A value just beyond either end of a column's range is refused, one at the end accepted
@@ -139,12 +142,12 @@ TEST(InputsErrors, ValuesAtAndBeyondAColumnsRange) {
     TempDir dir;
     Scenario s = test::paper_scenario();
     for (const char* bad : {"4,60.001", "4,-0.001"}) {
-        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
+        s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
         expect_input_error([&] { load_inputs(s); },
-                           {s.cold_water_csv.string() + ":6:2:", "out of range", "0 to 60"});
+                           {s.data().cold_water_csv.string() + ":6:2:", "out of range", "0 to 60"});
     }
     for (const char* good : {"4,60", "4,0"}) {
-        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, good));
+        s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, good));
         EXPECT_NO_THROW(load_inputs(s)) << good;
     }
 }
@@ -155,32 +158,32 @@ TEST(InputsErrors, WholeNumbersWholeAndCommentsOnlyAboveTheHeader) {
     TempDir dir;
     Scenario s = test::paper_scenario();
     for (const char* bad : {"4.5,14", "4x,14", "#4,14"}) {
-        s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
-        expect_input_error([&] { load_inputs(s); },
-                           {s.cold_water_csv.string() + ":6:1:", "month", "not a whole number"});
+        s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, bad));
+        expect_input_error(
+            [&] { load_inputs(s); },
+            {s.data().cold_water_csv.string() + ":6:1:", "month", "not a whole number"});
     }
 }
 
 TEST(InputsErrors, NaNIsRejected) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, -1, "nan"));
-    expect_input_error(
-        [&] { load_inputs(s); },
-        {s.hot_water_share_csv.string() + ":" + std::to_string(hot_water_line(7)) + ":2:", "nan",
-         "finite"});
+    s.data().hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, -1, "nan"));
+    expect_input_error([&] { load_inputs(s); }, {s.data().hot_water_share_csv.string() + ":" +
+                                                     std::to_string(hot_water_line(7)) + ":2:",
+                                                 "nan", "finite"});
 }
 
 TEST(InputsErrors, DuplicateHour) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, 5));
+    s.data().hot_water_share_csv = dir.write("hot.csv", hot_water_csv(1.0, 5));
     // The duplicate follows hour 5's row; hour 5 itself is on line hot_water_line(5).
     const int dup_line = hot_water_line(5) + 1;
     expect_input_error(
         [&] { load_inputs(s); },
-        {s.hot_water_share_csv.string() + ":" + std::to_string(dup_line), "hour 5 appears twice",
-         "first on line " + std::to_string(hot_water_line(5))});
+        {s.data().hot_water_share_csv.string() + ":" + std::to_string(dup_line),
+         "hour 5 appears twice", "first on line " + std::to_string(hot_water_line(5))});
 }
 
 TEST(InputsErrors, DuplicateAmbientHour) {
@@ -192,43 +195,43 @@ TEST(InputsErrors, DuplicateAmbientHour) {
         for (int m = 1; m <= 12; ++m)
             for (int h = 0; h < 24; ++h) t << z << "," << m << "," << h << ",15\n";
     t << "C,3,7,16\n";  // line 2 + 5*288 = 1442
-    s.ambient_csv = dir.write("ambient.csv", t.str());
-    expect_input_error([&] { load_inputs(s); },
-                       {s.ambient_csv.string() + ":1442", "appears twice", "month 3", "hour 7"});
+    s.data().ambient_csv = dir.write("ambient.csv", t.str());
+    expect_input_error([&] { load_inputs(s); }, {s.data().ambient_csv.string() + ":1442",
+                                                 "appears twice", "month 3", "hour 7"});
 }
 
 TEST(InputsErrors, MissingMonth) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.cold_water_csv = dir.write("cold.csv", cold_water_csv(7));
-    expect_input_error([&] { load_inputs(s); }, {s.cold_water_csv.string(), "month 7"});
+    s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(7));
+    expect_input_error([&] { load_inputs(s); }, {s.data().cold_water_csv.string(), "month 7"});
 }
 
 TEST(InputsErrors, MonthOutOfRange) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "13,15"));
+    s.data().cold_water_csv = dir.write("cold.csv", cold_water_csv(0, "13,15"));
     expect_input_error([&] { load_inputs(s); },
-                       {s.cold_water_csv.string() + ":6:1:", "13", "out of range"});
+                       {s.data().cold_water_csv.string() + ":6:1:", "13", "out of range"});
 }
 
 TEST(InputsErrors, SharesNotSummingTo100) {
     TempDir dir;
     Scenario s = test::paper_scenario();
-    s.hot_water_share_csv = dir.write("hot.csv", hot_water_csv(0.9));
+    s.data().hot_water_share_csv = dir.write("hot.csv", hot_water_csv(0.9));
     expect_input_error([&] { load_inputs(s); },
-                       {s.hot_water_share_csv.string(), "sum to 89.99999999999999", "100"});
+                       {s.data().hot_water_share_csv.string(), "sum to 89.99999999999999", "100"});
 }
 
 TEST(InputsErrors, MissingFile) {
     Scenario s = test::paper_scenario();
-    s.areas_csv = "/nonexistent/ewhflex/areas.csv";
+    s.data().areas_csv = "/nonexistent/ewhflex/areas.csv";
     expect_input_error([&] { load_inputs(s); }, {"/nonexistent/ewhflex/areas.csv", "not found"});
 }
 
 TEST(InputsErrors, UnknownAreaSuggestsTheNearestName) {
     Scenario s = test::paper_scenario();
-    s.areas = {"Sicliy"};
+    s.run().areas = {"Sicliy"};
     expect_input_error([&] { load_inputs(s); }, {"Sicliy", "did you mean 'Sicily'"});
 }
 
@@ -238,11 +241,11 @@ TEST(Inputs, ByteOrderMarkAndCrLfAreAccepted) {
     std::string cold = "\xEF\xBB\xBF" + cold_water_csv();
     std::string crlf;
     for (char c : cold) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-    s.cold_water_csv = dir.write("cold.csv", crlf);
+    s.data().cold_water_csv = dir.write("cold.csv", crlf);
     std::string hot;
     for (char c : "\xEF\xBB\xBF" + hot_water_csv())
         hot += c == '\n' ? std::string("\r\n") : std::string(1, c);
-    s.hot_water_share_csv = dir.write("hot.csv", hot);
+    s.data().hot_water_share_csv = dir.write("hot.csv", hot);
     Inputs in;
     ASSERT_NO_THROW(in = load_inputs(s));
     for (int m = 1; m <= 12; ++m) EXPECT_DOUBLE_EQ(in.cold_water_c[m - 1], 10.0 + m);

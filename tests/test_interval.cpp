@@ -6,8 +6,11 @@
 #include <cmath>
 #include <random>
 
+#include "data_table.hpp"
+#include "flexibility_table.hpp"
 #include "interval.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -58,22 +61,22 @@ class OneType : public ::testing::Test {
   protected:
     void SetUp() override {
         s_ = test::paper_scenario();
-        s_.classes_csv = dir_.write(
+        s_.data().classes_csv = dir_.write(
             "classes.csv",
             "class,model,capacity_l,power_kw,standing_loss_kwh_per_day,loss_test_water_c,"
             "loss_test_ambient_c,diffusion_percent\n80l,ARISTON PRO ECO R 80 V/3,80,1.2,1.35,65,"
             "20,100\n");
-        s_.areas_csv = dir_.write("areas.csv", "area,installed_mw,B\nTest,100,100\n");
-        s_.areas = {"Test"};
-        s_.months = {8};
-        s_.t0min_profiles = 1000;
-        s_.windows_min = {15};
+        s_.data().areas_csv = dir_.write("areas.csv", "area,installed_mw,B\nTest,100,100\n");
+        s_.run().areas = {"Test"};
+        s_.run().months = {8};
+        s_.run().t0min_profiles = 1000;
+        s_.flexibility().windows_min = {15};
         in_ = load_inputs(s_);
     }
     std::vector<FlexPoint> up(long heaters, std::uint32_t seed) {
         Scenario s = s_;
-        s.heaters = heaters;
-        s.seed = seed;
+        s.run().heaters = heaters;
+        s.run().seed = seed;
         return run_model(s, in_, kernels::select_kernel(""))
             .area_months.at(0)
             .flex[std::size_t(Direction::Up)];
@@ -88,7 +91,7 @@ class OneType : public ::testing::Test {
 TEST_F(OneType, ProfileStandardErrorsShrinkLikeOneOverSqrtN) {
     const auto mean_se = [&](long heaters) {
         Scenario s = s_;
-        s.heaters = heaters;
+        s.run().heaters = heaters;
         const AreaMonth am = run_model(s, in_, kernels::select_kernel("")).area_months.at(0);
         double sum = 0;
         int zero = 0;

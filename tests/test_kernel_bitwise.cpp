@@ -16,9 +16,11 @@
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex {
 namespace {
@@ -59,7 +61,7 @@ const QuarterVolumes& small_p99() {
     static const QuarterVolumes v = [] {
         const Scenario& s = test::paper_scenario();
         const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
-        return quarter_volume_p99_l(model, s.seed, 2000);
+        return quarter_volume_p99_l(model, s.run().seed, 2000);
     }();
     return v;
 }
@@ -85,7 +87,7 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
     const Scenario& s = test::paper_scenario();
     const Inputs& in = test::paper_inputs();
     const DrawModel model(s, in.hot_water_share_percent);
-    const double delta = s.half_band_c();
+    const double delta = s.thermal().half_band_c();
     long switches = 0, episodes = 0, cold = 0, combinations = 0;
 
     for (const EwhClass& c : in.classes)
@@ -99,14 +101,15 @@ TEST_P(KernelBitwise, MatchesReferenceEveryMinuteOnRealData) {
                     const int month = CONDITIONS[k].month;
                     const double cold_c = in.cold_water_c[month - 1];
                     const double t0min =
-                        t0min_c(small_p99(), c.capacity_l, cold_c, s.desired_temp_c);
-                    const double setpoints[3] = {s.base_setpoint_c, s.max_temp_c - delta,
-                                                 std::min(t0min + delta, s.base_setpoint_c)};
+                        t0min_c(small_p99(), c.capacity_l, cold_c, s.thermal().desired_temp_c);
+                    const double setpoints[3] = {
+                        s.thermal().base_setpoint_c, s.thermal().max_temp_c - delta,
+                        std::min(t0min + delta, s.thermal().base_setpoint_c)};
                     params[k] = make_step_params(s, c, cold_c, in.ambient_c.at(zone)[month - 1],
                                                  setpoints[CONDITIONS[k].oc]);
                 }
 
-                const BlockId id{s.seed, subaggregate_type_id(zone, c.name), first, active};
+                const BlockId id{s.run().seed, subaggregate_type_id(zone, c.name), first, active};
                 const kernels::PhiloxBatchFn ref_philox =
                     kernels::select_kernel("reference").philox_batch;
                 kernels::HouseholdBlock hh, hh_kernel;

@@ -9,13 +9,16 @@
 #include <string>
 
 #include "activation.hpp"
+#include "activation_table.hpp"
 #include "battery_tally.hpp"
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
+#include "demand_table.hpp"
 #include "file_access.hpp"
 #include "heater_block.hpp"
 #include "input_error.hpp"
 #include "memory_estimate.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "sweep.hpp"
@@ -123,10 +126,10 @@ TEST(Limits, TenThousandSweepCasesAreCountedAndOneMoreRefused) {
 struct Counts {
     double replicas, months, types, areas;
     explicit Counts(const Scenario& s, const Inputs& in)
-        : replicas(replicas_used(s)),
-          months(double(s.months.size())),
+        : replicas(replicas_used(s.run())),
+          months(double(s.run().months.size())),
           types(double(in.zones.size() * in.classes.size())),
-          areas(double(s.areas.size())) {}
+          areas(double(s.run().areas.size())) {}
     // One type's tallies: each operating condition of each month and the battery's counts of
     // each month's base (docs/model.md §22), full sample and replicas.
     double type_tallies() const {
@@ -145,7 +148,7 @@ double run_bytes(const Scenario& s, const Inputs& in, int threads) {
 
 Scenario estimated() {
     Scenario s = test::small_paper_scenario(100000, 200, {2, 8});
-    s.replicas = 20;
+    s.run().replicas = 20;
     return s;
 }
 
@@ -159,7 +162,8 @@ TEST(Limits, EachPartOfTheRunEstimateIsAtLeastWhatItStandsFor) {
     const Counts c(s, in);
     ASSERT_GE(c.replicas, 20);
     Scenario more_areas = s;
-    more_areas.areas.push_back(s.areas.front());  // the estimate counts areas, not names
+    more_areas.run().areas.push_back(
+        s.run().areas.front());  // the estimate counts areas, not names
     EXPECT_GE(run_bytes(more_areas, in, 2) - run_bytes(s, in, 2), c.area_profiles());
 
     Inputs fewer_classes = in;
@@ -168,7 +172,7 @@ TEST(Limits, EachPartOfTheRunEstimateIsAtLeastWhatItStandsFor) {
               double(in.zones.size()) * c.type_tallies());
 
     Scenario more_replicas = s;
-    more_replicas.replicas += 1;
+    more_replicas.run().replicas += 1;
     EXPECT_GE(run_bytes(more_replicas, in, 2) - run_bytes(s, in, 2),
               c.types * c.months *
                       (OPERATING_CONDITIONS * sizeof(ConditionTally) + sizeof(BatteryTally)) +
@@ -176,7 +180,7 @@ TEST(Limits, EachPartOfTheRunEstimateIsAtLeastWhatItStandsFor) {
 
     const double worker = sizeof(kernels::HouseholdBlock) +
                           c.months * OPERATING_CONDITIONS * sizeof(kernels::ThermalBlock) +
-                          (1440.0 + s.draw_max_duration_min) * kernels::BLOCK_HEATERS * 4 +
+                          (1440.0 + s.demand().draw_max_duration_min) * kernels::BLOCK_HEATERS * 4 +
                           c.type_tallies();
     EXPECT_GE(run_bytes(s, in, 3) - run_bytes(s, in, 2), worker);
     // The whole: every type's tallies and every area's profiles at least.
@@ -191,10 +195,10 @@ TEST(Limits, TheEventPartsOfTheEstimateAreAtLeastTheirTallies) {
     const Inputs& in = test::paper_inputs();
     const Scenario plain = estimated();
     Scenario events = test::with_events(plain, 1020, 240, 600);
-    events.activation_start_min = {60, 1020};
+    events.activation().activation_start_min = {60, 1020};
     const Counts c(events, in);
     double minutes = 0;  // summed over the scenario's events, per month
-    for (const EventSpec& e : scenario_events(events)) minutes += e.length_min();
+    for (const EventSpec& e : scenario_events(events.activation())) minutes += e.length_min();
     ASSERT_EQ(minutes, 4 * 840.0);
     const double area_sums = c.areas * c.months * (c.replicas + 2) * minutes * sizeof(double);
     const double type_events = c.replicas * c.months * minutes * 2 * sizeof(std::int64_t);

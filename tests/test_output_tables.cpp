@@ -10,11 +10,14 @@
 #include <map>
 #include <sstream>
 
+#include "activation_table.hpp"
 #include "csv_write.hpp"
+#include "dispatch_table.hpp"
 #include "file_access.hpp"
 #include "model_run.hpp"
 #include "output_tables.hpp"
 #include "run_files.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -32,22 +35,22 @@ TEST(OutputTables, TheReadmeTableIsTheRegistrys) {
 // writes every table of the registry.
 Scenario with_events() {
     Scenario s = test::small_paper_scenario(128, 200, {8});
-    s.activation = true;
-    s.activation_windows_min = {30, 60};
-    s.activation_horizon_min = 45;
+    s.activation().present = true;
+    s.activation().activation_windows_min = {30, 60};
+    s.activation().activation_horizon_min = 45;
     return s;
 }
 
 // The paper's case, small, with [dispatch] (Sicily, two windows, a product).
 Scenario with_dispatch() {
     Scenario s = test::small_paper_scenario(128, 200, {8});
-    s.areas = {"Sicily"};
-    s.replicas = 3;
-    s.dispatch = true;
-    s.dispatch_start_min = {1080};
-    s.dispatch_windows_min = {30, 60};
-    s.dispatch_horizon_min = 45;
-    s.dispatch_products = {"fcr"};
+    s.run().areas = {"Sicily"};
+    s.run().replicas = 3;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_start_min = {1080};
+    s.dispatch().dispatch_windows_min = {30, 60};
+    s.dispatch().dispatch_horizon_min = 45;
+    s.dispatch().dispatch_products = {"fcr"};
     return s;
 }
 
@@ -83,8 +86,9 @@ TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
          {test::small_paper_scenario(128, 200, {2}), with_events(), with_dispatch()}) {
         const Inputs in = load_inputs(s);
         const ModelRun r = run_model(s, in, kernels::select_kernel(""));
-        EXPECT_EQ(output_tables_for(s).size(),
-                  output_tables().size() - (s.activation ? 0 : 2) - (s.dispatch ? 0 : 4));
+        EXPECT_EQ(output_tables_for(s).size(), output_tables().size() -
+                                                   (s.activation().present ? 0 : 2) -
+                                                   (s.dispatch().present ? 0 : 4));
         for (const OutputTable* table : output_tables_for(s)) {
             const OutputTable& t = *table;
             if (t.columns.empty()) continue;
@@ -103,7 +107,8 @@ TEST(OutputTables, RowsHaveTheRegistrysColumnsAndEstimates) {
             EXPECT_GT(rows, 0u) << t.name;
             // The size printed before a run and the memory check rest on these counts: exact,
             // or above where an area has no heaters of some zone (subaggregates.csv).
-            EXPECT_LE(rows, t.estimated_rows(s, in)) << t.name << ", activation " << s.activation;
+            EXPECT_LE(rows, t.estimated_rows(s, in))
+                << t.name << ", activation " << s.activation().present;
         }
     }
 }
@@ -143,7 +148,7 @@ TEST(OutputTables, DispatchTablesHoldEachResultUnderItsColumn) {
     };
     for (std::size_t i = 0; i < r.dispatches.size(); ++i) {
         const D& d = r.dispatches[i];
-        EXPECT_EQ(rows["area"][i], s.areas[d.area]);
+        EXPECT_EQ(rows["area"][i], s.run().areas[d.area]);
         EXPECT_EQ(rows["direction"][i], direction_kind(d.spec.direction).name);
         EXPECT_EQ(rows["rebound_cap"][i], "");
         for (const auto& [name, field] : fields)
@@ -289,7 +294,7 @@ TEST(OutputTables, EventTablesHoldEachResultUnderItsColumn) {
     };
     for (std::size_t i = 0; i < r.events.size(); ++i) {
         const EventResult& e = r.events[i];
-        EXPECT_EQ(events["area"][i], s.areas[e.area]);
+        EXPECT_EQ(events["area"][i], s.run().areas[e.area]);
         EXPECT_EQ(events["direction"][i], direction_kind(e.spec.direction).name);
         for (const auto& [name, field] : fields)
             expect_written(events[name][i], field(e), name + ", event " + std::to_string(i));
@@ -316,7 +321,7 @@ TEST(OutputTables, EventTablesHoldEachResultUnderItsColumn) {
 // that wrote the paper's estimate under the corrected column fails here.
 TEST(OutputTables, EveryIntervalContainsTheCorrectedEstimateBesideIt) {
     Scenario s = with_events();
-    s.heaters = 640;  // 10 blocks: 10 replicas
+    s.run().heaters = 640;  // 10 blocks: 10 replicas
     const Inputs& in = test::paper_inputs();
     const ModelRun r = run_model(s, in, kernels::select_kernel(""));
     const TableContext context{s, in, r, {1, 1, "reference", 0.0}};

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -123,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Kernels, EveryKernel, test::every_kernel(), test::kerne
 
 TEST(CommonRandomNumbers, ATypeIsTheSameHouseholdsInEveryArea) {
     Scenario alone = small_scenario();
-    alone.areas = {"Sicily"};
+    alone.run().areas = {"Sicily"};
     const ModelRun a = run_with(alone, kernels::select_kernel("best"), 2);
     const ModelRun& both = reference_one_thread();  // areas Sicily and Italy
     std::map<std::uint32_t, std::size_t> index_in_both;
@@ -170,8 +171,8 @@ TEST(CommonRandomNumbers, EachConditionIsItsOwnSimulationOnTheSameHouseholds) {
     for (std::size_t t = 0; t < r.types.size(); ++t) {
         const SubaggregateType& type = r.types[t];
         const EwhClass& c = in.classes[type.ewh_class];
-        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
-            const int month = s.months[mi];
+        for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
+            const int month = s.run().months[mi];
             const SetPoints& sp = r.set_points.at(type.ewh_class, mi);
             clamped += sp.min_c == sp.base_c;
             const std::array<double, OPERATING_CONDITIONS> setpoint{sp.base_c, sp.max_c, sp.min_c};
@@ -192,10 +193,10 @@ TEST(CommonRandomNumbers, EachConditionIsItsOwnSimulationOnTheSameHouseholds) {
             }
         }
     }
-    EXPECT_EQ(checked, int(r.types.size() * s.months.size()) * OPERATING_CONDITIONS);
+    EXPECT_EQ(checked, int(r.types.size() * s.run().months.size()) * OPERATING_CONDITIONS);
     // The scenario has both kinds of min-OC: clamped and not.
     EXPECT_GT(clamped, 0);
-    EXPECT_LT(clamped, int(r.types.size() * s.months.size()));
+    EXPECT_LT(clamped, int(r.types.size() * s.run().months.size()));
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "kernels.hpp"
 #include "model_run.hpp"
 #include "random_streams.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -153,9 +155,10 @@ TEST(RoomTemperatureInputs, SampledHouseholdsFollowSection3) {
     kernels::HouseholdBlock hh;
     kernels::ThermalBlock st;
     for (int b = 0; b < BLOCKS; ++b) {
-        sample_households(
-            s, {s.seed, subaggregate_type_id("B", "80l"), long(b) * BLOCK_HEATERS, BLOCK_HEATERS},
-            kernels::select_kernel("reference").philox_batch, hh, st);
+        sample_households(s,
+                          {s.run().seed, subaggregate_type_id("B", "80l"), long(b) * BLOCK_HEATERS,
+                           BLOCK_HEATERS},
+                          kernels::select_kernel("reference").philox_batch, hh, st);
         for (int i = 0; i < BLOCK_HEATERS; ++i) {
             ASSERT_GE(hh.room_min_c[i], 18.0f);
             ASSERT_LE(hh.room_min_c[i], 20.0f);
@@ -176,7 +179,7 @@ TEST(RoomTemperatureInputs, SampledHouseholdsFollowSection3) {
     const double se_uniform = 2.0 / std::sqrt(12.0) / std::sqrt(n);
     EXPECT_NEAR(sum_min / n, 19.0, 5 * se_uniform);
     EXPECT_NEAR(sum_max / n, 25.0, 5 * se_uniform);
-    const double pc = s.cooled_share;
+    const double pc = s.room().cooled_share;
     EXPECT_NEAR(cooled / n, pc, 5 * std::sqrt(pc * (1 - pc) / n));
     EXPECT_NEAR(on / n, 0.5, 5 * std::sqrt(0.25 / n));
 }

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "activation_table.hpp"
+#include "dispatch_table.hpp"
 #include "model_run.hpp"
 #include "param_values.hpp"
 #include "result_tables.hpp"
@@ -22,18 +24,18 @@ namespace {
 Scenario every_parameter_moved(const test::TempDir& dir, bool stepped) {
     const Scenario& paper = test::paper_scenario();
     Scenario s = test::with_events(paper, 300, 45, 120);
-    s.activation_start_min = {1000, 300};
-    s.activation_ramp_min = 5;
-    s.activation_release_min = 7;
-    s.dispatch = true;
-    s.dispatch_start_min = {1200, 60};
-    s.dispatch_windows_min = {30, 90};
-    s.dispatch_horizon_min = 300;
+    s.activation().activation_start_min = {1000, 300};
+    s.activation().activation_ramp_min = 5;
+    s.activation().activation_release_min = 7;
+    s.dispatch().present = true;
+    s.dispatch().dispatch_start_min = {1200, 60};
+    s.dispatch().dispatch_windows_min = {30, 90};
+    s.dispatch().dispatch_horizon_min = 300;
     if (stepped) {
-        s.activation_start_min.clear();
-        s.activation_start_step_min = 359;  // nudged to 360, which divides the day
-        s.dispatch_start_min.clear();
-        s.dispatch_start_step_min = 179;  // nudged to 180
+        s.activation().activation_start_min.clear();
+        s.activation().activation_start_step_min = 359;  // nudged to 360, which divides the day
+        s.dispatch().dispatch_start_min.clear();
+        s.dispatch().dispatch_start_step_min = 179;  // nudged to 180
     }
     for (const ScenarioParam& p : scenario_params())
         if (scenario_holds(p, s)) s = test::nudged(p, s, test::products_scenario(), dir.path());
@@ -81,8 +83,8 @@ TEST(RoundTrips, EveryParameterThroughRunJsonAndBack) {
         Scenario back;
         ASSERT_NO_THROW(back = read_scenario_table(parse_toml_file(file), file));
         EXPECT_NO_THROW(validate_scenario(back));
-        EXPECT_TRUE(back.activation);
-        EXPECT_EQ(back.activation_starts(), s.activation_starts());
+        EXPECT_TRUE(back.activation().present);
+        EXPECT_EQ(back.activation().activation_starts(), s.activation().activation_starts());
         for (const ScenarioParam& p : scenario_params()) {
             EXPECT_EQ(scenario_holds(p, back), scenario_holds(p, s)) << p.name();
             if (scenario_holds(p, s)) {
@@ -98,7 +100,7 @@ TEST(RoundTrips, EveryParameterThroughRunJsonAndBack) {
         nlohmann::json::parse(run_json(paper, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
     const auto file = dir.write("plain.toml", as_toml(j["scenario"]));
     const Scenario back = read_scenario_table(parse_toml_file(file), file);
-    EXPECT_FALSE(back.activation);
+    EXPECT_FALSE(back.activation().present);
     EXPECT_EQ(without_file(resolved_parameters_json(back)),
               without_file(resolved_parameters_json(paper)));
     // A run with events is another run than the same scenario without them.

@@ -13,8 +13,11 @@
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -48,12 +51,13 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
     const kernels::StepParams p = make_step_params(s, c, cold_c, ambient, setpoint_c);
     const kernels::PhiloxBatchFn philox = kernels::select_kernel("reference").philox_batch;
     // eq. (1) in SI units (docs/model.md §1).
-    const double heat_capacity = s.water_specific_heat * c.capacity_l * s.water_density;
-    const double delta = s.half_band_c();
+    const double heat_capacity =
+        s.water().water_specific_heat * c.capacity_l * s.water().water_density;
+    const double delta = s.thermal().half_band_c();
 
     Agreement a;
     for (int b = 0; b < blocks; ++b) {
-        const BlockId id{s.seed, subaggregate_type_id(zone, c.name), long(b) * BLOCK_HEATERS,
+        const BlockId id{s.run().seed, subaggregate_type_id(zone, c.name), long(b) * BLOCK_HEATERS,
                          BLOCK_HEATERS};
         kernels::HouseholdBlock hh;
         kernels::ThermalBlock st;
@@ -62,10 +66,10 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
         for (int i = 0; i < BLOCK_HEATERS; ++i)
             dbl[std::size_t(i)] = {setpoint_c + double(st.theta_c[i]), int(st.on[i])};
         FlowRows flows(model.max_duration_min());
-        const int days = s.warmup_days + s.measured_days;
+        const int days = s.run().warmup_days + s.run().measured_days;
         for (int day = 0; day < days; ++day) {
             flows.add_day(model, id, std::uint32_t(day), philox);
-            const bool measured = day >= s.warmup_days;
+            const bool measured = day >= s.run().warmup_days;
             std::array<std::int32_t, MINUTES_PER_DAY> on{};
             for (int m = 0; m < MINUTES_PER_DAY; ++m) {
                 test::step_one(kernels::step_block_reference, p, hh, st, flows.data(), m, m + 1,
@@ -79,12 +83,13 @@ Agreement compare_with_double(const std::string& zone, const std::string& class_
                                               : ambient_c;
                     const double flow = flows.data()[m * BLOCK_HEATERS + i];
                     if (flow > 0.0 && h.previous_flow == 0.0)
-                        h.hot_fraction = h.t_c > s.desired_temp_c
-                                             ? (s.desired_temp_c - cold_c) / (h.t_c - cold_c)
-                                             : 1.0;
+                        h.hot_fraction =
+                            h.t_c > s.thermal().desired_temp_c
+                                ? (s.thermal().desired_temp_c - cold_c) / (h.t_c - cold_c)
+                                : 1.0;
                     const double hot_flow = flow > 0.0 ? h.hot_fraction * flow : 0.0;
                     const int q_during = h.q;
-                    h.t_c += s.step_s *
+                    h.t_c += s.water().step_s *
                              (-(h.t_c - room_c) / (c.shell_resistance_c_per_w * heat_capacity) -
                               hot_flow / (60.0 * c.capacity_l) * (h.t_c - cold_c) +
                               q_during * c.power_w / heat_capacity);
@@ -144,14 +149,15 @@ TEST(Rounding, EachMinuteIsOneDoubleStepFromTheFloatState) {
     const HourlyProfile& ambient = in.ambient_c.at("C")[std::size_t(month - 1)];
     const DrawModel model(s, in.hot_water_share_percent);
     const kernels::PhiloxBatchFn philox = kernels::select_kernel("reference").philox_batch;
-    const double heat_capacity = s.water_specific_heat * c.capacity_l * s.water_density;
-    const double delta = s.half_band_c();
+    const double heat_capacity =
+        s.water().water_specific_heat * c.capacity_l * s.water().water_density;
+    const double delta = s.thermal().half_band_c();
     long checked = 0, near_threshold = 0, starts = 0, switches = 0;
     for (const double setpoint : {65.0, 56.0}) {
         const kernels::StepParams p = make_step_params(s, c, cold_c, ambient, setpoint);
         for (int b = 0; b < 4; ++b) {
-            const BlockId id{s.seed, subaggregate_type_id("C", c.name), long(b) * BLOCK_HEATERS,
-                             BLOCK_HEATERS};
+            const BlockId id{s.run().seed, subaggregate_type_id("C", c.name),
+                             long(b) * BLOCK_HEATERS, BLOCK_HEATERS};
             kernels::HouseholdBlock hh;
             kernels::ThermalBlock st;
             sample_households(s, id, philox, hh, st);
@@ -177,17 +183,19 @@ TEST(Rounding, EachMinuteIsOneDoubleStepFromTheFloatState) {
                         on_before += q;
                         const double flow = flows.data()[m * BLOCK_HEATERS + i];
                         const bool start = flow > 0.0 && before.was_drawing[i] == 0.0f;
-                        const double f = start ? (t > s.desired_temp_c
-                                                      ? (s.desired_temp_c - cold_c) / (t - cold_c)
-                                                      : 1.0)
-                                               : double(before.hot_fraction[i]);
+                        const double f =
+                            start ? (t > s.thermal().desired_temp_c
+                                         ? (s.thermal().desired_temp_c - cold_c) / (t - cold_c)
+                                         : 1.0)
+                                  : double(before.hot_fraction[i]);
                         const double room_c = ambient_c < hh.room_min_c[i] ? hh.room_min_c[i]
                                               : ambient_c > hh.room_max_c[i] && hh.cooled[i] > 0.5f
                                                   ? hh.room_max_c[i]
                                                   : ambient_c;
-                        const double k = s.step_s / (c.shell_resistance_c_per_w * heat_capacity);
-                        const double drain = s.step_s * f * flow / (60.0 * c.capacity_l);
-                        const double heat = s.step_s * q * c.power_w / heat_capacity;
+                        const double k =
+                            s.water().step_s / (c.shell_resistance_c_per_w * heat_capacity);
+                        const double drain = s.water().step_s * f * flow / (60.0 * c.capacity_l);
+                        const double heat = s.water().step_s * q * c.power_w / heat_capacity;
                         const double next = t - (t - room_c) * k - drain * (t - cold_c) + heat;
                         // 16 roundings of 2^-24 of the largest magnitudes on the step's paths
                         // (theta, the room term formed from T_sp - T_e, the drain, the heat).
@@ -200,7 +208,7 @@ TEST(Rounding, EachMinuteIsOneDoubleStepFromTheFloatState) {
                         ASSERT_NEAR(st.theta_c[i], want_theta, bound) << where();
                         if (start) {
                             ++starts;
-                            if (std::abs(t - s.desired_temp_c) > bound) {
+                            if (std::abs(t - s.thermal().desired_temp_c) > bound) {
                                 ASSERT_NEAR(st.hot_fraction[i], f, 8.0 * 0x1p-24) << where();
                             }
                         }

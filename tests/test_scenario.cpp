@@ -5,8 +5,15 @@
 #include <cmath>
 #include <string>
 
+#include "data_table.hpp"
+#include "demand_table.hpp"
+#include "flexibility_table.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
+#include "thermal_table.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -17,47 +24,47 @@ using test::TempDir;
 TEST(Scenario, PaperFile) {
     const Scenario s = load_scenario(default_scenario_path());
     EXPECT_EQ(s.file, default_scenario_path());
-    EXPECT_EQ(s.seed, 20200101u);
-    EXPECT_EQ(s.heaters, 100000);
-    EXPECT_EQ(s.t0min_profiles, 500000);
-    EXPECT_EQ(s.warmup_days, 2);
-    EXPECT_EQ(s.measured_days, 1);
-    EXPECT_EQ(s.months, (std::vector<int>{2, 5, 8, 11}));
-    EXPECT_EQ(s.areas, (std::vector<std::string>{"Sicily", "Italy"}));
-    EXPECT_EQ(s.desired_temp_c, 40.0);
-    EXPECT_EQ(s.base_setpoint_c, 65.0);
-    EXPECT_EQ(s.max_temp_c, 75.0);
-    EXPECT_EQ(s.deadband_c, 5.0);
-    EXPECT_EQ(s.half_band_c(), 2.5);
-    EXPECT_EQ(s.daily_volume_l, 142.0);
-    EXPECT_EQ(s.draw_min_duration_min, 1);
-    EXPECT_EQ(s.draw_max_duration_min, 10);
-    EXPECT_EQ(s.draw_min_flow_lpm, 4.0);
-    EXPECT_EQ(s.draw_max_flow_lpm, 12.0);
-    EXPECT_EQ(s.cooled_share, 0.30);
-    EXPECT_EQ(s.room_min_c.lo, 18.0);
-    EXPECT_EQ(s.room_min_c.hi, 20.0);
-    EXPECT_EQ(s.room_max_c.lo, 24.0);
-    EXPECT_EQ(s.room_max_c.hi, 26.0);
-    EXPECT_EQ(s.windows_min, (std::vector<int>{15, 30, 45, 60}));
-    EXPECT_EQ(s.start_step_min, 15);
-    EXPECT_EQ(s.step_s, 60.0);
-    EXPECT_EQ(s.water_specific_heat, 4186.0);
-    EXPECT_EQ(s.water_density, 1.0);
+    EXPECT_EQ(s.run().seed, 20200101u);
+    EXPECT_EQ(s.run().heaters, 100000);
+    EXPECT_EQ(s.run().t0min_profiles, 500000);
+    EXPECT_EQ(s.run().warmup_days, 2);
+    EXPECT_EQ(s.run().measured_days, 1);
+    EXPECT_EQ(s.run().months, (std::vector<int>{2, 5, 8, 11}));
+    EXPECT_EQ(s.run().areas, (std::vector<std::string>{"Sicily", "Italy"}));
+    EXPECT_EQ(s.thermal().desired_temp_c, 40.0);
+    EXPECT_EQ(s.thermal().base_setpoint_c, 65.0);
+    EXPECT_EQ(s.thermal().max_temp_c, 75.0);
+    EXPECT_EQ(s.thermal().deadband_c, 5.0);
+    EXPECT_EQ(s.thermal().half_band_c(), 2.5);
+    EXPECT_EQ(s.demand().daily_volume_l, 142.0);
+    EXPECT_EQ(s.demand().draw_min_duration_min, 1);
+    EXPECT_EQ(s.demand().draw_max_duration_min, 10);
+    EXPECT_EQ(s.demand().draw_min_flow_lpm, 4.0);
+    EXPECT_EQ(s.demand().draw_max_flow_lpm, 12.0);
+    EXPECT_EQ(s.room().cooled_share, 0.30);
+    EXPECT_EQ(s.room().room_min_c.lo, 18.0);
+    EXPECT_EQ(s.room().room_min_c.hi, 20.0);
+    EXPECT_EQ(s.room().room_max_c.lo, 24.0);
+    EXPECT_EQ(s.room().room_max_c.hi, 26.0);
+    EXPECT_EQ(s.flexibility().windows_min, (std::vector<int>{15, 30, 45, 60}));
+    EXPECT_EQ(s.flexibility().start_step_min, 15);
+    EXPECT_EQ(s.water().step_s, 60.0);
+    EXPECT_EQ(s.water().water_specific_heat, 4186.0);
+    EXPECT_EQ(s.water().water_density, 1.0);
     // Data paths resolved against the scenario's folder, and present.
-    for (const auto& p :
-         {s.classes_csv, s.areas_csv, s.ambient_csv, s.cold_water_csv, s.hot_water_share_csv})
+    for (const auto& p : {s.data().classes_csv, s.data().areas_csv, s.data().ambient_csv,
+                          s.data().cold_water_csv, s.data().hot_water_share_csv})
         EXPECT_TRUE(std::filesystem::is_regular_file(p)) << p;
-    EXPECT_EQ(s.hot_water_share_csv.filename(), "en12831_3_zero_01_05.csv");
+    EXPECT_EQ(s.data().hot_water_share_csv.filename(), "en12831_3_zero_01_05.csv");
 }
 
 TEST(Scenario, MinimalFileTakesTheDefaults) {
     TempDir dir;
     const auto file = dir.write("s.toml", "[run]\nheaters = 640\n");
     const Scenario s = load_scenario(file);
-    EXPECT_EQ(s.heaters, 640);
-    EXPECT_EQ(s.months, (std::vector<int>{2, 5, 8, 11}));
-    EXPECT_TRUE(std::filesystem::is_regular_file(s.classes_csv));
+    EXPECT_EQ(s.run().heaters, 640);
+    EXPECT_EQ(s.run().months, (std::vector<int>{2, 5, 8, 11}));
+    EXPECT_TRUE(std::filesystem::is_regular_file(s.data().classes_csv));
 }
 
 // Loads `toml` from a temp file and expects an InputError that names the file and `line`.
@@ -128,30 +135,30 @@ TEST(ScenarioErrors, CrossRulesAtAndJustBeyondTheirBoundaries) {
         expect_input_error([&] { validate_scenario(s); }, {key});
     };
     Scenario s = paper;
-    s.base_setpoint_c = 72.5;
+    s.thermal().base_setpoint_c = 72.5;
     EXPECT_NO_THROW(validate_scenario(s));
-    s.base_setpoint_c = std::nextafter(72.5, 100.0);
+    s.thermal().base_setpoint_c = std::nextafter(72.5, 100.0);
     refused(s, "thermal.base_setpoint_c");
 
     s = paper;
-    s.desired_temp_c = std::nextafter(62.5, 0.0);
+    s.thermal().desired_temp_c = std::nextafter(62.5, 0.0);
     EXPECT_NO_THROW(validate_scenario(s));
-    s.desired_temp_c = 62.5;
+    s.thermal().desired_temp_c = 62.5;
     refused(s, "thermal.desired_temp_c");
 
     s = paper;
-    s.room_min_c = {18.0, 24.0};  // touches room.max_temp_c's low end
+    s.room().room_min_c = {18.0, 24.0};  // touches room.max_temp_c's low end
     EXPECT_NO_THROW(validate_scenario(s));
-    s.room_min_c.hi = std::nextafter(24.0, 100.0);
+    s.room().room_min_c.hi = std::nextafter(24.0, 100.0);
     refused(s, "room.min_temp_c");
 
     s = paper;
     for (int step : {1, 16, 45, 1440}) {
-        s.start_step_min = step;
+        s.flexibility().start_step_min = step;
         EXPECT_NO_THROW(validate_scenario(s)) << step;
     }
     for (int step : {7, 17, 1439}) {
-        s.start_step_min = step;
+        s.flexibility().start_step_min = step;
         refused(s, "flexibility.start_step_min");
     }
 }

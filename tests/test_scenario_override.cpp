@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
@@ -53,7 +54,7 @@ TEST(ScenarioOverride, AnOverriddenKeyIsNamedAtItsPlaceAndALaterOneWins) {
         {"--heaters: run.heaters = 0 is out of range, expected 1 to 100000000"});
     const Scenario s = scenario_with_overrides(parse_scenario_file(paper), paper,
                                                {heaters(0, "first"), heaters(64, "second")});
-    EXPECT_EQ(s.heaters, 64);
+    EXPECT_EQ(s.run().heaters, 64);
     EXPECT_EQ(s.source_of("run.heaters").where, "second");
 }
 

@@ -11,12 +11,15 @@
 #include <set>
 #include <sstream>
 
+#include "activation_table.hpp"
 #include "file_access.hpp"
 #include "model_run.hpp"
 #include "param_values.hpp"
 #include "result_tables.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "scenario_params.hpp"
+#include "scenario_tables.hpp"
 #include "scenario_toml.hpp"
 #include "simulation_cache.hpp"
 #include "sweep.hpp"
@@ -41,18 +44,16 @@ constexpr std::size_t member_count() {
         return sizeof...(A);
 }
 
-// The members of every table of the scenario, and Scenario's own after its one base.
+// The members of every table of the scenario.
 template <class... Table>
 constexpr std::size_t table_members(const TablesOf<Table...>*) {
     return (member_count<Table>() + ...);
 }
-constexpr std::size_t SCENARIO_MEMBERS =
-    table_members(static_cast<const ScenarioTables*>(nullptr)) + member_count<Scenario>() - 1;
+constexpr std::size_t SCENARIO_MEMBERS = table_members(static_cast<const ScenarioTables*>(nullptr));
 
-// Members of Scenario that are not parameters: the file, the constants of eq. (1) (not
-// settable, but in the key), the sources of values for messages and whether the scenario has
-// an [activation] table.
-constexpr std::size_t NON_PARAMETER_MEMBERS = 7;
+// Members of the tables that are not parameters: the constants of eq. (1) (not settable, but
+// in the key) and whether the scenario has an [activation] and a [dispatch] table.
+constexpr std::size_t NON_PARAMETER_MEMBERS = 5;
 
 TEST(ScenarioParams, MembersHaveDescriptors) {
     std::size_t described = 0;
@@ -224,11 +225,11 @@ TEST(ScenarioParams, DocumentedInDocsParametersMd) {
 TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
     const Scenario plain = test::paper_scenario(), events = test::with_events(plain, 60, 30, 90);
     Scenario stepped = events;
-    stepped.activation_start_step_min = 240;
+    stepped.activation().activation_start_step_min = 240;
     for (const Scenario* s : std::initializer_list<const Scenario*>{&plain, &events, &stepped}) {
         const auto j =
             nlohmann::json::parse(run_json(*s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
-        EXPECT_EQ(j["scenario"].contains("activation"), s->activation);
+        EXPECT_EQ(j["scenario"].contains("activation"), s->activation().present);
         for (const ScenarioParam& p : scenario_params()) {
             SCOPED_TRACE(p.name());
             const bool held =
@@ -279,11 +280,11 @@ TEST(ScenarioParams, EveryDataFileHasAChecksumRole) {
 TEST(ScenarioParams, SimulationFlagMatchesTheTallies) {
     TempDir dir;
     Scenario base = test::with_events(test::small_paper_scenario(256, 100, {2}), 1020, 60, 120);
-    base.areas = {"Sicily"};
-    base.warmup_days = 0;
-    base.replicas = 2;
-    base.activation_ramp_min = 10;
-    base.activation_release_min = 10;
+    base.run().areas = {"Sicily"};
+    base.run().warmup_days = 0;
+    base.run().replicas = 2;
+    base.activation().activation_ramp_min = 10;
+    base.activation().activation_release_min = 10;
     const Inputs in = load_inputs(base);
     const auto& kernel = kernels::select_kernel("");
     const ModelRun ref = run_model(base, in, kernel);
@@ -311,12 +312,12 @@ TEST(ScenarioParams, SimulationFlagMatchesTheTallies) {
         }
         for (const AreaMonth& am : r.area_months)
             for (const AreaMonth& was : ref.area_months)
-                if (s.areas[am.area] == base.areas[was.area] && am.month == was.month &&
+                if (s.run().areas[am.area] == base.run().areas[was.area] && am.month == was.month &&
                     (am.profile_mw != was.profile_mw || am.profile_se_mw != was.profile_se_mw))
                     return false;
         for (const EventResult& e : r.events)
             for (const EventResult& was : ref.events)
-                if (s.areas[e.area] == base.areas[was.area] && e.month == was.month &&
+                if (s.run().areas[e.area] == base.run().areas[was.area] && e.month == was.month &&
                     e.spec.direction == was.spec.direction &&
                     e.spec.start_min == was.spec.start_min &&
                     e.spec.window_min == was.spec.window_min &&

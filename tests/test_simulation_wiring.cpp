@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "block_inputs.hpp"
+#include "demand_table.hpp"
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 
@@ -22,12 +24,12 @@ using kernels::MINUTES_PER_DAY;
 // Three full blocks and one of 10 heaters, two warm-up and two measured days, two replicas.
 Scenario wiring_scenario() {
     Scenario s = test::small_paper_scenario(3 * BLOCK_HEATERS + 10, 100, {2});
-    s.warmup_days = 2;
-    s.measured_days = 2;
-    s.replicas = 2;
+    s.run().warmup_days = 2;
+    s.run().measured_days = 2;
+    s.run().replicas = 2;
     // Long draws, so that some run past midnight into the next day.
-    s.draw_min_duration_min = 20;
-    s.draw_max_duration_min = 90;
+    s.demand().draw_min_duration_min = 20;
+    s.demand().draw_max_duration_min = 90;
     return s;
 }
 
@@ -50,22 +52,22 @@ SimulationResult by_hand(const Fixture& f) {
     const Scenario& s = f.s;
     const auto& reference = kernels::select_kernel("reference");
     const std::size_t conditions = f.setup.conditions.size();
-    const int replicas = replicas_used(s);
+    const int replicas = replicas_used(s.run());
     SimulationResult r{std::vector<ConditionTally>(conditions),
                        {std::size_t(replicas), std::vector<ConditionTally>(conditions)}};
-    for (long first = 0, block = 0; first < s.heaters; first += BLOCK_HEATERS, ++block) {
-        const BlockId id{s.seed, f.setup.type_id, first,
-                         int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};
+    for (long first = 0, block = 0; first < s.run().heaters; first += BLOCK_HEATERS, ++block) {
+        const BlockId id{s.run().seed, f.setup.type_id, first,
+                         int(std::min<long>(BLOCK_HEATERS, s.run().heaters - first))};
         kernels::HouseholdBlock hh;
         kernels::ThermalBlock initial;
         sample_households(s, id, reference.philox_batch, hh, initial);
         std::vector<kernels::ThermalBlock> state(conditions, initial);
         FlowRows flows(f.draws.max_duration_min());
-        for (int day = 0; day < s.warmup_days + s.measured_days; ++day) {
+        for (int day = 0; day < s.run().warmup_days + s.run().measured_days; ++day) {
             flows.add_day(f.draws, id, std::uint32_t(day), reference.philox_batch);
             for (std::size_t c = 0; c < conditions; ++c) {
                 std::array<std::int32_t, MINUTES_PER_DAY> on{};
-                const bool measured = day >= s.warmup_days;
+                const bool measured = day >= s.run().warmup_days;
                 test::step_one(reference.step_block, f.setup.conditions[c], hh, state[c],
                                flows.data(), 0, MINUTES_PER_DAY, measured ? on.data() : nullptr);
                 for (int m = 0; m < MINUTES_PER_DAY; ++m) {
@@ -122,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Kernels, SimulationWiring, test::every_kernel(), test::
 // draws of day d - 1 ran past midnight, summed in the same order.
 TEST(SimulationWiring, FlowRowsOfEachDayAreThatDaysDraws) {
     const Fixture f;
-    const BlockId id{f.s.seed, f.setup.type_id, BLOCK_HEATERS, BLOCK_HEATERS};
+    const BlockId id{f.s.run().seed, f.setup.type_id, BLOCK_HEATERS, BLOCK_HEATERS};
     const auto& reference = kernels::select_kernel("reference");
     FlowRows flows(f.draws.max_duration_min());
     const int tail = f.draws.max_duration_min();
@@ -139,8 +141,8 @@ TEST(SimulationWiring, FlowRowsOfEachDayAreThatDaysDraws) {
                     carried[std::size_t(m) * BLOCK_HEATERS + std::size_t(i)];
         for (int i = 0; i < BLOCK_HEATERS; ++i)
             f.draws.for_each_draw(
-                f.s.seed, Stream::HeaterDraws, f.setup.type_id, std::uint32_t(id.first_heater + i),
-                std::uint32_t(day), [&](const Draw& d) {
+                f.s.run().seed, Stream::HeaterDraws, f.setup.type_id,
+                std::uint32_t(id.first_heater + i), std::uint32_t(day), [&](const Draw& d) {
                     for (int m = d.start_minute; m < d.start_minute + d.duration_min; ++m)
                         want[std::size_t(m) * BLOCK_HEATERS + std::size_t(i)] += d.flow_lpm;
                 });
@@ -163,14 +165,14 @@ TEST(SimulationWiring, FlowRowsOfEachDayAreThatDaysDraws) {
 // The duty of a tally: on-minutes over heaters x measured days x 1440 minutes.
 TEST(SimulationWiring, MeanDutyDividesByHeatersMeasuredDaysAndMinutes) {
     Scenario s = test::paper_scenario();
-    s.heaters = 10;
-    s.measured_days = 3;
+    s.run().heaters = 10;
+    s.run().measured_days = 3;
     ConditionTally t;
     t.on.fill(15);  // 15 of the 30 heater-days on in every minute
-    EXPECT_DOUBLE_EQ(mean_duty(t, s), 0.5);
+    EXPECT_DOUBLE_EQ(mean_duty(t, s.run()), 0.5);
     t.on.fill(0);
     t.on[100] = 30 * 1440;
-    EXPECT_DOUBLE_EQ(mean_duty(t, s), 1.0);
+    EXPECT_DOUBLE_EQ(mean_duty(t, s.run()), 1.0);
 }
 
 // eq. (3)-(4) over several measured days: an area's profile is the sum over types of nominal
@@ -178,14 +180,14 @@ TEST(SimulationWiring, MeanDutyDividesByHeatersMeasuredDaysAndMinutes) {
 // measured days.
 TEST(SimulationWiring, AreaProfilesAreNominalPowerTimesDutyOverMeasuredDays) {
     Scenario s = test::small_paper_scenario(3 * BLOCK_HEATERS, 100, {2, 8});
-    s.warmup_days = 1;
-    s.measured_days = 2;
-    s.replicas = 3;
+    s.run().warmup_days = 1;
+    s.run().measured_days = 2;
+    s.run().replicas = 3;
     const ModelRun r = run_model(s, test::paper_inputs(), kernels::select_kernel("reference"));
-    const double samples = double(s.heaters) * s.measured_days;
-    ASSERT_EQ(r.area_months.size(), s.areas.size() * s.months.size());
+    const double samples = double(s.run().heaters) * s.run().measured_days;
+    ASSERT_EQ(r.area_months.size(), s.run().areas.size() * s.run().months.size());
     for (const AreaMonth& am : r.area_months) {
-        const std::size_t mi = std::size_t(am.month == s.months[0] ? 0 : 1);
+        const std::size_t mi = std::size_t(am.month == s.run().months[0] ? 0 : 1);
         for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc)
             for (int m = 0; m < MINUTES_PER_DAY; m += 7) {
                 double want = 0.0;
@@ -193,7 +195,7 @@ TEST(SimulationWiring, AreaProfilesAreNominalPowerTimesDutyOverMeasuredDays) {
                     want += r.nominal_mw(Eigen::Index(am.area), Eigen::Index(t)) *
                             double(r.tallies(t, mi, std::size_t(oc)).on[std::size_t(m)]) / samples;
                 ASSERT_NEAR(am.profile_mw[std::size_t(oc)][std::size_t(m)], want, 1e-12 * want)
-                    << s.areas[am.area] << ", month " << am.month << ", "
+                    << s.run().areas[am.area] << ", month " << am.month << ", "
                     << CONDITION_KINDS[std::size_t(oc)].name << ", minute " << m;
             }
     }

@@ -94,25 +94,11 @@ inline const Scenario& products_scenario() {
 }
 
 // The paper's scenario made small enough for a test: N heaters, L T_0^min profiles, months.
-inline Scenario small_paper_scenario(long heaters, long t0min_profiles, std::vector<int> months) {
-    Scenario s = paper_scenario();
-    s.heaters = heaters;
-    s.t0min_profiles = t0min_profiles;
-    s.months = std::move(months);
-    return s;
-}
+Scenario small_paper_scenario(long heaters, long t0min_profiles, std::vector<int> months);
 
 // `s` with [activation] on: an up and a down event from one start, with one window and
 // horizon (docs/model.md §19).
-inline Scenario with_events(Scenario s, int start_min, int window_min, int horizon_min) {
-    s.activation = true;
-    s.activation_directions = {"up", "down"};
-    s.activation_start_min = {start_min};
-    s.activation_start_step_min = 0;
-    s.activation_windows_min = {window_min};
-    s.activation_horizon_min = horizon_min;
-    return s;
-}
+Scenario with_events(Scenario s, int start_min, int window_min, int horizon_min);
 
 // A test over every compiled kernel: derive the suite from KernelTest, use kernel() in the
 // body, and INSTANTIATE_TEST_SUITE_P(Kernels, X, every_kernel(), kernel_name). A kernel this

@@ -10,9 +10,12 @@
 #include <fstream>
 
 #include "data_location.hpp"
+#include "data_table.hpp"
 #include "file_access.hpp"
 #include "model_run.hpp"
 #include "output_dir.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "sha256.hpp"
 #include "sweep.hpp"
@@ -49,14 +52,14 @@ TEST(Sweep, ExpandsTheCartesianProductWithOverridesAndRelativePaths) {
     for (std::size_t i = 0; i < sw.size(); ++i) {
         const SweepCase c = sw.build(i);
         EXPECT_EQ(c.index, int(i));
-        EXPECT_EQ(c.scenario.heaters, 128);  // [set] reaches every case
-        EXPECT_EQ(c.scenario.warmup_days, 1);
+        EXPECT_EQ(c.scenario.run().heaters, 128);  // [set] reaches every case
+        EXPECT_EQ(c.scenario.run().warmup_days, 1);
     }
     // last axis fastest
-    EXPECT_DOUBLE_EQ(sw.build(0).scenario.cooled_share, 0.1);
-    EXPECT_DOUBLE_EQ(sw.build(1).scenario.cooled_share, 0.2);
-    EXPECT_DOUBLE_EQ(sw.build(3).scenario.cooled_share, 0.1);
-    EXPECT_EQ(sw.build(0).scenario.hot_water_share_csv,
+    EXPECT_DOUBLE_EQ(sw.build(0).scenario.room().cooled_share, 0.1);
+    EXPECT_DOUBLE_EQ(sw.build(1).scenario.room().cooled_share, 0.2);
+    EXPECT_DOUBLE_EQ(sw.build(3).scenario.room().cooled_share, 0.1);
+    EXPECT_EQ(sw.build(0).scenario.data().hot_water_share_csv,
               (dir.path() / "profile.csv").lexically_normal());
     EXPECT_EQ(sw.build(4).values[0], data_dir().path.string() + "/hot_water/dhwcalc_weekday.csv");
     EXPECT_EQ(sw.build(0).values[0], "profile.csv");  // shown as written
@@ -139,8 +142,8 @@ TEST(Sweep, CasesThatDifferOnlyInAreasShareSimulations) {
     const kernels::Kernel& k = kernels::select_kernel("");
     SimulationCache cache;
     Scenario sicily = s, italy = s;
-    sicily.areas = {"Sicily"};
-    italy.areas = {"Italy"};
+    sicily.run().areas = {"Sicily"};
+    italy.run().areas = {"Italy"};
     run_model(sicily, in, k, {}, &cache);
     EXPECT_EQ(cache.hits(), 0);
     const ModelRun cached = run_model(italy, in, k, {}, &cache);
@@ -255,7 +258,7 @@ TEST(Sweep, CasesBuiltAfterLoadingReadNoDataFileAgain) {
                           std::filesystem::copy_options::overwrite_existing);
     const SweepCase later = sw.build(1);
     EXPECT_EQ(later.fingerprint, fingerprint);
-    EXPECT_EQ(later.scenario.seed, 2u);
+    EXPECT_EQ(later.scenario.run().seed, 2u);
 }
 
 // The bytes the heap holds (glibc), or 0 when the allocator does not say (a sanitizer's).

@@ -17,6 +17,7 @@
 #include "model_run.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -65,11 +66,11 @@ struct SingleHeater {
 double euler_theta(const SingleHeater& h, double theta, double hot_flow, int q) {
     const Scenario& s = test::paper_scenario();
     const EwhClass& c = test::class_named(test::paper_inputs(), "80l");
-    const double cap = s.water_specific_heat * c.capacity_l * s.water_density;
+    const double cap = s.water().water_specific_heat * c.capacity_l * s.water().water_density;
     const double t = double(h.p.setpoint_c) + theta;
-    const double next =
-        t + s.step_s * (-(t - ROOM_C) / (c.shell_resistance_c_per_w * cap) -
-                        hot_flow / (60.0 * c.capacity_l) * (t - h.cold_c) + q * c.power_w / cap);
+    const double next = t + s.water().step_s * (-(t - ROOM_C) / (c.shell_resistance_c_per_w * cap) -
+                                                hot_flow / (60.0 * c.capacity_l) * (t - h.cold_c) +
+                                                q * c.power_w / cap);
     return next - double(h.p.setpoint_c);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "draw_model.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "t0min.hpp"
 #include "test_support.hpp"
@@ -118,15 +119,15 @@ TEST_P(QuarterPercentile, EqualsBruteForceAndIsThreadCountIndependent) {
     const Scenario& s = test::paper_scenario();
     const DrawModel model(s, test::paper_inputs().hot_water_share_percent);
     const long profiles = GetParam();
-    const QuarterVolumes expected = brute_force_p99(model, s.seed, profiles);
+    const QuarterVolumes expected = brute_force_p99(model, s.run().seed, profiles);
     QuarterVolumes one{}, two{};
     {
         tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-        one = quarter_volume_p99_l(model, s.seed, profiles);
+        one = quarter_volume_p99_l(model, s.run().seed, profiles);
     }
     {
         tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-        two = quarter_volume_p99_l(model, s.seed, profiles);
+        two = quarter_volume_p99_l(model, s.run().seed, profiles);
     }
     bool any_positive = false;
     for (int q = 0; q < QUARTERS_PER_DAY; ++q) {

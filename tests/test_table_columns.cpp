@@ -11,6 +11,7 @@
 
 #include "model_run.hpp"
 #include "output_tables.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "table_columns.hpp"
 #include "test_support.hpp"
@@ -75,7 +76,7 @@ struct Synthetic {
 
 Synthetic synthetic() {
     Synthetic x;
-    x.s.areas = {"Sicily", "Sardinia"};  // rows of the second, so that an index is no name
+    x.s.run().areas = {"Sicily", "Sardinia"};  // rows of the second, so that an index is no name
     Product p;
     p.name = "block";
     x.in.products = {Product{}, p};
@@ -326,7 +327,7 @@ TEST(TableColumns, SubaggregatesAndEnergyReadBackByName) {
     const Inputs& in = test::paper_inputs();
     ModelRun r = run_model(s, in, kernels::select_kernel(""));
     for (std::size_t t = 0; t < r.types.size(); ++t)
-        for (std::size_t mi = 0; mi < s.months.size(); ++mi)
+        for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)
             for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
                 ConditionTally& tally = r.tallies(t, mi, k);
                 tally.on.fill(10 * (k + 1));
@@ -335,22 +336,22 @@ TEST(TableColumns, SubaggregatesAndEnergyReadBackByName) {
             }
     const TableContext context{s, in, r, {1, 1, "reference", 0.0}};
     std::size_t row = 0;
-    for (std::size_t a = 0; a < s.areas.size(); ++a)
+    for (std::size_t a = 0; a < s.run().areas.size(); ++a)
         for (std::size_t t = 0; t < r.types.size(); ++t) {
             const double nominal = r.nominal_mw(Eigen::Index(a), Eigen::Index(t));
             if (nominal <= 0.0) continue;
             const SubaggregateType& type = r.types[t];
             const SetPoints& sp = r.set_points.at(type.ewh_class, 0);
-            const auto duty = [&](int k) { return mean_duty(r.tallies(t, 0, k), s); };
+            const auto duty = [&](int k) { return mean_duty(r.tallies(t, 0, k), s.run()); };
             const auto share = [&](int k) { return cold_share(r.tallies(t, 0, k)); };
             SCOPED_TRACE("row " + std::to_string(row));
             const auto cells =
                 row_cells(table_text(output_table("subaggregates.csv"), context), row++);
             EXPECT_EQ(cells.size(), output_table("subaggregates.csv").columns.size());
-            EXPECT_EQ(cells.at("area"), s.areas[a]);
+            EXPECT_EQ(cells.at("area"), s.run().areas[a]);
             EXPECT_EQ(cells.at("zone"), in.zones[type.zone]);
             EXPECT_EQ(cells.at("class"), in.classes[type.ewh_class].name);
-            EXPECT_EQ(cells.at("month"), std::to_string(s.months[0]));
+            EXPECT_EQ(cells.at("month"), std::to_string(s.run().months[0]));
             const std::vector<std::pair<std::string, double>> numbers{
                 {"nominal_mw", nominal},
                 {"t0min_c", sp.t0min_c},
@@ -370,8 +371,8 @@ TEST(TableColumns, SubaggregatesAndEnergyReadBackByName) {
     for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
         const auto cells = row_cells(energy, std::size_t(k));
         EXPECT_EQ(cells.size(), output_table("energy.csv").columns.size());
-        EXPECT_EQ(cells.at("area"), s.areas[0]);
-        EXPECT_EQ(cells.at("month"), std::to_string(s.months[0]));
+        EXPECT_EQ(cells.at("area"), s.run().areas[0]);
+        EXPECT_EQ(cells.at("month"), std::to_string(s.run().months[0]));
         EXPECT_EQ(cells.at("operating_condition"), CONDITION_KINDS[std::size_t(k)].name);
         double mwh = 0.0;
         for (double p : r.area_months[0].profile_mw[k]) mwh += p / 60.0;

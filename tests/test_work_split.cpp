@@ -8,6 +8,7 @@
 
 #include "kernel_table.hpp"
 #include "model_run.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 #include "work_split.hpp"
@@ -72,7 +73,7 @@ TEST(WorkSplit, EventRunsCutEveryTypeOverAllRanks) {
 
 TEST(WorkSplit, BlockRangesAddUpToTheWholeSimulation) {
     Scenario s = test::small_paper_scenario(5 * kernels::BLOCK_HEATERS + 7, 100, {8});
-    s.replicas = 3;
+    s.run().replicas = 3;
     const Inputs& in = test::paper_inputs();
     const DrawModel draws(s, in.hot_water_share_percent);
     const EwhClass& c = test::class_named(in, "80l");
@@ -82,7 +83,7 @@ TEST(WorkSplit, BlockRangesAddUpToTheWholeSimulation) {
             make_step_params(s, c, in.cold_water_c[7], in.ambient_c.at("B")[7], sp));
     const auto& kernel = kernels::select_kernel("best");
     const SimulationResult whole = simulate(s, draws, setup, kernel);
-    const long blocks = heater_blocks(s);
+    const long blocks = heater_blocks(s.run());
     ASSERT_EQ(blocks, 6);
     SimulationResult sum{std::vector<ConditionTally>(2), {3, std::vector<ConditionTally>(2)}};
     for (const BlockRange range : {BlockRange{0, 1}, BlockRange{1, 4}, BlockRange{4, 6}}) {

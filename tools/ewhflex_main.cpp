@@ -29,6 +29,7 @@
 #include "result_tables.hpp"
 #include "run_errors.hpp"
 #include "run_files.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "scenario_override.hpp"
 #include "scenario_params.hpp"
@@ -205,8 +206,8 @@ int command_run(const RunOptions& o, const std::atomic<bool>* stop) {
         std::fprintf(stderr,
                      "ewhflex: %zu areas x %zu months, N = %ld heaters, kernel %s, %d threads%s, "
                      "%s of output\n",
-                     s.areas.size(), s.months.size(), s.heaters, std::string(kernel->name).c_str(),
-                     threads.running,
+                     s.run().areas.size(), s.run().months.size(), s.run().heaters,
+                     std::string(kernel->name).c_str(), threads.running,
                      ranks > 1 ? (" per rank, " + std::to_string(ranks) + " ranks").c_str() : "",
                      megabytes(estimated_output_bytes(s, in)).c_str());
     ProgressPrinter printer(quiet, "simulations");

@@ -1,5 +1,7 @@
 #include "area_months.hpp"
 
+#include "flexibility_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -13,12 +15,14 @@ std::vector<FlexPoint> flexibility_with_interval(const Scenario& s, const AreaPr
                                                  std::size_t area, std::size_t month,
                                                  const DirectionKind& direction,
                                                  const Interval& interval) {
-    std::vector<FlexPoint> points = window_flexibility(margin_mw(full, area, month, direction),
-                                                       s.windows_min, s.start_step_min);
+    std::vector<FlexPoint> points =
+        window_flexibility(margin_mw(full, area, month, direction), s.flexibility().windows_min,
+                           s.flexibility().start_step_min);
     std::vector<std::vector<FlexPoint>> replica_points;
     for (const AreaProfiles& p : replicas)
         replica_points.push_back(window_flexibility(margin_mw(p, area, month, direction),
-                                                    s.windows_min, s.start_step_min));
+                                                    s.flexibility().windows_min,
+                                                    s.flexibility().start_step_min));
     for (std::size_t i = 0; i < points.size(); ++i) {
         std::vector<double> raw;
         for (const auto& rp : replica_points) raw.push_back(rp[i].raw_min_mw);
@@ -39,7 +43,7 @@ std::vector<AreaMonth> area_months(const Scenario& s, const AreaProfiles& full,
     std::vector<AreaMonth> out;
     for (std::size_t a = 0; a < full.areas(); ++a)
         for (std::size_t mi = 0; mi < full.months(); ++mi) {
-            AreaMonth am{a, s.months[mi], {}, {}, {}};
+            AreaMonth am{a, s.run().months[mi], {}, {}, {}};
             for (int k = 0; k < OPERATING_CONDITIONS; ++k) {
                 const std::span<const double> profile = full(a, mi, k);
                 am.profile_mw[k].assign(profile.begin(), profile.end());

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "condition_kinds.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 
@@ -28,7 +30,8 @@ struct TypeWeights {
 TypeWeights type_weights(const Scenario& s, const Inputs& in, const SubaggregateType& type,
                          double nominal_mw) {
     const EwhClass& c = in.classes[type.ewh_class];
-    return {nominal_mw / (c.power_w * 1e-6), s.water_density * c.capacity_l * s.water_specific_heat,
+    return {nominal_mw / (c.power_w * 1e-6),
+            s.water().water_density * c.capacity_l * s.water().water_specific_heat,
             1.0 / c.shell_resistance_c_per_w};
 }
 
@@ -179,11 +182,11 @@ std::vector<AreaBattery> area_batteries(const Scenario& s, const Inputs& in,
                                         const std::vector<HeaterSample>& replicas,
                                         const Interval& interval) {
     std::vector<AreaBattery> out;
-    for (std::size_t a = 0; a < s.areas.size(); ++a)
-        for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
+    for (std::size_t a = 0; a < s.run().areas.size(); ++a)
+        for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
             AreaBattery ab{};
             ab.area = a;
-            ab.month = s.months[mi];
+            ab.month = s.run().months[mi];
             ab.value = identify_battery(s, in, types, nominal_mw, full, a, mi);
             ab.refined = refine_battery(s, in, types, nominal_mw, full, a, mi, ab.value);
             std::vector<Battery> parts, refined_parts;

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -24,12 +25,12 @@ std::vector<DispatchUnit> dispatch_units(const Scenario& s,
     std::map<int, std::vector<std::size_t>> by_start;  // start -> spec indices, in spec order
     for (std::size_t i = 0; i < specs.size(); ++i) by_start[specs[i].start_min].push_back(i);
     std::vector<DispatchUnit> units;
-    for (std::size_t mi = 0; mi < s.months.size(); ++mi)
-        for (int day = 0; day < s.measured_days; ++day)
+    for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)
+        for (int day = 0; day < s.run().measured_days; ++day)
             for (const auto& [start, indices] : by_start) {
                 std::int64_t cost = 0;
                 for (std::size_t i : indices) cost += dispatch_cost(specs[i]);
-                for (std::size_t a = 0; a < s.areas.size(); ++a)
+                for (std::size_t a = 0; a < s.run().areas.size(); ++a)
                     units.push_back({mi, day, start, a, indices, cost});
             }
     return units;

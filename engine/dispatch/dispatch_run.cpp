@@ -16,9 +16,11 @@
 #include "dispatch_codec.hpp"
 #include "dispatch_pass.hpp"
 #include "event_results.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "type_fleet.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -133,16 +135,16 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
                             std::size_t area, std::size_t mi, const DispatchSpec& spec,
                             double known_failing, double& failing_out) {
     const Scenario& s = c.scenario;
-    const int replicas = replicas_used(s);
-    const std::vector<long> replica_n = replica_heaters(s.heaters, replicas);
+    const int replicas = replicas_used(s.run());
+    const std::vector<long> replica_n = replica_heaters(s.run().heaters, replicas);
     const int sign = direction_kind(spec.direction).sign;
-    const ControlledFleet whole = area_fleet(c, m, area, mi, -1, s.heaters);
+    const ControlledFleet whole = area_fleet(c, m, area, mi, -1, s.run().heaters);
     const std::vector<double> base = fleet_power_series(whole, c, area, st.base, -1, st.length);
     PassPlan plan{sign, spec.window_min, spec.window_min, spec.rebound_cap, base, c.cancel};
 
     DispatchResult r;
     r.area = area;
-    r.month = s.months[mi];
+    r.month = s.run().months[mi];
     r.spec = spec;
     const Bracket firm =
         firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel);
@@ -220,7 +222,7 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
 
 MonthFleets month_fleets(const DispatchContext& c, std::size_t mi, int day) {
     const Scenario& s = c.scenario;
-    const int month = s.months[mi];
+    const int month = s.run().months[mi];
     MonthFleets m;
     for (const SubaggregateType& type : c.types) {
         const EwhClass& cls = c.inputs.classes[type.ewh_class];
@@ -255,7 +257,8 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
         const double weight = nominal / double(heaters);
         const double heater_mw = cls.power_w * 1e-6;
         // rho V S_w in J/degC per real heater, as MWh/degC for the heaters one stands for.
-        const double capacity_j_c = s.water_density * cls.capacity_l * s.water_specific_heat;
+        const double capacity_j_c =
+            s.water().water_density * cls.capacity_l * s.water().water_specific_heat;
         const SwitchLimits limits = switch_limits(s, sp);
         f.types.push_back({&m.fleets[t], weight, heater_mw,
                            weight / heater_mw * capacity_j_c / 3.6e9, limits.theta_max,
@@ -293,7 +296,7 @@ std::vector<DispatchResult> rank_dispatches(const DispatchContext& c,
                                             const std::vector<DispatchSpec>& specs,
                                             const std::vector<DispatchUnit>& units,
                                             const std::vector<int>& owners) {
-    const int replicas = replicas_used(c.scenario);
+    const int replicas = replicas_used(c.scenario.run());
     int total = 0;
     for (std::size_t u = 0; u < units.size(); ++u)
         if (owners[u] == c.rank) total += int(units[u].specs.size());
@@ -355,8 +358,8 @@ std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
     // The units in the standalone order, each rank's results taken in turn: every slot sees
     // its measured days in order and keeps the first day of the smallest firm MW, as a
     // single process does.
-    const std::size_t months = s.months.size();
-    std::vector<DispatchResult> out(s.areas.size() * months * specs.size());
+    const std::size_t months = s.run().months.size();
+    std::vector<DispatchResult> out(s.run().areas.size() * months * specs.size());
     std::vector<bool> filled(out.size(), false);
     std::vector<std::size_t> next(results.size(), 0);
     for (std::size_t ui = 0; ui < units.size(); ++ui) {
@@ -368,16 +371,16 @@ std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
                                        std::to_string(results[rank].size()) +
                                        " dispatch results, fewer than its units hold");
             DispatchResult& r = results[rank][next[rank]++];
-            if (r.area != u.area || r.month != s.months[u.month_index] || r.measured_day != u.day ||
-                !(r.spec == specs[i]))
+            if (r.area != u.area || r.month != s.run().months[u.month_index] ||
+                r.measured_day != u.day || !(r.spec == specs[i]))
                 throw std::logic_error(
                     "run_dispatches: rank " + std::to_string(rank) + " result " +
                     std::to_string(next[rank] - 1) + " is area " + std::to_string(r.area) +
                     ", month " + std::to_string(r.month) + ", day " +
                     std::to_string(r.measured_day) + ", start " + std::to_string(r.spec.start_min) +
                     "; expected area " + std::to_string(u.area) + ", month " +
-                    std::to_string(s.months[u.month_index]) + ", day " + std::to_string(u.day) +
-                    ", start " + std::to_string(u.start_min));
+                    std::to_string(s.run().months[u.month_index]) + ", day " +
+                    std::to_string(u.day) + ", start " + std::to_string(u.start_min));
             const std::size_t index = (u.area * months + u.month_index) * specs.size() + i;
             if (!filled[index] || r.firm_mw < out[index].firm_mw) out[index] = std::move(r);
             filled[index] = true;

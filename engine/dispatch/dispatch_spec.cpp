@@ -11,7 +11,7 @@ namespace ewhflex {
 std::vector<DispatchSpec> scenario_dispatches(const DispatchTable& s,
                                               const std::vector<Product>& products) {
     std::vector<DispatchSpec> out;
-    if (!s.dispatch) return out;
+    if (!s.present) return out;
     for (const std::string& d : s.dispatch_directions)
         for (int start : s.dispatch_starts())
             for (int window : s.dispatch_windows_min)

@@ -9,11 +9,17 @@
 #include <string_view>
 
 #include "csv_table.hpp"
+#include "data_table.hpp"
+#include "demand_table.hpp"
+#include "dispatch_table.hpp"
 #include "draw_model.hpp"
 #include "input_error.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "sha256.hpp"
 #include "suggest.hpp"
+#include "thermal_table.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -188,11 +194,11 @@ Inputs read_inputs(const Scenario& s) {
         in.checksums.push_back({role, p.string(), t.sha256()});
         return t;
     };
-    in.classes = load_classes(read("classes", s.classes_csv));
-    load_areas(read("areas", s.areas_csv), in);
-    load_ambient(read("ambient", s.ambient_csv), in);
-    load_cold_water(read("cold_water", s.cold_water_csv), in);
-    load_hot_water(read("hot_water_share", s.hot_water_share_csv), in);
+    in.classes = load_classes(read("classes", s.data().classes_csv));
+    load_areas(read("areas", s.data().areas_csv), in);
+    load_ambient(read("ambient", s.data().ambient_csv), in);
+    load_cold_water(read("cold_water", s.data().cold_water_csv), in);
+    load_hot_water(read("hot_water_share", s.data().hot_water_share_csv), in);
     in.products = scenario_products(s);
     for (const Product& p : in.products)
         in.checksums.push_back({"product", p.file.string(), sha256_file_hex(p.file)});
@@ -202,51 +208,53 @@ Inputs read_inputs(const Scenario& s) {
 std::string inputs_key(const Scenario& s) {
     // scenario_products() resolves a product's name against the scenario's folder (or the
     // data folder, the same for the whole process).
-    const std::string products = s.dispatch ? fmt::format("{}\n{}", s.file.parent_path().string(),
-                                                          fmt::join(s.dispatch_products, "\n"))
-                                            : std::string();
-    return fmt::format("{}\n{}\n{}\n{}\n{}\n{}", s.classes_csv.string(), s.areas_csv.string(),
-                       s.ambient_csv.string(), s.cold_water_csv.string(),
-                       s.hot_water_share_csv.string(), products);
+    const std::string products = s.dispatch().present
+                                     ? fmt::format("{}\n{}", s.file.parent_path().string(),
+                                                   fmt::join(s.dispatch().dispatch_products, "\n"))
+                                     : std::string();
+    return fmt::format("{}\n{}\n{}\n{}\n{}\n{}", s.data().classes_csv.string(),
+                       s.data().areas_csv.string(), s.data().ambient_csv.string(),
+                       s.data().cold_water_csv.string(), s.data().hot_water_share_csv.string(),
+                       products);
 }
 
 void check_inputs(const Scenario& s, const Inputs& in) {
     std::vector<std::string> area_names;
     for (const Area& a : in.areas) area_names.push_back(a.name);
-    for (const std::string& name : s.areas) {
+    for (const std::string& name : s.run().areas) {
         const auto it = std::find(area_names.begin(), area_names.end(), name);
         if (it == area_names.end())
             throw InputError(s.source_of("run.areas").where, s.source_of("run.areas").line, 0,
                              "unknown area " + quote_value(name) + did_you_mean(name, area_names) +
-                                 "; expected an area of " + printable(s.areas_csv.string()) +
+                                 "; expected an area of " + printable(s.data().areas_csv.string()) +
                                  known_areas_hint(name, area_names),
                              "run.areas");
         const Area& a = in.area(name);
         for (std::size_t z = 0; z < in.zones.size(); ++z)
             if (a.zone_percent[z] > 0.0 && !in.ambient_c.contains(in.zones[z]))
-                throw InputError(s.ambient_csv.string(), 0, 0,
+                throw InputError(s.data().ambient_csv.string(), 0, 0,
                                  "no ambient temperatures for zone " + quote_value(in.zones[z]) +
                                      ", which area " + quote_value(name) + " uses");
     }
     // Physical guards (docs/model.md §13): the mixing rule (6) needs T_o < T* < T_max.
-    for (int month : s.months) {
+    for (int month : s.run().months) {
         const double cold = in.cold_water_c[month - 1];
-        if (cold >= s.desired_temp_c)
-            throw InputError(s.cold_water_csv.string(), in.cold_water_line[month - 1], 0,
+        if (cold >= s.thermal().desired_temp_c)
+            throw InputError(s.data().cold_water_csv.string(), in.cold_water_line[month - 1], 0,
                              fmt::format("cold water of month {} is {} degC, at or above T* = {} "
                                          "degC: users would need no hot water; expected T_o < T*",
-                                         month, cold, s.desired_temp_c));
+                                         month, cold, s.thermal().desired_temp_c));
     }
     // Explicit Euler with t_s = 60 s drains at most w_max/V of the tank per minute per draw;
     // at or above 1 the step overshoots T_o and the model stops making sense.
     for (const EwhClass& c : in.classes) {
-        if (s.draw_max_flow_lpm * s.step_s / 60.0 >= c.capacity_l)
+        if (s.demand().draw_max_flow_lpm * s.water().step_s / 60.0 >= c.capacity_l)
             throw InputError(
-                s.classes_csv.string(), c.line, 0,
+                s.data().classes_csv.string(), c.line, 0,
                 fmt::format("class {} ({} l): a draw of {} l/min replaces the whole tank within "
                             "one minute, so the one-minute Euler step overshoots the cold-water "
                             "temperature; expected capacity_l > demand.draw_flow_lpm[1]",
-                            quote_value(c.name), c.capacity_l, s.draw_max_flow_lpm));
+                            quote_value(c.name), c.capacity_l, s.demand().draw_max_flow_lpm));
     }
     // eq. (5) must stay within the draw slots of the random streams; checked here, with the
     // other input checks, rather than when the simulation starts.

@@ -8,6 +8,7 @@
 
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
+#include "dispatch_table.hpp"
 #include "input_error.hpp"
 #include "scenario.hpp"
 #include "scenario_toml.hpp"
@@ -194,9 +195,9 @@ Product load_product(const std::filesystem::path& file) {
 
 std::vector<Product> scenario_products(const Scenario& s) {
     std::vector<Product> out;
-    if (!s.dispatch) return out;
+    if (!s.dispatch().present) return out;
     const std::filesystem::path dir = s.file.parent_path().empty() ? "." : s.file.parent_path();
-    for (const std::string& name : s.dispatch_products) {
+    for (const std::string& name : s.dispatch().dispatch_products) {
         const bool preset = name.find('/') == std::string::npos && !name.ends_with(".toml");
         const std::filesystem::path file =
             preset ? data_dir().path / "products" / (name + ".toml") : dir / name;

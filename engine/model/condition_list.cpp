@@ -1,5 +1,7 @@
 #include "condition_list.hpp"
 
+#include "activation_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -9,8 +11,8 @@ TypeConditions condition_list(const Scenario& s, const Inputs& in, const Subaggr
                               const std::vector<EventSpec>& events) {
     TypeConditions tc{{type.type_id, {}, {}}, {}};
     const EwhClass& c = in.classes[type.ewh_class];
-    for (std::size_t mi = 0; mi < s.months.size(); ++mi) {
-        const int month = s.months[mi];
+    for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
+        const int month = s.run().months[mi];
         const SetPoints& sp = set_points.at(type.ewh_class, mi);
         const HourlyProfile& ambient = in.ambient_c.at(in.zones[type.zone])[month - 1];
         const double cold = in.cold_water_c[month - 1];
@@ -32,8 +34,8 @@ TypeConditions condition_list(const Scenario& s, const Inputs& in, const Subaggr
                                                   tc.stepped(mi, direction_kind(e.direction).held),
                                                   e.start_min, e.window_min, e.length_min()});
     }
-    tc.setup.activation.ramp_min = s.activation_ramp_min;
-    tc.setup.activation.release_min = s.activation_release_min;
+    tc.setup.activation.ramp_min = s.activation().activation_ramp_min;
+    tc.setup.activation.release_min = s.activation().activation_release_min;
     return tc;
 }
 

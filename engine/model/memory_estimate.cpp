@@ -9,8 +9,12 @@
 #include <sstream>
 
 #include "activation.hpp"
+#include "activation_table.hpp"
 #include "condition_kinds.hpp"
+#include "demand_table.hpp"
+#include "dispatch_table.hpp"
 #include "input_error.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "type_fleet.hpp"
@@ -26,7 +30,7 @@ constexpr std::uint64_t PER_THREAD_BYTES = 4ull << 20;
 
 // In double: the product of a few counts read from files must not wrap around.
 double conditions(const Scenario& s) {
-    return double(s.months.size()) * OPERATING_CONDITIONS;
+    return double(s.run().months.size()) * OPERATING_CONDITIONS;
 }
 
 double types(const Inputs& in) {
@@ -36,10 +40,10 @@ double types(const Inputs& in) {
 // One type's event tallies, every replica and month: two int64 counts per event minute.
 double event_tally_bytes(const Scenario& s) {
     double minutes = 0.0;
-    for (const EventSpec& e : scenario_events(s)) minutes += e.length_min();
-    return double(replicas_used(s)) * double(s.months.size()) *
+    for (const EventSpec& e : scenario_events(s.activation())) minutes += e.length_min();
+    return double(replicas_used(s.run())) * double(s.run().months.size()) *
            (minutes * 2 * sizeof(std::int64_t) +
-            double(scenario_events(s).size()) * sizeof(EventTally));
+            double(scenario_events(s.activation()).size()) * sizeof(EventTally));
 }
 
 // The event tallies alive while `in_flight` types run on `threads` threads: each type's
@@ -60,7 +64,7 @@ std::optional<std::uint64_t> read_number(const std::filesystem::path& file) {
 // counts of each month's base (docs/model.md §22).
 double tally_bytes(const Scenario& s) {
     return conditions(s) * double(sizeof(ConditionTally)) +
-           double(s.months.size()) * double(sizeof(BatteryTally));
+           double(s.run().months.size()) * double(sizeof(BatteryTally));
 }
 
 std::uint64_t saturated(double bytes) {
@@ -70,7 +74,7 @@ std::uint64_t saturated(double bytes) {
 }  // namespace
 
 std::uint64_t estimated_cached_bytes(const Scenario& s, const Inputs& in) {
-    const double replicas = replicas_used(s);
+    const double replicas = replicas_used(s.run());
     return saturated(types(in) * ((replicas + 1) * tally_bytes(s) + event_tally_bytes(s)));
 }
 
@@ -95,7 +99,7 @@ int event_types_in_flight(const Scenario& s, const Inputs& in, int threads) {
 }
 
 MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int threads) {
-    const double replicas = replicas_used(s);
+    const double replicas = replicas_used(s.run());
     const double p = threads;
     MemoryEstimate e;
     e.parts.push_back({fmt::format("the program and its {} threads", threads), "fewer --threads",
@@ -104,40 +108,43 @@ MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int thre
     // simulated (<= threads), each worker's own replica tallies.
     e.parts.push_back({fmt::format("the tallies of {} types (zones x classes) x {} months x {} "
                                    "replica sets",
-                                   types(in), s.months.size(), replicas + 1),
+                                   types(in), s.run().months.size(), replicas + 1),
                        "fewer run.replicas, months, zones or classes",
                        (replicas + 1) * tally_bytes(s) * (2 * types(in) + 2 * p)});
     // The area profiles of the full sample and the replicas, 1440 doubles per (area, month,
     // condition).
-    e.parts.push_back({fmt::format("the profiles of {} areas x {} months x {} replica sets",
-                                   s.areas.size(), s.months.size(), replicas + 1),
-                       "fewer run.areas, months or run.replicas",
-                       (replicas + 1) * double(s.areas.size()) * conditions(s) * 1440 * 8 * 2});
+    e.parts.push_back(
+        {fmt::format("the profiles of {} areas x {} months x {} replica sets", s.run().areas.size(),
+                     s.run().months.size(), replicas + 1),
+         "fewer run.areas, months or run.replicas",
+         (replicas + 1) * double(s.run().areas.size()) * conditions(s) * 1440 * 8 * 2});
     // Events: the tallies of the types in flight, and the area sums in double (full sample,
     // base and event, and a deviation per replica).
-    if (s.activation)
+    if (s.activation().present)
         e.parts.push_back(
             {fmt::format("the event tallies of {} events x {} months x {} replicas",
-                         scenario_events(s).size(), s.months.size(), replicas),
+                         scenario_events(s.activation()).size(), s.run().months.size(), replicas),
              "fewer events (activation.start_min or a larger activation.start_step_min, "
              "activation.windows_min, activation.directions), run.replicas or months",
              events_in_flight_bytes(s, event_types_in_flight(s, in, threads), threads) +
-                 double(s.areas.size()) * event_tally_bytes(s) * (replicas + 2) / (2 * replicas)});
+                 double(s.run().areas.size()) * event_tally_bytes(s) * (replicas + 2) /
+                     (2 * replicas)});
     // Dispatches: one month's fleets of every type (households, base states and the sparse
     // flows of two days: a heater draws in about daily_volume / mean flow minutes a day), and
     // the states of the candidates of a pass over the largest area (docs/model.md §20).
-    if (s.dispatch) {
+    if (s.dispatch().present) {
         const double draw_minutes =
-            s.daily_volume_l / (0.5 * (s.draw_min_flow_lpm + s.draw_max_flow_lpm)) +
-            s.draw_max_duration_min;
+            s.demand().daily_volume_l /
+                (0.5 * (s.demand().draw_min_flow_lpm + s.demand().draw_max_flow_lpm)) +
+            s.demand().draw_max_duration_min;
         const double per_heater =
             double(sizeof(FleetBlock)) / kernels::BLOCK_HEATERS +
             2 * draw_minutes * double(sizeof(SparseFlow)) +
             8 * double(sizeof(kernels::ThermalBlock)) / kernels::BLOCK_HEATERS;
-        e.parts.push_back(
-            {fmt::format("the dispatch fleets of {} types x {} heaters", types(in), s.heaters),
-             "fewer run.heaters, zones or classes",
-             double(types(in)) * double(s.heaters) * per_heater});
+        e.parts.push_back({fmt::format("the dispatch fleets of {} types x {} heaters", types(in),
+                                       s.run().heaters),
+                           "fewer run.heaters, zones or classes",
+                           double(types(in)) * double(s.run().heaters) * per_heater});
     }
     return e;
 }

@@ -9,6 +9,7 @@
 
 #include "memory_estimate.hpp"
 #include "rank_tallies.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "type_simulation.hpp"
 #include "work_split.hpp"
@@ -17,8 +18,8 @@ namespace ewhflex {
 
 RunTallies run_simulations(const Scenario& s, const Inputs& in, const SimulationJobs& jobs) {
     const std::size_t types = jobs.types.size();
-    const std::size_t months = s.months.size();
-    const int replicas = replicas_used(s);
+    const std::size_t months = s.run().months.size();
+    const int replicas = replicas_used(s.run());
     const bool events = !jobs.events.empty();
     RunTallies out{
         ConditionTallies(types, months),
@@ -26,8 +27,8 @@ RunTallies run_simulations(const Scenario& s, const Inputs& in, const Simulation
     // With events every rank runs a share of every type, in type order, so that the types'
     // event tallies can be summed one type at a time (work_split.hpp).
     const std::vector<Piece> pieces =
-        events ? rank_pieces_of_every_type(types, heater_blocks(s), jobs.rank, jobs.ranks)
-               : rank_pieces(types, heater_blocks(s), jobs.rank, jobs.ranks);
+        events ? rank_pieces_of_every_type(types, heater_blocks(s.run()), jobs.rank, jobs.ranks)
+               : rank_pieces(types, heater_blocks(s.run()), jobs.rank, jobs.ranks);
     SimulationCache* cache = jobs.ranks == 1 ? jobs.cache : nullptr;  // pieces are whole types
     // Without events every piece runs at once. A type's event tallies are large (events x
     // minutes x replicas), so with events the pieces run in waves of as many as memory allows

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "activation_table.hpp"
 #include "scenario.hpp"
 #include "scenario_params.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 
@@ -35,12 +37,12 @@ std::string parameters_key(const Scenario& s, const Inputs& in, bool simulation_
                 if (c.role == p.key) value = c.sha256;
         key += p.name() + "=" + value + " ";
     }
-    return key +
-           fmt::format("step_s={} Sw={} rho={}", s.step_s, s.water_specific_heat, s.water_density);
+    return key + fmt::format("step_s={} Sw={} rho={}", s.water().step_s,
+                             s.water().water_specific_heat, s.water().water_density);
 }
 
 std::string simulation_key(const Scenario& s, const Inputs& in) {
-    return parameters_key(s, in, true) + (s.activation ? " events" : " no-events");
+    return parameters_key(s, in, true) + (s.activation().present ? " events" : " no-events");
 }
 
 std::string type_key(const Scenario& s, const Inputs& in, const SubaggregateType& type) {

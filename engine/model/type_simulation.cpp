@@ -1,6 +1,7 @@
 #include "type_simulation.hpp"
 
 #include "condition_list.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -11,7 +12,7 @@ TypeTallies simulate_type(const Scenario& s, const Inputs& in, const Subaggregat
                           const std::atomic<bool>* cancel) {
     const TypeConditions tc = condition_list(s, in, type, set_points, events);
     SimulationResult result = simulate(s, draws, tc.setup, kernel, blocks, cancel);
-    const std::size_t months = s.months.size();
+    const std::size_t months = s.run().months.size();
     TypeTallies out{
         ConditionTallies(1, months),
         std::vector<ConditionTallies>(result.replica.replicas(), ConditionTallies(1, months)),

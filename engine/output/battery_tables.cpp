@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "condition_kinds.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "table_columns.hpp"
 
@@ -30,7 +31,7 @@ struct BatteryRow {
 const Columns<BatteryRow>& battery_columns() {
     using R = BatteryRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.b.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.b.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.b.month; }),
         key_integer<R>("hour", "h", [](const R& r) { return r.hour; }),
         fixed6<R>("p_base_mw", "MW", [](const R& r) { return r.value().p_base_mw; }),
@@ -115,7 +116,7 @@ struct CheckRow {
 const Columns<CheckRow>& check_columns() {
     using R = CheckRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.month; }),
         key_label<R>("direction",
                      [](const R& r) { return DIRECTION_KINDS[std::size_t(r.direction)].name; }),

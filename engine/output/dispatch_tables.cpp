@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "condition_kinds.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "table_columns.hpp"
 
@@ -32,7 +33,7 @@ struct ProductRow {
 template <class R>
 Columns<R> dispatch_key_columns() {
     return {
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.d.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.d.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.d.month; }),
         key_label<R>("direction",
                      [](const R& r) { return direction_kind(r.d.spec.direction).name; }),
@@ -106,7 +107,7 @@ const Columns<DispatchMinuteRow>& dispatch_minute_columns() {
 const Columns<ProductRow>& product_columns() {
     using R = ProductRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.p.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.p.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.p.month; }),
         key_label<R>("product", [](const R& r) { return r.in.products[r.p.product].name; }),
         key_label<R>("direction", [](const R& r) { return direction_kind(r.p.direction).name; }),

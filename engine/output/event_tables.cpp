@@ -1,6 +1,7 @@
 #include "event_tables.hpp"
 
 #include "condition_kinds.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "table_columns.hpp"
 
@@ -23,7 +24,7 @@ struct EventMinuteRow {
 template <class R>
 Columns<R> event_key_columns() {
     return {
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.e.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.e.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.e.month; }),
         key_label<R>("direction",
                      [](const R& r) { return direction_kind(r.e.spec.direction).name; }),

@@ -4,10 +4,14 @@
 
 #include <stdexcept>
 
+#include "activation_table.hpp"
 #include "battery_tables.hpp"
 #include "condition_kinds.hpp"
+#include "dispatch_table.hpp"
 #include "dispatch_tables.hpp"
 #include "event_tables.hpp"
+#include "flexibility_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "table_columns.hpp"
 
@@ -15,28 +19,28 @@ namespace ewhflex {
 namespace {
 
 std::uint64_t area_months(const Scenario& s) {
-    return std::uint64_t(s.areas.size()) * s.months.size();
+    return std::uint64_t(s.run().areas.size()) * s.run().months.size();
 }
 
 bool has_events(const Scenario& s) {
-    return s.activation;
+    return s.activation().present;
 }
 
 std::uint64_t events_per_area_month(const Scenario& s) {
-    return s.activation_directions.size() * s.activation_starts().size() *
-           s.activation_windows_min.size();
+    return s.activation().activation_directions.size() * s.activation().activation_starts().size() *
+           s.activation().activation_windows_min.size();
 }
 
 bool has_dispatch(const Scenario& s) {
-    return s.dispatch;
+    return s.dispatch().present;
 }
 
 // Dispatches per area and month: the [dispatch] grid plus the products' (the products are
 // not read here, so their starts are estimated from their count: one a quarter-hour at most).
 std::uint64_t dispatches_per_area_month(const Scenario& s) {
-    return s.dispatch_directions.size() * s.dispatch_starts().size() *
-               s.dispatch_windows_min.size() +
-           s.dispatch_products.size() * 2 * 96;
+    return s.dispatch().dispatch_directions.size() * s.dispatch().dispatch_starts().size() *
+               s.dispatch().dispatch_windows_min.size() +
+           s.dispatch().dispatch_products.size() * 2 * 96;
 }
 
 }  // namespace
@@ -54,8 +58,8 @@ const std::vector<OutputTable>& output_tables() {
          "`flex_lo_mw` … `flex_hi_mw` its 95 % interval",
          true, [](const TableContext& c) { return flexibility_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
-             return area_months(s) * DIRECTION_KINDS.size() * s.windows_min.size() *
-                    std::uint64_t(1440 / s.start_step_min);
+             return area_months(s) * DIRECTION_KINDS.size() * s.flexibility().windows_min.size() *
+                    std::uint64_t(1440 / s.flexibility().start_step_min);
          },
          95},
         {"subaggregates.csv", subaggregates_column_infos(),
@@ -101,10 +105,10 @@ const std::vector<OutputTable>& output_tables() {
          true, [](const TableContext& c) { return activation_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
              std::uint64_t minutes = 0;
-             for (int w : s.activation_windows_min)
-                 minutes += std::uint64_t(w + s.activation_horizon_min);
-             return area_months(s) * s.activation_directions.size() * s.activation_starts().size() *
-                    minutes;
+             for (int w : s.activation().activation_windows_min)
+                 minutes += std::uint64_t(w + s.activation().activation_horizon_min);
+             return area_months(s) * s.activation().activation_directions.size() *
+                    s.activation().activation_starts().size() * minutes;
          },
          70, has_events},
         {"dispatch.csv", dispatch_column_infos(),
@@ -124,11 +128,11 @@ const std::vector<OutputTable>& output_tables() {
          true, [](const TableContext& c) { return dispatch_minute_rows(c.scenario, c.run); },
          [](const Scenario& s, const Inputs&) {
              std::uint64_t minutes = 0;
-             for (int w : s.dispatch_windows_min)
-                 minutes += std::uint64_t(w + s.dispatch_horizon_min);
-             return area_months(s) *
-                    (s.dispatch_directions.size() * s.dispatch_starts().size() * minutes +
-                     s.dispatch_products.size() * 2 * 96 * 1440);
+             for (int w : s.dispatch().dispatch_windows_min)
+                 minutes += std::uint64_t(w + s.dispatch().dispatch_horizon_min);
+             return area_months(s) * (s.dispatch().dispatch_directions.size() *
+                                          s.dispatch().dispatch_starts().size() * minutes +
+                                      s.dispatch().dispatch_products.size() * 2 * 96 * 1440);
          },
          75, has_dispatch},
         {"battery_check.csv", battery_check_column_infos(),
@@ -146,7 +150,7 @@ const std::vector<OutputTable>& output_tables() {
          "minimum), the binding start and criterion",
          true, [](const TableContext& c) { return product_rows(c.scenario, c.inputs, c.run); },
          [](const Scenario& s, const Inputs&) {
-             return area_months(s) * s.dispatch_products.size() * 2;
+             return area_months(s) * s.dispatch().dispatch_products.size() * 2;
          },
          80, has_dispatch},
     };

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "flexibility_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "scenario_params.hpp"
 #include "sha256.hpp"
 #include "table_columns.hpp"
+#include "water_constants.hpp"
 
 namespace ewhflex {
 namespace {
@@ -30,7 +33,7 @@ struct ProfileRow {
 const Columns<ProfileRow>& profile_columns() {
     using R = ProfileRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.am.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
         key_integer<R>("minute", "min", [](const R& r) { return r.minute; }),
         fixed6<R>("base_mw", "MW", [](const R& r) { return r.am.profile_mw[BASE][r.minute]; }),
@@ -54,7 +57,7 @@ struct FlexRow {
 const Columns<FlexRow>& flexibility_columns() {
     using R = FlexRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.am.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
         key_label<R>("direction", [](const R& r) { return r.d.name; }),
         key_integer<R>("window_min", "min", [](const R& r) { return r.p.window_min; }),
@@ -90,18 +93,18 @@ const Columns<SubaggregateRow>& subaggregate_columns() {
         return fixed<R>(name, "degC", 4, get);
     };
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.area]; }),
         key_label<R>("zone", [](const R& r) { return r.in.zones[r.r.types[r.type].zone]; }),
         key_label<R>("class",
                      [](const R& r) { return r.in.classes[r.r.types[r.type].ewh_class].name; }),
-        key_integer<R>("month", "", [](const R& r) { return r.s.months[r.month_index]; }),
+        key_integer<R>("month", "", [](const R& r) { return r.s.run().months[r.month_index]; }),
         fixed6<R>("nominal_mw", "MW", [](const R& r) { return r.nominal_mw; }),
         celsius4("t0min_c", [](const R& r) { return r.set_points().t0min_c; }),
         celsius4("tsp_min_unclamped_c", [](const R& r) { return r.set_points().min_unclamped_c; }),
         celsius4("tsp_min_c", [](const R& r) { return r.set_points().min_c; }),
-        fixed6<R>("duty_base", "1", [](const R& r) { return mean_duty(r.tally(BASE), r.s); }),
-        fixed6<R>("duty_max", "1", [](const R& r) { return mean_duty(r.tally(MAX), r.s); }),
-        fixed6<R>("duty_min", "1", [](const R& r) { return mean_duty(r.tally(MIN), r.s); }),
+        fixed6<R>("duty_base", "1", [](const R& r) { return mean_duty(r.tally(BASE), r.s.run()); }),
+        fixed6<R>("duty_max", "1", [](const R& r) { return mean_duty(r.tally(MAX), r.s.run()); }),
+        fixed6<R>("duty_min", "1", [](const R& r) { return mean_duty(r.tally(MIN), r.s.run()); }),
         fixed6<R>("cold_share_base", "1", [](const R& r) { return cold_share(r.tally(BASE)); }),
         fixed6<R>("cold_share_max", "1", [](const R& r) { return cold_share(r.tally(MAX)); }),
         fixed6<R>("cold_share_min", "1", [](const R& r) { return cold_share(r.tally(MIN)); }),
@@ -120,7 +123,7 @@ struct EnergyRow {
 const Columns<EnergyRow>& energy_columns() {
     using R = EnergyRow;
     static const Columns<R> columns{
-        key_label<R>("area", [](const R& r) { return r.s.areas[r.am.area]; }),
+        key_label<R>("area", [](const R& r) { return r.s.run().areas[r.am.area]; }),
         key_integer<R>("month", "", [](const R& r) { return r.am.month; }),
         key_label<R>("operating_condition",
                      [](const R& r) { return CONDITION_KINDS[std::size_t(r.condition)].name; }),
@@ -164,11 +167,11 @@ std::string flexibility_rows(const Scenario& s, const ModelRun& r) {
 
 std::string subaggregates_rows(const Scenario& s, const Inputs& in, const ModelRun& r) {
     std::string out;
-    for (std::size_t a = 0; a < s.areas.size(); ++a)
+    for (std::size_t a = 0; a < s.run().areas.size(); ++a)
         for (std::size_t t = 0; t < r.types.size(); ++t) {
             const double nominal = r.nominal_mw(Eigen::Index(a), Eigen::Index(t));
             if (nominal <= 0.0) continue;  // the area has no heaters of this zone
-            for (std::size_t mi = 0; mi < s.months.size(); ++mi)
+            for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)
                 append_row(out, subaggregate_columns(),
                            SubaggregateRow{s, in, r, a, t, mi, nominal});
         }
@@ -179,7 +182,8 @@ std::string energy_rows(const Scenario& s, const Inputs& in, const ModelRun& r) 
     std::string out;
     for (const AreaMonth& am : r.area_months) {
         const std::size_t mi =
-            std::size_t(std::find(s.months.begin(), s.months.end(), am.month) - s.months.begin());
+            std::size_t(std::find(s.run().months.begin(), s.run().months.end(), am.month) -
+                        s.run().months.begin());
         for (int oc = 0; oc < OPERATING_CONDITIONS; ++oc) {
             double energy_mwh = 0.0;
             for (double p : am.profile_mw[oc]) energy_mwh += p / 60.0;
@@ -206,9 +210,9 @@ std::string resolved_parameters_json(const Scenario& s) {
     for (const ScenarioParam& p : scenario_params())
         if (scenario_holds(p, s))
             sc[p.table][p.key] = nlohmann::ordered_json::parse(param_value_json(p, s));
-    sc["constants"] = {{"step_s", s.step_s},
-                       {"water_specific_heat_j_per_kg_c", s.water_specific_heat},
-                       {"water_density_kg_per_l", s.water_density}};
+    sc["constants"] = {{"step_s", s.water().step_s},
+                       {"water_specific_heat_j_per_kg_c", s.water().water_specific_heat},
+                       {"water_density_kg_per_l", s.water().water_density}};
     // Paths that are not UTF-8 are refused when read; `replace` keeps dump() from throwing.
     return sc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
@@ -224,9 +228,9 @@ std::string run_fingerprint(const Scenario& s, const Inputs& in) {
 std::string run_json(const Scenario& s, const Inputs& in, const ModelRun& r, const RunInfo& info) {
     nlohmann::ordered_json j;
     j["version"] = EWHFLEX_VERSION;
-    j["seed"] = s.seed;
-    j["heaters"] = s.heaters;
-    j["replicas"] = replicas_used(s);
+    j["seed"] = s.run().seed;
+    j["heaters"] = s.run().heaters;
+    j["replicas"] = replicas_used(s.run());
     j["threads"] = info.threads;
     j["threads_requested"] = info.threads_requested;
     j["ranks"] = info.ranks;
@@ -268,14 +272,15 @@ std::string run_summary(const Scenario& s, const ModelRun& r) {
         mean /= kernels::MINUTES_PER_DAY;
         // Peaks for the shortest window, the most favourable case of Figs. 3-6.
         auto peak = [&](const std::vector<FlexPoint>& pts) {
-            const int shortest = *std::min_element(s.windows_min.begin(), s.windows_min.end());
+            const int shortest = *std::min_element(s.flexibility().windows_min.begin(),
+                                                   s.flexibility().windows_min.end());
             const FlexPoint* best = nullptr;
             for (const FlexPoint& p : pts)
                 if (p.window_min == shortest && (!best || p.flex_mw > best->flex_mw)) best = &p;
             return fmt::format("{:.1f} ({})", best->flex_mw, clock(best->start_min));
         };
-        out += fmt::format("{:<12} {:>5} {:>12.1f} {:>22} {:>22}\n", s.areas[am.area], am.month,
-                           mean, peak(am.flex[std::size_t(Direction::Up)]),
+        out += fmt::format("{:<12} {:>5} {:>12.1f} {:>22} {:>22}\n", s.run().areas[am.area],
+                           am.month, mean, peak(am.flex[std::size_t(Direction::Up)]),
                            peak(am.flex[std::size_t(Direction::Down)]));
     }
     return out;

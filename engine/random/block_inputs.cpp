@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "room_table.hpp"
 #include "scenario.hpp"
+#include "thermal_table.hpp"
 
 namespace ewhflex {
 
@@ -20,16 +22,18 @@ void sample_households(const Scenario& s, const BlockId& id, kernels::PhiloxBatc
         for (int i = 0; i < BLOCK_HEATERS; ++i)
             batch.push(std::uint32_t(id.first_heater + i), slot);
     batch.run(philox, id.seed, Stream::Household, id.type_id, 0);
-    const float delta = float(s.half_band_c());
+    const float delta = float(s.thermal().half_band_c());
     for (int i = 0; i < BLOCK_HEATERS; ++i) {
         // Padding lanes of a partial block get harmless values; nothing counts them.
         initial.hot_fraction[i] = 1.0f;
         if (i >= id.active_heaters) continue;
-        hh.room_min_c[i] = float(s.room_min_c.lo) +
-                           float(s.room_min_c.hi - s.room_min_c.lo) * uniform01(batch.word(i, 0));
-        hh.room_max_c[i] = float(s.room_max_c.lo) +
-                           float(s.room_max_c.hi - s.room_max_c.lo) * uniform01(batch.word(i, 1));
-        hh.cooled[i] = uniform01_double(batch.word(i, 2)) < s.cooled_share ? 1.0f : 0.0f;
+        hh.room_min_c[i] =
+            float(s.room().room_min_c.lo) +
+            float(s.room().room_min_c.hi - s.room().room_min_c.lo) * uniform01(batch.word(i, 0));
+        hh.room_max_c[i] =
+            float(s.room().room_max_c.lo) +
+            float(s.room().room_max_c.hi - s.room().room_max_c.lo) * uniform01(batch.word(i, 1));
+        hh.cooled[i] = uniform01_double(batch.word(i, 2)) < s.room().cooled_share ? 1.0f : 0.0f;
         initial.theta_c[i] = -delta + (2.0f * delta) * uniform01(batch.word(i, 3));
         initial.on[i] = float(batch.word(BLOCK_HEATERS + i, 0) >> 31);
     }

@@ -3,20 +3,21 @@
 #include <cmath>
 #include <sstream>
 
+#include "demand_table.hpp"
 #include "input_error.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
 
 DrawModel::DrawModel(const Scenario& s, const HourlyProfile& share_percent)
-    : min_duration_(s.draw_min_duration_min),
-      max_duration_(s.draw_max_duration_min),
-      min_flow_(float(s.draw_min_flow_lpm)),
-      flow_span_(float(s.draw_max_flow_lpm - s.draw_min_flow_lpm)) {
-    const double per_draw = (s.draw_min_duration_min + s.draw_max_duration_min) *
-                            (s.draw_min_flow_lpm + s.draw_max_flow_lpm) / 4.0;
+    : min_duration_(s.demand().draw_min_duration_min),
+      max_duration_(s.demand().draw_max_duration_min),
+      min_flow_(float(s.demand().draw_min_flow_lpm)),
+      flow_span_(float(s.demand().draw_max_flow_lpm - s.demand().draw_min_flow_lpm)) {
+    const double per_draw = (s.demand().draw_min_duration_min + s.demand().draw_max_duration_min) *
+                            (s.demand().draw_min_flow_lpm + s.demand().draw_max_flow_lpm) / 4.0;
     for (int h = 0; h < 24; ++h) {
-        const double lambda = s.daily_volume_l * share_percent[h] / 100.0 / per_draw;
+        const double lambda = s.demand().daily_volume_l * share_percent[h] / 100.0 / per_draw;
         mean_draws_[h] = lambda;
         // Cumulative Poisson probabilities; the tail beyond the slot budget must be negligible.
         double p = std::exp(-lambda), cumulative = 0.0;

@@ -7,7 +7,7 @@ namespace ewhflex {
 
 std::vector<EventSpec> scenario_events(const ActivationTable& s) {
     std::vector<EventSpec> events;
-    if (!s.activation) return events;
+    if (!s.present) return events;
     for (const std::string& d : s.activation_directions)
         for (int start : s.activation_starts())
             for (int window : s.activation_windows_min)

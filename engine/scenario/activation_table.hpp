@@ -9,7 +9,7 @@ namespace ewhflex {
 struct ActivationTable {
     // [activation] (docs/model.md section 19): the events are the product directions x
     // starts x windows, each run beside the base until start + window + horizon.
-    bool activation = false;  // the scenario has an [activation] table
+    bool present = false;  // the scenario has an [activation] table
     std::vector<std::string> activation_directions{"up", "down"};
     std::vector<int> activation_start_min{1020};  // minutes of the day (default 17:00)
     int activation_start_step_min = 0;            // > 0: every k minutes instead of the list

@@ -10,7 +10,7 @@ struct DispatchTable {
     // [dispatch] (docs/model.md §20-§21): bids held by the priority controller, directions x
     // starts x windows, each followed by a horizon of free (or capped) release; and the
     // products (data/products/*.toml, or files) whose qualification the run reports.
-    bool dispatch = false;  // the scenario has a [dispatch] table
+    bool present = false;  // the scenario has a [dispatch] table
     std::vector<std::string> dispatch_directions{"up", "down"};
     std::vector<int> dispatch_start_min{1080};  // minutes of the day (default 18:00)
     int dispatch_start_step_min = 0;            // > 0: every k minutes instead of the list

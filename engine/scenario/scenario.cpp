@@ -12,6 +12,7 @@
 #include "file_access.hpp"
 #include "input_error.hpp"
 #include "scenario_params.hpp"
+#include "scenario_tables.hpp"
 #include "scenario_toml.hpp"
 #include "suggest.hpp"
 #include "toml_nesting.hpp"
@@ -177,21 +178,25 @@ class Reader {
         const auto hi = static_cast<long long>(p.hi);
         std::visit(
             Overloaded{
-                [&](Field<double> m) { real(p.table, p.key, s.*m, p.lo, p.hi); },
-                [&](Field<Range> m) { range(p.table, p.key, s.*m, p.lo, p.hi); },
-                [&](IntPair m) { int_range(p.table, p.key, s.*m.lo, s.*m.hi, int(lo), int(hi)); },
+                [&](Field<double> m) { real(p.table, p.key, s.tables().*m, p.lo, p.hi); },
+                [&](Field<Range> m) { range(p.table, p.key, s.tables().*m, p.lo, p.hi); },
+                [&](IntPair m) {
+                    int_range(p.table, p.key, s.tables().*m.lo, s.tables().*m.hi, int(lo), int(hi));
+                },
                 [&](RealPair m) {
-                    Range r{s.*m.lo, s.*m.hi};
+                    Range r{s.tables().*m.lo, s.tables().*m.hi};
                     range(p.table, p.key, r, p.lo, p.hi);
-                    s.*m.lo = r.lo;
-                    s.*m.hi = r.hi;
+                    s.tables().*m.lo = r.lo;
+                    s.tables().*m.hi = r.hi;
                 },
                 [&](Field<std::vector<int>> m) {
-                    int_list(p.table, p.key, s.*m, int(lo), int(hi));
+                    int_list(p.table, p.key, s.tables().*m, int(lo), int(hi));
                 },
-                [&](Field<std::vector<std::string>> m) { string_list(p.table, p.key, s.*m); },
-                [&](Field<std::filesystem::path> m) { path(p.table, p.key, s.*m, dir); },
-                [&](auto m) { integer(p.table, p.key, s.*m, lo, hi); },
+                [&](Field<std::vector<std::string>> m) {
+                    string_list(p.table, p.key, s.tables().*m);
+                },
+                [&](Field<std::filesystem::path> m) { path(p.table, p.key, s.tables().*m, dir); },
+                [&](auto m) { integer(p.table, p.key, s.tables().*m, lo, hi); },
             },
             p.member);
     }
@@ -322,37 +327,40 @@ void validate_windowed_table(const Scenario& s, const WindowedTable& w, const Fa
 
 template <class Fail>
 void validate_activation(const Scenario& s, const Fail& fail_at) {
-    if (!s.activation) return;
+    if (!s.activation().present) return;
     validate_windowed_table(
         s,
-        {"activation", "an event", s.activation_directions, s.activation_start_step_min,
-         s.activation_windows_min, s.activation_horizon_min},
+        {"activation", "an event", s.activation().activation_directions,
+         s.activation().activation_start_step_min, s.activation().activation_windows_min,
+         s.activation().activation_horizon_min},
         fail_at);
-    for (int w : s.activation_windows_min)
-        if (s.activation_ramp_min > w)
+    for (int w : s.activation().activation_windows_min)
+        if (s.activation().activation_ramp_min > w)
             fail_at("activation.ramp_min",
-                    "activation.ramp_min = " + std::to_string(s.activation_ramp_min) +
+                    "activation.ramp_min = " + std::to_string(s.activation().activation_ramp_min) +
                         " is longer than the window of " + std::to_string(w) +
                         " min; expected every heater to switch before the release");
-    if (s.activation_release_min > s.activation_horizon_min)
-        fail_at("activation.release_min",
-                "activation.release_min = " + std::to_string(s.activation_release_min) +
-                    " is longer than horizon_min = " + std::to_string(s.activation_horizon_min));
+    if (s.activation().activation_release_min > s.activation().activation_horizon_min)
+        fail_at(
+            "activation.release_min",
+            "activation.release_min = " + std::to_string(s.activation().activation_release_min) +
+                " is longer than horizon_min = " +
+                std::to_string(s.activation().activation_horizon_min));
 }
 
 template <class Fail>
 void validate_dispatch(const Scenario& s, const Fail& fail_at) {
-    if (!s.dispatch) return;
-    validate_windowed_table(
-        s,
-        {"dispatch", "a dispatch", s.dispatch_directions, s.dispatch_start_step_min,
-         s.dispatch_windows_min, s.dispatch_horizon_min},
-        fail_at);
-    if (s.dispatch_rebound_cap != -1.0 && s.dispatch_rebound_cap < 0.0)
+    if (!s.dispatch().present) return;
+    validate_windowed_table(s,
+                            {"dispatch", "a dispatch", s.dispatch().dispatch_directions,
+                             s.dispatch().dispatch_start_step_min,
+                             s.dispatch().dispatch_windows_min, s.dispatch().dispatch_horizon_min},
+                            fail_at);
+    if (s.dispatch().dispatch_rebound_cap != -1.0 && s.dispatch().dispatch_rebound_cap < 0.0)
         fail_at("dispatch.rebound_cap",
                 fmt::format("dispatch.rebound_cap = {}; expected -1 (free release) or a share of "
                             "the bid from 0 to 10",
-                            s.dispatch_rebound_cap));
+                            s.dispatch().dispatch_rebound_cap));
 }
 
 // Every `step` minutes of the day when step > 0, else the listed minutes, ascending.
@@ -421,15 +429,15 @@ Scenario read_scenario_table(const toml::table& root, const std::filesystem::pat
     s.file = file;
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
     const std::filesystem::path& data = data_dir().path;
-    s.classes_csv = data / "ewh_classes.csv";
-    s.areas_csv = data / "areas.csv";
-    s.ambient_csv = data / "ambient_zone_month_hour.csv";
-    s.cold_water_csv = data / "cold_water_monthly.csv";
-    s.hot_water_share_csv = data / "hot_water" / "en12831_3_zero_01_05.csv";
+    s.data().classes_csv = data / "ewh_classes.csv";
+    s.data().areas_csv = data / "areas.csv";
+    s.data().ambient_csv = data / "ambient_zone_month_hour.csv";
+    s.data().cold_water_csv = data / "cold_water_monthly.csv";
+    s.data().hot_water_share_csv = data / "hot_water" / "en12831_3_zero_01_05.csv";
 
     for (const ScenarioParam& p : scenario_params()) r.read(p, s, dir);
-    s.activation = root.contains("activation");
-    s.dispatch = root.contains("dispatch");
+    s.activation().present = root.contains("activation");
+    s.dispatch().present = root.contains("dispatch");
     return s;
 }
 
@@ -445,25 +453,25 @@ void validate_scenario(const Scenario& s) {
         const Scenario::Source where = s.source_of(key);
         throw InputError(where.where, where.line, 0, msg, key);
     };
-    const double delta = s.half_band_c();
-    if (s.base_setpoint_c > s.max_temp_c - delta)
+    const double delta = s.thermal().half_band_c();
+    if (s.thermal().base_setpoint_c > s.thermal().max_temp_c - delta)
         fail_at("thermal.base_setpoint_c",
                 fmt::format("thermal.base_setpoint_c = {} is above the max-OC set-point T_max - "
                             "deadband/2 = {}; expected base_setpoint_c <= max_temp_c - "
                             "deadband_c/2",
-                            s.base_setpoint_c, s.max_temp_c - delta));
-    if (s.desired_temp_c >= s.base_setpoint_c - delta)
+                            s.thermal().base_setpoint_c, s.thermal().max_temp_c - delta));
+    if (s.thermal().desired_temp_c >= s.thermal().base_setpoint_c - delta)
         fail_at("thermal.desired_temp_c",
                 fmt::format("thermal.desired_temp_c = {} is not below the base-OC lower "
                             "threshold {}; expected T* < base_setpoint_c - deadband_c/2",
-                            s.desired_temp_c, s.base_setpoint_c - delta));
-    if (s.room_min_c.hi > s.room_max_c.lo)
+                            s.thermal().desired_temp_c, s.thermal().base_setpoint_c - delta));
+    if (s.room().room_min_c.hi > s.room().room_max_c.lo)
         fail_at("room.min_temp_c",
                 "room.min_temp_c reaches above room.max_temp_c; expected min_temp_c[1] <= "
                 "max_temp_c[0]");
-    if (1440 % s.start_step_min != 0)
+    if (1440 % s.flexibility().start_step_min != 0)
         fail_at("flexibility.start_step_min",
-                "flexibility.start_step_min = " + std::to_string(s.start_step_min) +
+                "flexibility.start_step_min = " + std::to_string(s.flexibility().start_step_min) +
                     " does not divide the 1440 minutes of a day");
     validate_activation(s, fail_at);
     validate_dispatch(s, fail_at);

@@ -4,28 +4,52 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
-
-#include "activation_table.hpp"
-#include "data_table.hpp"
-#include "demand_table.hpp"
-#include "dispatch_table.hpp"
-#include "flexibility_table.hpp"
-#include "room_table.hpp"
-#include "run_table.hpp"
-#include "thermal_table.hpp"
-#include "water_constants.hpp"
 
 namespace ewhflex {
 
-// The scenario's tables, listed once: `Scenario` derives from each, so that a function that
-// needs one table can take it alone while `s.max_temp_c` reads as before.
-template <class... Table>
-struct TablesOf : Table... {};
-using ScenarioTables = TablesOf<RunTable, ThermalTable, DemandTable, RoomTable, FlexibilityTable,
-                                ActivationTable, DispatchTable, DataTable, WaterConstants>;
+// The scenario's tables (their headers: <table>_table.hpp). A file includes the tables it
+// reads, so that a new key of one table rebuilds only what uses that table.
+struct RunTable;
+struct ThermalTable;
+struct DemandTable;
+struct RoomTable;
+struct FlexibilityTable;
+struct ActivationTable;
+struct DispatchTable;
+struct DataTable;
+struct WaterConstants;
+struct ScenarioTables;  // all of them, for the code that walks every parameter
 
-struct Scenario : ScenarioTables {
+struct Scenario {
+    Scenario();  // the paper's values (the tables' defaults)
+    Scenario(const Scenario& other);
+    Scenario& operator=(const Scenario& other);
+    ~Scenario();
+
+    // One accessor per TOML table: `s.run().heaters` is [run] heaters.
+    const RunTable& run() const;
+    RunTable& run();
+    const ThermalTable& thermal() const;
+    ThermalTable& thermal();
+    const DemandTable& demand() const;
+    DemandTable& demand();
+    const RoomTable& room() const;
+    RoomTable& room();
+    const FlexibilityTable& flexibility() const;
+    FlexibilityTable& flexibility();
+    const ActivationTable& activation() const;
+    ActivationTable& activation();
+    const DispatchTable& dispatch() const;
+    DispatchTable& dispatch();
+    const DataTable& data() const;
+    DataTable& data();
+    const WaterConstants& water() const;  // the constants of eq. (1), not settable
+    WaterConstants& water();
+    const ScenarioTables& tables() const;
+    ScenarioTables& tables();
+
     std::filesystem::path file;  // empty for the built-in defaults
 
     // Where a parameter's value came from, for messages: the scenario file and line, or the
@@ -39,6 +63,9 @@ struct Scenario : ScenarioTables {
         const auto it = sources.find(key);
         return it != sources.end() ? it->second : Source{file.string(), 0};
     }
+
+  private:
+    std::unique_ptr<ScenarioTables> tables_;
 };
 
 // The built-in scenario: scenarios/paper.toml of the data folder (data_location.hpp).

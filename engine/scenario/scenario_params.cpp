@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario.hpp"
+#include "scenario_tables.hpp"
 
 namespace ewhflex {
 
@@ -33,7 +34,7 @@ int ScenarioParam::member_count() const {
 }
 
 const std::vector<ScenarioParam>& scenario_params() {
-    using S = Scenario;
+    using S = ScenarioTables;
     static const std::vector<ScenarioParam> params{
         // table, key, member, lo, hi, unit, label, changes the simulation
         {"run", "seed", &S::seed, 0, 4294967295.0, "–", "random seed", true},
@@ -121,21 +122,23 @@ const ScenarioParam* find_scenario_param(const std::string& dotted) {
 }
 
 std::string param_value_json(const ScenarioParam& p, const Scenario& s) {
-    const nlohmann::json value = std::visit(
-        Overloaded{
-            [&](Field<Range> m) {
-                return nlohmann::json{(s.*m).lo, (s.*m).hi};
-            },
-            [&](IntPair m) {
-                return nlohmann::json{s.*m.lo, s.*m.hi};
-            },
-            [&](RealPair m) {
-                return nlohmann::json{s.*m.lo, s.*m.hi};
-            },
-            [&](Field<std::filesystem::path> m) { return nlohmann::json((s.*m).string()); },
-            [&](auto m) { return nlohmann::json(s.*m); },
-        },
-        p.member);
+    const nlohmann::json value =
+        std::visit(Overloaded{
+                       [&](Field<Range> m) {
+                           return nlohmann::json{(s.tables().*m).lo, (s.tables().*m).hi};
+                       },
+                       [&](IntPair m) {
+                           return nlohmann::json{s.tables().*m.lo, s.tables().*m.hi};
+                       },
+                       [&](RealPair m) {
+                           return nlohmann::json{s.tables().*m.lo, s.tables().*m.hi};
+                       },
+                       [&](Field<std::filesystem::path> m) {
+                           return nlohmann::json((s.tables().*m).string());
+                       },
+                       [&](auto m) { return nlohmann::json(s.tables().*m); },
+                   },
+                   p.member);
     return value.dump();
 }
 
@@ -144,11 +147,11 @@ bool scenario_holds(const ScenarioParam& p, const Scenario& s) {
     const std::string_view table = p.table;
     int step = 0;
     if (table == "activation") {
-        if (!s.activation) return false;
-        step = s.activation_start_step_min;
+        if (!s.activation().present) return false;
+        step = s.activation().activation_start_step_min;
     } else if (table == "dispatch") {
-        if (!s.dispatch) return false;
-        step = s.dispatch_start_step_min;
+        if (!s.dispatch().present) return false;
+        step = s.dispatch().dispatch_start_step_min;
     } else {
         return true;
     }

@@ -15,8 +15,11 @@
 
 namespace ewhflex {
 
+struct Range;  // room_table.hpp
+
+// A parameter's member, reached through the table that holds it (scenario_tables.hpp).
 template <class T>
-using Field = T Scenario::*;
+using Field = T ScenarioTables::*;
 
 // A pair [low, high] stored in two members.
 struct IntPair {
@@ -26,7 +29,7 @@ struct RealPair {
     Field<double> lo, hi;
 };
 
-// The member(s) of Scenario a parameter is stored in; the alternative is its TOML type.
+// The member(s) of the tables a parameter is stored in; the alternative is its TOML type.
 using ParamMember = std::variant<Field<std::uint32_t>, Field<long>, Field<int>, Field<double>,
                                  Field<Range>, IntPair, RealPair, Field<std::vector<int>>,
                                  Field<std::vector<std::string>>, Field<std::filesystem::path>>;
@@ -58,7 +61,7 @@ struct ScenarioParam {
     const char* type() const;
     // Whether lo/hi constrain the parameter (false for string lists and paths).
     bool has_range() const;
-    // How many members of Scenario the parameter occupies (two for the pairs).
+    // How many members of the tables the parameter occupies (two for the pairs).
     int member_count() const;
 };
 

@@ -10,6 +10,7 @@
 #include "block_inputs.hpp"
 #include "cancel.hpp"
 #include "event_block.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 namespace ewhflex {
@@ -115,7 +116,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
     for (auto& c : w.on_count) c.fill(0);
     w.flows.clear();
     const std::size_t conditions = setup.conditions.size();
-    const int days = s.warmup_days + s.measured_days;
+    const int days = s.run().warmup_days + s.run().measured_days;
     const bool events = !setup.activation.events.empty();
     const bool battery = !setup.battery.empty();
     if (events) w.events.start_block(id, kernel.philox_batch);
@@ -127,7 +128,7 @@ void simulate_block(const Scenario& s, const DrawModel& draws, const SimulationS
     for (int day = 0; day < days; ++day) {
         if (!flows_ready) w.flows.add_day(draws, id, std::uint32_t(day), kernel.philox_batch);
         flows_ready = false;
-        const bool measured = day >= s.warmup_days;
+        const bool measured = day >= s.run().warmup_days;
         for (std::size_t p = 0; p < conditions; ++p) {
             const std::size_t c = w.pass_order[p];
             w.pass[p] = {&setup.conditions[c], &w.state[c],
@@ -173,7 +174,7 @@ long heater_blocks(const RunTable& s) {
 
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
                           const kernels::Kernel& kernel, const std::atomic<bool>* cancel) {
-    return simulate(s, draws, setup, kernel, {0, heater_blocks(s)}, cancel);
+    return simulate(s, draws, setup, kernel, {0, heater_blocks(s.run())}, cancel);
 }
 
 SimulationResult simulate(const Scenario& s, const DrawModel& draws, const SimulationSetup& setup,
@@ -181,7 +182,7 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
                           const std::atomic<bool>* cancel) {
     const long blocks = range.last - range.first;
     const std::size_t conditions = setup.conditions.size();
-    const int replicas = replicas_used(s);
+    const int replicas = replicas_used(s.run());
     tbb::enumerable_thread_specific<Workspace> workspaces(
         [&] { return Workspace(draws.max_duration_min(), setup, replicas); });
     std::atomic<long> blocks_done{0};
@@ -190,8 +191,8 @@ SimulationResult simulate(const Scenario& s, const DrawModel& draws, const Simul
         for (long b = part.begin(); b < part.end(); ++b) {
             throw_if_cancelled(cancel);
             const long first = b * BLOCK_HEATERS;
-            const BlockId id{s.seed, setup.type_id, first,
-                             int(std::min<long>(BLOCK_HEATERS, s.heaters - first))};
+            const BlockId id{s.run().seed, setup.type_id, first,
+                             int(std::min<long>(BLOCK_HEATERS, s.run().heaters - first))};
             simulate_block(s, draws, setup, kernel, id, int(b % replicas), w);
         }
         blocks_done.fetch_add(long(part.size()), std::memory_order_release);

@@ -7,6 +7,7 @@
 
 #include "cancel.hpp"
 #include "parallel_items.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 
@@ -85,9 +86,9 @@ void FleetBlock::fill_row(int m, int offset, float* rows, std::size_t& at) const
 TypeFleet::TypeFleet(const Scenario& s, const DrawModel& draws, std::uint32_t type_id,
                      const kernels::StepParams& base, int measured_day,
                      const kernels::Kernel& kernel, const std::atomic<bool>* cancel)
-    : base_(base), blocks_(std::size_t(heater_blocks(s))) {
-    const int replicas = replicas_used(s);
-    const int day = s.warmup_days + measured_day;
+    : base_(base), blocks_(std::size_t(heater_blocks(s.run()))) {
+    const int replicas = replicas_used(s.run());
+    const int day = s.run().warmup_days + measured_day;
     tbb::enumerable_thread_specific<FlowRows> flow_rows(
         [&] { return FlowRows(draws.max_duration_min()); });
     parallel_items(blocks_.size(), 1, [&](std::size_t b) {
@@ -95,8 +96,8 @@ TypeFleet::TypeFleet(const Scenario& s, const DrawModel& draws, std::uint32_t ty
         FleetBlock& block = blocks_[b];
         block.first_heater = long(b) * BLOCK_HEATERS;
         block.replica = int(long(b) % replicas);
-        const BlockId id{s.seed, type_id, block.first_heater,
-                         int(std::min<long>(BLOCK_HEATERS, s.heaters - block.first_heater))};
+        const BlockId id{s.run().seed, type_id, block.first_heater,
+                         int(std::min<long>(BLOCK_HEATERS, s.run().heaters - block.first_heater))};
         FlowRows& flows = flow_rows.local();
         flows.clear();
         sample_households(s, id, kernel.philox_batch, block.households, block.state);

@@ -19,15 +19,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     ewhflex::Scenario s;
     s.file = fuzz::scratch_dir() / "scenario.toml";  // named in messages only
-    s.classes_csv = dir / "ewh_classes.csv";
-    s.areas_csv = areas;
-    s.ambient_csv = dir / "ambient_zone_month_hour.csv";
-    s.cold_water_csv = dir / "cold_water_monthly.csv";
-    s.hot_water_share_csv = dir / "hot_water/en12831_3_zero_01_05.csv";
-    s.months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
-    const std::vector<std::string> files{s.file.string(), areas.string(), s.ambient_csv.string()};
+    s.data().classes_csv = dir / "ewh_classes.csv";
+    s.data().areas_csv = areas;
+    s.data().ambient_csv = dir / "ambient_zone_month_hour.csv";
+    s.data().cold_water_csv = dir / "cold_water_monthly.csv";
+    s.data().hot_water_share_csv = dir / "hot_water/en12831_3_zero_01_05.csv";
+    s.run().months = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    const std::vector<std::string> files{s.file.string(), areas.string(),
+                                         s.data().ambient_csv.string()};
 
-    s.areas.clear();
+    s.run().areas.clear();
     ewhflex::Inputs in;
     try {
         in = ewhflex::load_inputs(s);
@@ -46,11 +47,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             sum += z;
         }
         if (!(sum > 0.0 && sum <= 100.5)) fuzz::fail("zone shares sum out of range");
-        s.areas.push_back(a.name);
+        s.run().areas.push_back(a.name);
     }
     try {
         const ewhflex::Inputs all = ewhflex::load_inputs(s);
-        for (const std::string& name : s.areas) (void)all.area(name);
+        for (const std::string& name : s.run().areas) (void)all.area(name);
     } catch (const InputError& e) {
         fuzz::check_message(e, files);
     }

@@ -37,20 +37,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
         fuzz::fail("validate_scenario rejects what load_scenario accepted");
     }
-    if (s.months.empty() || s.areas.empty() || s.windows_min.empty()) fuzz::fail("empty list");
-    for (int m : s.months)
+    if (s.run().months.empty() || s.run().areas.empty() || s.flexibility().windows_min.empty())
+        fuzz::fail("empty list");
+    for (int m : s.run().months)
         if (m < 1 || m > 12) fuzz::fail("month out of range");
-    if (s.heaters < 1 || s.t0min_profiles < 100) fuzz::fail("heaters/t0min_profiles");
-    if (!(s.deadband_c > 0.0) || !(s.base_setpoint_c <= s.max_temp_c - s.half_band_c()) ||
-        !(s.desired_temp_c < s.base_setpoint_c - s.half_band_c()))
+    if (s.run().heaters < 1 || s.run().t0min_profiles < 100) fuzz::fail("heaters/t0min_profiles");
+    if (!(s.thermal().deadband_c > 0.0) ||
+        !(s.thermal().base_setpoint_c <= s.thermal().max_temp_c - s.thermal().half_band_c()) ||
+        !(s.thermal().desired_temp_c < s.thermal().base_setpoint_c - s.thermal().half_band_c()))
         fuzz::fail("thermal set-points out of order");
-    if (s.draw_min_duration_min > s.draw_max_duration_min ||
-        s.draw_min_flow_lpm > s.draw_max_flow_lpm || s.room_min_c.lo > s.room_min_c.hi ||
-        s.room_max_c.lo > s.room_max_c.hi || s.room_min_c.hi > s.room_max_c.lo)
+    if (s.demand().draw_min_duration_min > s.demand().draw_max_duration_min ||
+        s.demand().draw_min_flow_lpm > s.demand().draw_max_flow_lpm ||
+        s.room().room_min_c.lo > s.room().room_min_c.hi ||
+        s.room().room_max_c.lo > s.room().room_max_c.hi ||
+        s.room().room_min_c.hi > s.room().room_max_c.lo)
         fuzz::fail("a range with low above high");
 
-    const std::vector<fuzz::fs::path> paths{s.classes_csv, s.areas_csv, s.ambient_csv,
-                                            s.cold_water_csv, s.hot_water_share_csv};
+    const std::vector<fuzz::fs::path> paths{s.data().classes_csv, s.data().areas_csv,
+                                            s.data().ambient_csv, s.data().cold_water_csv,
+                                            s.data().hot_water_share_csv};
     std::vector<std::string> files{file.string()};
     for (const auto& p : paths) {
         if (!small_regular_file(p)) return 0;  // e.g. a path into /proc: not worth reading
