@@ -45,7 +45,7 @@ TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
     const Inputs& in = test::paper_inputs();
     const std::vector<EventSpec> events = scenario_events(s.activation());
     bool clamped_seen = false;
-    for (const SubaggregateType& type : subaggregate_types(s, in)) {
+    for (const SubaggregateType& type : subaggregate_types(s.run(), in)) {
         const TypeConditions tc = condition_list(s, in, type, set_points(s), events);
         ASSERT_EQ(tc.setup.activation.events.size(), s.run().months.size() * events.size());
         std::size_t distinct = 0;
@@ -87,7 +87,7 @@ TEST(ConditionList, AnEventsBaseIsTheConstantBaseSchedule) {
     const std::vector<EventSpec> events = scenario_events(s.activation());
     const DrawModel draws(s, in.hot_water_share_percent);
     const auto& kernel = kernels::select_kernel("");
-    for (const SubaggregateType& type : subaggregate_types(s, in)) {
+    for (const SubaggregateType& type : subaggregate_types(s.run(), in)) {
         if (in.classes[type.ewh_class].name != "50l") continue;
         const TypeConditions tc = condition_list(s, in, type, set_points(s), events);
         const SimulationResult r = simulate(s, draws, tc.setup, kernel);

@@ -395,19 +395,19 @@ TEST(Products, QualifyAtTheSmallestLowerBoundOverTheStarts) {
     };
     const std::vector<DispatchResult> all{dispatch(600, 20.0, 1.0), dispatch(660, 12.0, 2.0),
                                           dispatch(720, 15.0, 3.0)};
-    const ProductResult q = qualify_products(s, {p}, all).at(0);
+    const ProductResult q = qualify_products(s.run(), {p}, all).at(0);
     EXPECT_EQ(q.binding_start_min, 660);
     EXPECT_EQ(q.criterion, "firm_lower_bound");
     EXPECT_DOUBLE_EQ(q.firm_lo_mw, firm_lower_bound(all[1], 0.95));
     EXPECT_DOUBLE_EQ(q.qualified_mw, q.firm_lo_mw);
     EXPECT_EQ(q.rebound_peak_mw, 2.0);
     p.min_mw = 12.0;  // above the binding lower bound
-    const ProductResult below = qualify_products(s, {p}, all).at(0);
+    const ProductResult below = qualify_products(s.run(), {p}, all).at(0);
     EXPECT_EQ(below.criterion, "below_minimum");
     EXPECT_EQ(below.qualified_mw, 0.0);
     p.min_mw = 1.0;
     p.full_activation_min = 0.5;
-    const ProductResult fcr = qualify_products(s, {p}, all).at(0);
+    const ProductResult fcr = qualify_products(s.run(), {p}, all).at(0);
     EXPECT_EQ(fcr.criterion, "not_resolvable");
     EXPECT_EQ(fcr.qualified_mw, 0.0);
 }

@@ -68,7 +68,7 @@ TEST(DispatchAssignment, UnitsInTheStandaloneOrder) {
                                              {Direction::Up, 60, 240, 120},
                                              {Direction::Down, 600, 15, 360},
                                              {Direction::Down, 60, 60, 120}};
-    const std::vector<DispatchUnit> units = dispatch_units(s, specs);
+    const std::vector<DispatchUnit> units = dispatch_units(s.run(), specs);
     ASSERT_EQ(units.size(), s.run().months.size() * 2 * 2 * s.run().areas.size());
     std::size_t u = 0;
     for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)

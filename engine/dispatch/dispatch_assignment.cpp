@@ -5,7 +5,6 @@
 #include <numeric>
 
 #include "run_table.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
 namespace {
@@ -20,17 +19,17 @@ std::int64_t dispatch_cost(const DispatchSpec& d) {
 
 }  // namespace
 
-std::vector<DispatchUnit> dispatch_units(const Scenario& s,
+std::vector<DispatchUnit> dispatch_units(const RunTable& run,
                                          const std::vector<DispatchSpec>& specs) {
     std::map<int, std::vector<std::size_t>> by_start;  // start -> spec indices, in spec order
     for (std::size_t i = 0; i < specs.size(); ++i) by_start[specs[i].start_min].push_back(i);
     std::vector<DispatchUnit> units;
-    for (std::size_t mi = 0; mi < s.run().months.size(); ++mi)
-        for (int day = 0; day < s.run().measured_days; ++day)
+    for (std::size_t mi = 0; mi < run.months.size(); ++mi)
+        for (int day = 0; day < run.measured_days; ++day)
             for (const auto& [start, indices] : by_start) {
                 std::int64_t cost = 0;
                 for (std::size_t i : indices) cost += dispatch_cost(specs[i]);
-                for (std::size_t a = 0; a < s.run().areas.size(); ++a)
+                for (std::size_t a = 0; a < run.areas.size(); ++a)
                     units.push_back({mi, day, start, a, indices, cost});
             }
     return units;

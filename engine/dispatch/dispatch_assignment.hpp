@@ -17,7 +17,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct RunTable;
 
 struct DispatchUnit {
     std::size_t month_index;
@@ -29,7 +29,8 @@ struct DispatchUnit {
 };
 
 // The units of a run in the standalone order: month, measured day, start (ascending), area.
-std::vector<DispatchUnit> dispatch_units(const Scenario& s, const std::vector<DispatchSpec>& specs);
+std::vector<DispatchUnit> dispatch_units(const RunTable& run,
+                                         const std::vector<DispatchSpec>& specs);
 
 // The rank of each unit: contiguous ranges in rank order, each unit to the rank whose equal
 // share of the total cost holds the unit's midpoint, so that a rank's cost is within one

@@ -347,7 +347,7 @@ std::vector<std::vector<DispatchResult>> gather_results(const DispatchContext& c
 std::vector<DispatchResult> run_dispatches(const DispatchContext& c,
                                            const std::vector<DispatchSpec>& specs) {
     const Scenario& s = c.scenario;
-    const std::vector<DispatchUnit> units = dispatch_units(s, specs);
+    const std::vector<DispatchUnit> units = dispatch_units(s.run(), specs);
     std::vector<std::int64_t> costs;
     for (const DispatchUnit& u : units) costs.push_back(u.cost);
     const std::vector<int> owners = unit_owners(costs, c.ranks);

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "run_table.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
 namespace {
@@ -58,11 +57,12 @@ ProductResult qualify(const std::vector<DispatchResult>& dispatches, std::size_t
 
 }  // namespace
 
-std::vector<ProductResult> qualify_products(const Scenario& s, const std::vector<Product>& products,
+std::vector<ProductResult> qualify_products(const RunTable& run,
+                                            const std::vector<Product>& products,
                                             const std::vector<DispatchResult>& dispatches) {
     std::vector<ProductResult> out;
-    for (std::size_t a = 0; a < s.run().areas.size(); ++a)
-        for (int month : s.run().months)
+    for (std::size_t a = 0; a < run.areas.size(); ++a)
+        for (int month : run.months)
             for (std::size_t i = 0; i < products.size(); ++i)
                 for (Direction d : products[i].directions)
                     out.push_back(qualify(dispatches, a, month, i, products[i], d));

@@ -12,7 +12,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct RunTable;
 
 struct ProductResult {
     std::size_t area = 0;
@@ -29,7 +29,8 @@ struct ProductResult {
 };
 
 // `dispatches` as run_dispatches() returns them for scenario_dispatches(s, products).
-std::vector<ProductResult> qualify_products(const Scenario& s, const std::vector<Product>& products,
+std::vector<ProductResult> qualify_products(const RunTable& run,
+                                            const std::vector<Product>& products,
                                             const std::vector<DispatchResult>& dispatches);
 
 }  // namespace ewhflex

@@ -4,15 +4,14 @@
 
 #include "random_streams.hpp"
 #include "run_table.hpp"
-#include "scenario.hpp"
 
 namespace ewhflex {
 
-std::vector<SubaggregateType> subaggregate_types(const Scenario& s, const Inputs& in) {
+std::vector<SubaggregateType> subaggregate_types(const RunTable& run, const Inputs& in) {
     std::vector<SubaggregateType> types;
     for (std::size_t z = 0; z < in.zones.size(); ++z) {
         const bool used =
-            std::any_of(s.run().areas.begin(), s.run().areas.end(),
+            std::any_of(run.areas.begin(), run.areas.end(),
                         [&](const std::string& a) { return in.area(a).zone_percent[z] > 0.0; });
         if (!used) continue;
         for (std::size_t c = 0; c < in.classes.size(); ++c)
@@ -22,12 +21,12 @@ std::vector<SubaggregateType> subaggregate_types(const Scenario& s, const Inputs
     return types;
 }
 
-Eigen::MatrixXd nominal_powers_mw(const Scenario& s, const Inputs& in,
+Eigen::MatrixXd nominal_powers_mw(const RunTable& run, const Inputs& in,
                                   const std::vector<SubaggregateType>& types) {
     Eigen::MatrixXd nominal =
-        Eigen::MatrixXd::Zero(Eigen::Index(s.run().areas.size()), Eigen::Index(types.size()));
-    for (std::size_t a = 0; a < s.run().areas.size(); ++a) {
-        const Area& area = in.area(s.run().areas[a]);
+        Eigen::MatrixXd::Zero(Eigen::Index(run.areas.size()), Eigen::Index(types.size()));
+    for (std::size_t a = 0; a < run.areas.size(); ++a) {
+        const Area& area = in.area(run.areas[a]);
         for (std::size_t t = 0; t < types.size(); ++t)
             nominal(Eigen::Index(a), Eigen::Index(t)) =
                 area.installed_mw * area.zone_percent[types[t].zone] / 100.0 *

@@ -10,7 +10,7 @@
 
 namespace ewhflex {
 
-struct Scenario;
+struct RunTable;
 
 struct SubaggregateType {
     std::size_t zone;       // index into Inputs::zones
@@ -18,10 +18,10 @@ struct SubaggregateType {
     std::uint32_t type_id;
 };
 
-std::vector<SubaggregateType> subaggregate_types(const Scenario& s, const Inputs& in);
+std::vector<SubaggregateType> subaggregate_types(const RunTable& run, const Inputs& in);
 
 // Nominal power in MW of each (selected area, type): P_area * zone% * class%.
-Eigen::MatrixXd nominal_powers_mw(const Scenario& s, const Inputs& in,
+Eigen::MatrixXd nominal_powers_mw(const RunTable& run, const Inputs& in,
                                   const std::vector<SubaggregateType>& types);
 
 }  // namespace ewhflex

@@ -11,8 +11,8 @@ namespace ewhflex {
 ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& kernel,
                    const Progress& progress, SimulationCache* cache, Spread spread) {
     ModelRun r;
-    r.types = subaggregate_types(s, in);
-    r.nominal_mw = nominal_powers_mw(s, in, r.types);
+    r.types = subaggregate_types(s.run(), in);
+    r.nominal_mw = nominal_powers_mw(s.run(), in, r.types);
     const DrawModel draws(s, in.hot_water_share_percent);
     r.quarter_p99_l =
         quarter_volume_p99_l(draws, s.run().seed, s.run().t0min_profiles, progress.cancel);
@@ -88,7 +88,7 @@ ModelRun run_model(const Scenario& s, const Inputs& in, const kernels::Kernel& k
             d.battery_refined_mw =
                 battery_flat_bid(b.refined, sign, d.spec.start_min, d.spec.window_min);
         }
-        r.products = qualify_products(s, in.products, r.dispatches);
+        r.products = qualify_products(s.run(), in.products, r.dispatches);
     }
     return r;
 }
