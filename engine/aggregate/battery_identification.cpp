@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "condition_kinds.hpp"
 #include "run_table.hpp"
@@ -25,24 +26,29 @@ struct TypeWeights {
     double real_heaters = 0.0;
     double capacity_j_k = 0.0;
     double conductance_w_k = 0.0;
+
+    // The MWh one unit of a battery tally's fixed-point heat sums stands for, per sample.
+    double mwh_per_unit(double samples) const {
+        return real_heaters * capacity_j_k / BATTERY_UNITS_PER_K / samples / JOULES_PER_MWH;
+    }
 };
 
-TypeWeights type_weights(const Scenario& s, const Inputs& in, const SubaggregateType& type,
-                         double nominal_mw) {
+TypeWeights type_weights(const WaterConstants& water, const Inputs& in,
+                         const SubaggregateType& type, double nominal_mw) {
     const EwhClass& c = in.classes[type.ewh_class];
     return {nominal_mw / (c.power_w * 1e-6),
-            s.water().water_density * c.capacity_l * s.water().water_specific_heat,
+            water.water_density * c.capacity_l * water.water_specific_heat,
             1.0 / c.shell_resistance_c_per_w};
 }
 
 // Leakage in 1/h: 3600 s/h times the real heaters' conductance over their heat capacity.
-double leakage_per_h(const Scenario& s, const Inputs& in,
+double leakage_per_h(const WaterConstants& water, const Inputs& in,
                      const std::vector<SubaggregateType>& types, const Eigen::MatrixXd& nominal_mw,
                      std::size_t area) {
     double conductance = 0.0, capacity = 0.0;
     for (std::size_t t = 0; t < types.size(); ++t) {
         const TypeWeights w =
-            type_weights(s, in, types[t], nominal_mw(Eigen::Index(area), Eigen::Index(t)));
+            type_weights(water, in, types[t], nominal_mw(Eigen::Index(area), Eigen::Index(t)));
         conductance += w.real_heaters * w.conductance_w_k;
         capacity += w.real_heaters * w.capacity_j_k;
     }
@@ -93,9 +99,8 @@ Battery identify_battery(const Scenario& s, const Inputs& in,
             chargeable_mw[std::size_t(m)] += nominal * double(tally.chargeable[m]) / sample.samples;
             sheddable_mw[std::size_t(m)] += nominal * double(tally.sheddable[m]) / sample.samples;
         }
-        const TypeWeights w = type_weights(s, in, types[t], nominal);
         const double mwh_per_unit =
-            w.real_heaters * w.capacity_j_k / BATTERY_UNITS_PER_K / sample.samples / JOULES_PER_MWH;
+            type_weights(s.water(), in, types[t], nominal).mwh_per_unit(sample.samples);
         for (int h = 0; h < HOURS_PER_DAY; ++h) {
             b.hours[std::size_t(h)].e_up_mwh += mwh_per_unit * double(tally.room_below_max[h]);
             b.hours[std::size_t(h)].e_down_mwh += mwh_per_unit * double(tally.heat_above_lo[h]);
@@ -115,7 +120,7 @@ Battery identify_battery(const Scenario& s, const Inputs& in,
         }
         hour.p_base_mw = sum / 60.0;
     }
-    b.alpha_per_h = leakage_per_h(s, in, types, nominal_mw, area);
+    b.alpha_per_h = leakage_per_h(s.water(), in, types, nominal_mw, area);
     return b;
 }
 
@@ -130,24 +135,27 @@ Battery refine_battery(const Scenario& s, const Inputs& in,
     std::array<double, HOURS_PER_DAY> power_up{}, power_down{}, energy_up{}, energy_down{};
     for (std::size_t t = 0; t < types.size(); ++t) {
         const double nominal = nominal_mw(Eigen::Index(area), Eigen::Index(t));
-        const TypeWeights w = type_weights(s, in, types[t], nominal);
+        const TypeWeights w = type_weights(s.water(), in, types[t], nominal);
         const double rise_k_h = in.classes[types[t].ewh_class].power_w * 3600.0 / w.capacity_j_k;
-        const double mwh_per_unit =
-            w.real_heaters * w.capacity_j_k / BATTERY_UNITS_PER_K / sample.samples / JOULES_PER_MWH;
+        const double mwh_per_unit = w.mwh_per_unit(sample.samples);
         const BatteryTally& tally = sample.tallies.battery(t, month);
         const ConditionTally& base = sample.tallies(t, month, BASE);
         for (int h = 0; h < HOURS_PER_DAY; ++h) {
-            const auto held = [&](int hours, int sign) {
+            // What the type holds over `hours` each way, from its mean duty over them.
+            const auto held = [&](int hours) {
                 const double duty = duty_from(base, sample.samples, h, hours);
-                const double kelvin = rise_k_h * hours * (sign > 0 ? 1.0 - duty : duty);
-                return mwh_per_unit * capped_sum(sign > 0 ? tally.room_capped[std::size_t(h)]
-                                                          : tally.above_capped[std::size_t(h)],
-                                                 kelvin);
+                const auto one_way = [&](const BatteryLadder& ladder, double share) {
+                    return mwh_per_unit * capped_sum(ladder, rise_k_h * hours * share);
+                };
+                return std::pair{one_way(tally.room_capped[std::size_t(h)], 1.0 - duty),
+                                 one_way(tally.above_capped[std::size_t(h)], duty)};
             };
-            power_up[std::size_t(h)] += held(POWER_HOURS, +1) / POWER_HOURS;
-            power_down[std::size_t(h)] += held(POWER_HOURS, -1) / POWER_HOURS;
-            energy_up[std::size_t(h)] += held(ENERGY_HOURS, +1);
-            energy_down[std::size_t(h)] += held(ENERGY_HOURS, -1);
+            const auto [power_in, power_out] = held(POWER_HOURS);
+            const auto [energy_in, energy_out] = held(ENERGY_HOURS);
+            power_up[std::size_t(h)] += power_in / POWER_HOURS;
+            power_down[std::size_t(h)] += power_out / POWER_HOURS;
+            energy_up[std::size_t(h)] += energy_in;
+            energy_down[std::size_t(h)] += energy_out;
         }
     }
     Battery b = spec;
