@@ -10,7 +10,8 @@ add_test(NAME cli_arch_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/arch_identical.sh $<TARGET_FILE:ewhflex>)
 set_tests_properties(cli_arch_identical PROPERTIES TIMEOUT 600 LABELS cli)
 
-# The paper case's CSV bytes are pinned (paper_case.sha256).
+# The paper case's CSV bytes are pinned (paper_case.sha256), and a small products run's
+# (products_case.sha256).
 add_test(NAME cli_paper_bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bytes.sh $<TARGET_FILE:ewhflex>)
 set_tests_properties(cli_paper_bytes PROPERTIES TIMEOUT 900 LABELS cli)
