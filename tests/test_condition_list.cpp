@@ -38,16 +38,21 @@ const SetPointTable& set_points(const Scenario& s) {
 }
 
 // Every constant kind holds its set-point in the stepped condition the list gives it, equal
-// set-points share one stepped condition, and an event's base and held set-points are the
-// stepped conditions of the base kind and of its direction's held kind.
+// set-points share one stepped condition, an event's base and held set-points are the
+// stepped conditions of the base kind and of its direction's held kind, and the events'
+// staggered switch-on and release are the scenario's [activation] ramp_min and release_min.
 TEST(ConditionList, ConstantKindsAndEventsShareTheirSteppedConditions) {
-    const Scenario s = event_scenario(128);
+    Scenario s = event_scenario(128);
+    s.activation().activation_ramp_min = 20;
+    s.activation().activation_release_min = 10;
     const Inputs& in = test::paper_inputs();
     const std::vector<EventSpec> events = scenario_events(s.activation());
     bool clamped_seen = false;
     for (const SubaggregateType& type : subaggregate_types(s.run(), in)) {
         const TypeConditions tc = condition_list(s, in, type, set_points(s), events);
         ASSERT_EQ(tc.setup.activation.events.size(), s.run().months.size() * events.size());
+        EXPECT_EQ(tc.setup.activation.ramp_min, 20);
+        EXPECT_EQ(tc.setup.activation.release_min, 10);
         std::size_t distinct = 0;
         for (std::size_t mi = 0; mi < s.run().months.size(); ++mi) {
             const SetPoints& sp = set_points(s).at(type.ewh_class, mi);

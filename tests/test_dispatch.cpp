@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "activation_table.hpp"
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
 #include "dispatch_table.hpp"
@@ -359,6 +360,34 @@ TEST(Dispatch, RunsPastMidnightOnTheEventsBaseAndStep) {
         EXPECT_NEAR(d.open_loop_mw, e.delivered_mw, 1e-9 * (1.0 + std::abs(e.delivered_mw)));
         EXPECT_NEAR(d.potential_mw, e.potential_mw, 1e-12);
     }
+}
+
+// [dispatch] is read from its own table, without [activation], and so are its checks: a file
+// with only [activation] has no dispatches, one with only [dispatch] has them and has its
+// cross rules applied (each table by its own presence flag).
+TEST(DispatchScenario, DispatchTableIsReadAndChecked) {
+    test::TempDir dir;
+    const std::string head = "[run]\nheaters = 64\n[dispatch]\n";
+    const Scenario s = load_scenario(dir.write(
+        "a.toml", head + "directions = [\"up\"]\nstart_min = [600, 60]\nwindows_min = [30]\n"));
+    EXPECT_TRUE(s.dispatch().present);
+    EXPECT_FALSE(s.activation().present);
+    const std::vector<DispatchSpec> specs = scenario_dispatches(s.dispatch(), {});
+    ASSERT_EQ(specs.size(), 2u);
+    EXPECT_EQ(specs[0].start_min, 60);
+    const Scenario events = load_scenario(
+        dir.write("b.toml", "[run]\nheaters = 64\n[activation]\nwindows_min = [30]\n"));
+    EXPECT_TRUE(events.activation().present);
+    EXPECT_FALSE(events.dispatch().present);
+    EXPECT_TRUE(scenario_dispatches(events.dispatch(), {}).empty());
+    test::expect_input_error(
+        [&] { load_scenario(dir.write("c.toml", head + "rebound_cap = -0.5\n")); },
+        {"c.toml:4", "dispatch.rebound_cap = -0.5", "-1 (free release)"});
+    test::expect_input_error(
+        [&] {
+            load_scenario(dir.write("d.toml", head + "start_min = [0]\nstart_step_min = 60\n"));
+        },
+        {"d.toml:5", "not both"});
 }
 
 // The lower bound at a confidence level: b* - t(0.5 + c/2, R - 1) sd(G) / sqrt(R), by hand.

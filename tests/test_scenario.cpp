@@ -67,6 +67,37 @@ TEST(Scenario, MinimalFileTakesTheDefaults) {
     EXPECT_TRUE(std::filesystem::is_regular_file(s.data().classes_csv));
 }
 
+// A Scenario holds its tables behind a pointer: a copy, an assignment (onto the built-in
+// defaults, which have no file and no sources) and a self-assignment each carry the file, the
+// sources and the tables, and a copy's tables are its own. Loading alone cannot see this: the
+// loaded scenario is returned without a copy.
+TEST(Scenario, CopiesAndAssignmentsCarryTheFileTheSourcesAndTheTables) {
+    TempDir dir;
+    const auto file = dir.write("s.toml", "[run]\nheaters = 640\n\n[room]\ncooled_share = 0.5\n");
+    const Scenario loaded = load_scenario(file);
+    const auto expect_loaded = [&](const Scenario& s, const std::string& what) {
+        SCOPED_TRACE(what);
+        EXPECT_EQ(s.file, file);
+        EXPECT_EQ(s.source_of("run.heaters").where, file.string());
+        EXPECT_EQ(s.source_of("run.heaters").line, 2);
+        EXPECT_EQ(s.source_of("room.cooled_share").line, 5);
+        EXPECT_EQ(s.run().heaters, 640);
+        EXPECT_EQ(s.room().cooled_share, 0.5);
+    };
+    expect_loaded(loaded, "loaded");
+    Scenario copy(loaded);
+    expect_loaded(copy, "copy");
+    Scenario assigned;
+    assigned = loaded;
+    expect_loaded(assigned, "assigned");
+    const Scenario& same = assigned;
+    assigned = same;
+    expect_loaded(assigned, "assigned to itself");
+    copy.run().heaters = 64;
+    assigned.room().cooled_share = 0.1;
+    expect_loaded(loaded, "the original after its copies changed");
+}
+
 // Loads `toml` from a temp file and expects an InputError that names the file and `line`.
 void expect_scenario_error(const std::string& toml, int line,
                            std::initializer_list<std::string> fragments) {

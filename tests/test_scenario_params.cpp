@@ -136,6 +136,9 @@ TEST(ScenarioParams, EveryRangeAtAndBeyondItsBounds) {
             const auto value = nlohmann::json::parse(param_value_json(p, got));
             const auto first = value.is_array() ? value[0] : value;
             EXPECT_EQ(first.get<double>(), a);
+            if (!scalar) {
+                EXPECT_EQ(value.back().get<double>(), b) << "the high end, as run.json records it";
+            }
         }
         // Just beyond: refused, naming the key and its range.
         std::vector<std::pair<double, double>> outside;
@@ -220,16 +223,24 @@ TEST(ScenarioParams, DocumentedInDocsParametersMd) {
 }
 
 // run.json's "scenario" holds every parameter the scenario holds (scenario_holds: no
-// [activation] without events, one of its two start keys with them) and nothing else;
-// "parameters" describes every parameter.
+// [activation] or [dispatch] without its table, one of its two start keys with it; each
+// table by its own presence flag) and nothing else; "parameters" describes every parameter.
 TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
     const Scenario plain = test::paper_scenario(), events = test::with_events(plain, 60, 30, 90);
     Scenario stepped = events;
     stepped.activation().activation_start_step_min = 240;
-    for (const Scenario* s : std::initializer_list<const Scenario*>{&plain, &events, &stepped}) {
+    // [dispatch] (starts every 60 min) and no [activation]; and the same from a list of starts.
+    const Scenario& dispatches = test::products_scenario();
+    ASSERT_TRUE(dispatches.dispatch().present && !dispatches.activation().present);
+    ASSERT_GT(dispatches.dispatch().dispatch_start_step_min, 0);
+    Scenario dispatches_listed = dispatches;
+    dispatches_listed.dispatch().dispatch_start_step_min = 0;
+    for (const Scenario* s : std::initializer_list<const Scenario*>{
+             &plain, &events, &stepped, &dispatches, &dispatches_listed}) {
         const auto j =
             nlohmann::json::parse(run_json(*s, test::paper_inputs(), ModelRun{}, {1, 1, "x", 0}));
         EXPECT_EQ(j["scenario"].contains("activation"), s->activation().present);
+        EXPECT_EQ(j["scenario"].contains("dispatch"), s->dispatch().present);
         for (const ScenarioParam& p : scenario_params()) {
             SCOPED_TRACE(p.name());
             const bool held =
@@ -249,6 +260,13 @@ TEST(ScenarioParams, RunJsonRecordsEveryParameterAndLabel) {
     EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.start_min"), stepped));
     EXPECT_TRUE(scenario_holds(*find_scenario_param("activation.start_step_min"), stepped));
     EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.horizon_min"), plain));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("activation.horizon_min"), dispatches));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("dispatch.horizon_min"), events));
+    EXPECT_FALSE(scenario_holds(*find_scenario_param("dispatch.start_min"), dispatches));
+    EXPECT_TRUE(scenario_holds(*find_scenario_param("dispatch.start_step_min"), dispatches));
+    EXPECT_TRUE(scenario_holds(*find_scenario_param("dispatch.start_min"), dispatches_listed));
+    EXPECT_FALSE(
+        scenario_holds(*find_scenario_param("dispatch.start_step_min"), dispatches_listed));
     EXPECT_TRUE(scenario_holds(*find_scenario_param("run.heaters"), plain));
 }
 

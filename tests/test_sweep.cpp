@@ -243,6 +243,29 @@ TEST(Sweep, CasesShareTheInputsOfTheSameFiles) {
     EXPECT_EQ(sw.build(3).inputs.get(), sw.build(5).inputs.get());
 }
 
+// The products a case checks are read with its inputs: cases of other [dispatch] products
+// read other inputs, each its own products, and cases of the same products share them.
+TEST(Sweep, CasesOfOtherProductsReadTheirOwnProducts) {
+    test::TempDir dir;
+    const std::string base = (default_scenario_path().parent_path() / "products.toml").string();
+    const Sweep sw =
+        load_sweep(dir.write("sweep.toml", "scenario = \"" + base +
+                                               "\"\n[set]\n\"run.heaters\" = 128\n[axes]\n"
+                                               "\"dispatch.products\" = [[\"fcr\"], [\"mfrr\"]]\n"
+                                               "\"run.seed\" = [1, 2]\n"),
+                   NO_OVERRIDES);
+    ASSERT_EQ(sw.size(), 4u);
+    const auto products_of = [&](std::size_t i) {
+        std::vector<std::string> names;
+        for (const Product& p : sw.build(i).inputs->products) names.push_back(p.name);
+        return names;
+    };
+    EXPECT_EQ(products_of(0), std::vector<std::string>{"fcr"});
+    EXPECT_EQ(products_of(2), std::vector<std::string>{"mfrr"});
+    EXPECT_EQ(sw.build(0).inputs.get(), sw.build(1).inputs.get());  // another seed
+    EXPECT_NE(sw.build(0).inputs.get(), sw.build(2).inputs.get());
+}
+
 // After load_sweep() a case is built from the plan and the inputs read then: no data file is
 // read again, so a case built later is the one that was checked, whatever the file holds now.
 TEST(Sweep, CasesBuiltAfterLoadingReadNoDataFileAgain) {
