@@ -89,6 +89,28 @@ struct TransitionCondition {
     std::int32_t* on_count;
 };
 
+// What the dispatch's priority controller (docs/model.md §20) reads off a block's states at
+// a minute's start. Each heater gets a code: its temperature bin of theta = T - T_sp (1 degC
+// bins over [-64, -16), `fine` bins over [-16, 16), 1 degC bins over [16, 32); each part
+// clamped, so the bin is a monotone function of theta) and above it whether the controller
+// may switch it on (off, theta < theta_max) or off (on, theta > theta_lo). A lane past the
+// block's active heaters gets code 0, which has no flag.
+inline constexpr int CONTROLLER_BINS_BELOW = 48, CONTROLLER_BINS_ABOVE = 16;
+inline constexpr std::uint32_t CODE_MAY_ON = 1u << 16, CODE_MAY_OFF = 1u << 17;
+inline constexpr std::uint32_t CODE_BIN_MASK = CODE_MAY_ON - 1u;
+struct ControllerBins {
+    float theta_max;  // T_max - T_sp of the block's type
+    float theta_lo;   // T_0^min - T_sp: the comfort limit of switching off
+    int fine;         // bins over [-16, 16) degC, at most 1024
+};
+// The block's heaters on, on below theta_max, and that the controller may switch on and off.
+struct ControllerCounts {
+    std::int32_t on = 0, on_below_max = 0, may_on = 0, may_off = 0;
+};
+// Writes the codes of the block's BLOCK_HEATERS lanes and returns its counts.
+using ControllerCodesFn = ControllerCounts (*)(const ThermalBlock&, int active_heaters,
+                                               const ControllerBins&, std::uint32_t* codes);
+
 // A batch of Philox4x32-10 counters {c0, c1[i], c2, c3[i]} with one key {k0, k1}: the random
 // words of many heaters (or draws) at once. out[w * stride + i] receives word w of counter i.
 // The arrays hold `count` rounded up to a multiple of PHILOX_BATCH_ALIGN entries.

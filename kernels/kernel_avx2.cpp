@@ -1,5 +1,6 @@
 // AVX2 kernel: this TU alone is compiled with the AVX2 flags (kernels/CMakeLists.txt). Four 8-lane
 // groups (32 heaters) stay in registers across the minutes.
+#include "controller_codes.hpp"
 #include "cpu_features.hpp"
 #include "kernel_table.hpp"
 #include "minute_step.hpp"
@@ -22,6 +23,11 @@ void philox_batch_avx2(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::avx2>>(b);
 }
 
+ControllerCounts controller_codes_avx2(const ThermalBlock& st, int active,
+                                       const ControllerBins& bins, std::uint32_t* codes) {
+    return controller_codes<xsimd::batch<float, xsimd::avx2>>(st, active, bins, codes);
+}
+
 }  // namespace
 
 // This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
@@ -31,6 +37,7 @@ extern constinit const Kernel avx2_kernel{.name = "avx2",
                                           .step_block = step_block_avx2,
                                           .step_transition = step_transition_avx2,
                                           .philox_batch = philox_batch_avx2,
+                                          .controller_codes = controller_codes_avx2,
                                           .check = x86_supports,
                                           .isa = EWHFLEX_AVX2_ISA};
 

@@ -1,5 +1,6 @@
 // NEON kernel (AArch64 Advanced SIMD, part of the baseline: no extra flags). Four 4-lane
 // groups (16 heaters) stay in registers across the minutes; AArch64 has 32 vector registers.
+#include "controller_codes.hpp"
 #include "cpu_features.hpp"
 #include "kernel_table.hpp"
 #include "minute_step.hpp"
@@ -22,6 +23,11 @@ void philox_batch_neon64(const PhiloxBatch& b) {
     philox_batch<xsimd::batch<std::uint32_t, xsimd::neon64>>(b);
 }
 
+ControllerCounts controller_codes_neon64(const ThermalBlock& st, int active,
+                                         const ControllerBins& bins, std::uint32_t* codes) {
+    return controller_codes<xsimd::batch<float, xsimd::neon64>>(st, active, bins, codes);
+}
+
 }  // namespace
 
 // This kernel's row of kernel_table() (kernels/CMakeLists.txt places it among the rows): data
@@ -31,6 +37,7 @@ extern constinit const Kernel neon64_kernel{.name = "neon64",
                                             .step_block = step_block_neon64,
                                             .step_transition = step_transition_neon64,
                                             .philox_batch = philox_batch_neon64,
+                                            .controller_codes = controller_codes_neon64,
                                             .check = aarch64_supports,
                                             .isa = EWHFLEX_NEON64_ISA};
 

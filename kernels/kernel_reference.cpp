@@ -1,4 +1,5 @@
 // The scalar reference: the templated step at width one, the target's baseline flags.
+#include "controller_codes.hpp"
 #include "kernel_table.hpp"
 #include "kernels.hpp"
 #include "minute_step.hpp"
@@ -20,6 +21,11 @@ void philox_batch_reference(const PhiloxBatch& b) {
     philox_batch<std::uint32_t>(b);
 }
 
+ControllerCounts controller_codes_reference(const ThermalBlock& st, int active,
+                                            const ControllerBins& bins, std::uint32_t* codes) {
+    return controller_codes<float>(st, active, bins, codes);
+}
+
 namespace {
 
 // The reference needs nothing beyond the baseline of the target.
@@ -35,6 +41,7 @@ extern constinit const Kernel reference_kernel{.name = "reference",
                                                .step_block = step_block_reference,
                                                .step_transition = step_transition_reference,
                                                .philox_batch = philox_batch_reference,
+                                               .controller_codes = controller_codes_reference,
                                                .check = baseline,
                                                .isa = ""};
 

@@ -17,6 +17,7 @@ struct Kernel {
     StepBlockFn step_block;
     StepTransitionFn step_transition;
     PhiloxBatchFn philox_batch;
+    ControllerCodesFn controller_codes;
     // What the processor must support: `check` (cpu_features.hpp, compiled for the target's
     // baseline) of `isa`, exactly the extensions the kernel's flags enable.
     bool (*check)(std::string_view isa);

@@ -13,5 +13,7 @@ void step_block_reference(const HouseholdBlock&, const float* flow_rows, MinuteR
 void step_transition_reference(const HouseholdBlock&, const float* flow_rows, MinuteRange,
                                const TransitionCondition&);
 void philox_batch_reference(const PhiloxBatch&);
+ControllerCounts controller_codes_reference(const ThermalBlock&, int active_heaters,
+                                            const ControllerBins&, std::uint32_t* codes);
 
 }  // namespace ewhflex::kernels

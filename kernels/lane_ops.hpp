@@ -5,6 +5,8 @@
 // Only exactly rounded operations appear: the scalar and vector results are bit-identical.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <xsimd/xsimd.hpp>
 
 namespace ewhflex::kernels {
@@ -48,6 +50,14 @@ inline bool any_lane(bool m) {
 }
 inline unsigned lane_bits(bool m) {
     return m ? 1u : 0u;
+}
+// x rounded toward zero (exact).
+inline float whole(float x) {
+    return std::trunc(x);
+}
+// A whole number in float lanes (exact: below 2^24) stored as integers.
+inline void store_whole(std::uint32_t* p, float v) {
+    *p = std::uint32_t(std::int32_t(v));
 }
 
 // ---- batches --------------------------------------------------------------------------------
@@ -106,6 +116,15 @@ template <class A>
 inline bool any_lane(xsimd::batch_bool<float, A> m) {
     return xsimd::any(m);
 }
+template <class A>
+inline xsimd::batch<float, A> whole(xsimd::batch<float, A> x) {
+    return xsimd::trunc(x);
+}
+template <class A>
+inline void store_whole(std::uint32_t* p, xsimd::batch<float, A> v) {
+    // The integers' bits are the same signed or unsigned: the values are below 2^24.
+    xsimd::to_int(v).store_unaligned(reinterpret_cast<std::int32_t*>(p));
+}
 
 // One bit per lane, lane 0 in bit 0. xsimd 8.1 has no mask(), so read the register.
 #if XSIMD_WITH_AVX512F
@@ -130,6 +149,16 @@ inline unsigned lane_bits_tag(xsimd::batch_bool<float, A> m, xsimd::neon64) {
 template <class A>
 inline unsigned lane_bits(xsimd::batch_bool<float, A> m) {
     return lane_bits_tag(m, A{});
+}
+
+// The bits of the lanes of the group from `first_heater` that hold one of a block's
+// `active_heaters` (lane_bits' order).
+template <class F>
+inline unsigned active_lane_bits(int active_heaters, int first_heater) {
+    constexpr int W = LANES<F>;
+    const int active = active_heaters - first_heater;
+    if (active >= W) return W == 32 ? ~0u : (1u << W) - 1u;
+    return active <= 0 ? 0u : (1u << active) - 1u;
 }
 
 }  // namespace

@@ -106,14 +106,6 @@ inline void heat_and_switch(const StepConstants<F>& p, LaneGroup<F>& g, F flow_l
     g.on = thermostat<F>(p, g.theta_c, g.on);
 }
 
-template <class F>
-inline unsigned active_lane_bits(const HouseholdBlock& hh, int first_heater) {
-    constexpr int W = LANES<F>;
-    const int active = hh.active_heaters - first_heater;
-    if (active >= W) return W == 32 ? ~0u : (1u << W) - 1u;
-    return active <= 0 ? 0u : (1u << active) - 1u;
-}
-
 // Steps CONDS conditions x HEATER_GROUPS lane groups of heaters through a range of minutes,
 // keeping their state in registers from the first minute to the last. Each minute's flows
 // and episode starts are read once and serve all CONDS conditions: the starts depend on the
@@ -145,7 +137,7 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
                               cond[0].state->was_drawing + h);
         }));
         was_drawing[j] = load_lanes(cond[0].state->was_drawing + h, F{}) > F(0.0f);
-        active_bits[j] = active_lane_bits<F>(hh, h);
+        active_bits[j] = active_lane_bits<F>(hh.active_heaters, h);
         for (int c = 0; c < CONDS; ++c) {
             const ThermalBlock& st = *cond[c].state;
             g[c][j].theta_c = load_lanes(st.theta_c + h, F{});
@@ -321,7 +313,7 @@ inline void step_transition(const HouseholdBlock& hh, const float* flow_rows, Mi
     ThermalBlock& st = *t.state;
     for (int h = 0; h < BLOCK_HEATERS && h < hh.active_heaters; h += W) {
         const F switch_minute = load_lanes(t.switch_minute + h, F{});
-        const unsigned active_bits = active_lane_bits<F>(hh, h);
+        const unsigned active_bits = active_lane_bits<F>(hh.active_heaters, h);
         LaneGroup<F> g;
         g.theta_c = load_lanes(st.theta_c + h, F{});
         g.hot_draw = hot_draw_of(from, load_lanes(st.hot_fraction + h, F{}));

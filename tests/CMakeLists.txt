@@ -12,6 +12,7 @@ add_executable(ewhflex_tests
   test_philox.cpp
   test_reproducibility.cpp
   test_kernel_bitwise.cpp
+  test_controller_codes.cpp
   test_end_to_end.cpp
   test_scenario.cpp
   test_scenario_params.cpp

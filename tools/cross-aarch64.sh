@@ -18,7 +18,7 @@ info=$("${qemu[@]}" "$build/bin/ewhflex" info)
 echo "$info"
 grep -q "selected: neon64" <<<"$info" || { echo "FAIL: neon64 not selected on aarch64"; exit 1; }
 "${qemu[@]}" "$build/bin/ewhflex_tests" --gtest_brief=1 \
-    --gtest_filter='*KernelBitwise*/neon64:*PhiloxBatchKernel*/neon64:*FlowRowsKernel*/neon64:*SwitchingTiming*/neon64:*EventKernel*/neon64'
+    --gtest_filter='*KernelBitwise*/neon64:*PhiloxBatchKernel*/neon64:*FlowRowsKernel*/neon64:*SwitchingTiming*/neon64:*EventKernel*/neon64:*ControllerCodesKernel*/neon64'
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -26,38 +26,26 @@ double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t
 
 namespace {
 
-// The controller's temperature bins of theta = T - T_sp: fine over [-16, 16) degC, where the
-// tanks of a fleet mostly are (about 2 heaters of each type a bin on average there, from 64
-// to 1024 bins: finer makes the crossing bin's heaters fewer, a histogram beyond L2 costs
-// more than it saves), 1 degC wide below (from -64) and above (to 32). The bins before the one
-// where the target is crossed are switched whole and only that bin's heaters are ranked, so a
-// minute costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part
-// is a monotone rounding, scaled, and the parts follow each other.
+// The controller's temperature bins of theta = T - T_sp (kernels::ControllerBins, where the
+// kernels bin each heater): fine over [-16, 16) degC, where the tanks of a fleet mostly are
+// (about 2 heaters of each type a bin on average there, from 64 to 1024 bins: finer makes the
+// crossing bin's heaters fewer, a histogram beyond L2 costs more than it saves), 1 degC wide
+// below (from -64) and above (to 32). The bins before the one where the target is crossed are
+// switched whole and only that bin's heaters are ranked, so a minute costs a pass over the
+// heaters, not a sort of them. A bin follows theta's order, so this ranks as a sort would.
 struct Bins {
-    static constexpr int BELOW = 48, ABOVE = 16;  // 1 degC each over [-64, -16) and [16, 32)
     Bins(long heaters, std::size_t types)
         : fine(int(std::clamp<unsigned long>(
               std::bit_ceil((unsigned long)(heaters) / (2 * types) + 1), 64, 1024))),
-          count(BELOW + fine + ABOVE),
-          scale(float(fine) / 32.0f) {}
+          count(kernels::CONTROLLER_BINS_BELOW + fine + kernels::CONTROLLER_BINS_ABOVE) {}
     int fine, count;
-    float scale;
-    // Branch-free (each part clamped into its own range, then selected), so that the stats
-    // count's loop vectorizes.
-    int of(float theta) const {
-        const int low = int(std::clamp(theta + 64.0f, 0.0f, float(BELOW - 1)));
-        const int high = BELOW + fine + int(std::clamp(theta - 16.0f, 0.0f, float(ABOVE - 1)));
-        const int mid =
-            BELOW + std::min(fine - 1, int(std::clamp((theta + 16.0f) * scale, 0.0f, float(fine))));
-        return theta < -16.0f ? low : theta >= 16.0f ? high : mid;
-    }
 };
 
-// A heater's code of the minute as Stats::count writes it: its bin, and above it whether the
-// controller may switch it on (bit 16) or off (bit 17); `action`'s code for a bin is that of
-// a heater it may switch there.
+// A heater's code of the minute as the kernels write it (kernels::ControllerBins): its bin,
+// and above it whether the controller may switch it on or off; `action`'s code for a bin is
+// that of a heater it may switch there.
 inline std::uint32_t code_of(int action, int bin) {
-    return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
+    return std::uint32_t(bin) | (action > 0 ? kernels::CODE_MAY_ON : kernels::CODE_MAY_OFF);
 }
 
 // The lanes of a block whose code `select` takes, as bits: the comparisons in a loop the
@@ -102,40 +90,24 @@ struct Stats {
         return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
     }
 
-    // Branch-free: the counts are sums of comparisons and each heater's code (code_of) its bin
-    // and flags, in a loop the compiler vectorizes; the histogram's scattered increments
-    // follow in a loop of their own.
+    // The kernel's codes and counts of the block (in its instruction set), then the
+    // histogram's scattered increments from the codes.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
-               std::uint32_t* codes) {
-        std::int32_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
-        const float theta_max = t.theta_max, theta_lo = t.theta_lo;
-        for (int i = 0; i < active; ++i) {
-            const float theta = st.theta_c[i];
-            const int is_on = st.on[i] > 0.5f;
-            const int below_max = theta < theta_max;
-            // The controller may switch on only heaters off below T_max, off only those on
-            // above T_lo (docs/model.md §20).
-            const int may_on = (1 - is_on) & below_max;
-            const int may_off = is_on & int(theta > theta_lo);
-            const int bin = bins.of(theta);
-            n_on += is_on;
-            n_below += is_on & below_max;
-            n_up += may_on;
-            n_down += may_off;
-            codes[i] =
-                std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
-        }
+               std::uint32_t* codes, const kernels::Kernel& kernel) {
+        const kernels::ControllerCounts n =
+            kernel.controller_codes(st, active, {t.theta_max, t.theta_lo, bins.fine}, codes);
         std::int32_t* hist_k = hist.data() + k;
         const std::size_t types = on.size(), off_bins = std::size_t(bins.count);
         for (int i = 0; i < active; ++i) {
             const std::uint32_t code = codes[i];
-            const std::size_t bin = code & 0xffffu, is_on = (code >> 17) & 1u;
-            hist_k[(is_on * off_bins + bin) * types] += int((code >> 16) != 0);
+            const std::size_t bin = code & kernels::CODE_BIN_MASK;
+            const std::size_t may_off = (code & kernels::CODE_MAY_OFF) != 0;
+            hist_k[(may_off * off_bins + bin) * types] += int(code > kernels::CODE_BIN_MASK);
         }
-        on[k] += n_on;
-        on_below_max[k] += n_below;
-        can_on[k] += n_up;
-        can_off[k] += n_down;
+        on[k] += n.on;
+        on_below_max[k] += n.on_below_max;
+        can_on[k] += n.may_on;
+        can_off[k] += n.may_off;
     }
     // this = other (the first thread's part: the arrays swapped) or this += other, and other
     // back to zero for the next minute (exact integers: the order of the threads' parts does
@@ -309,7 +281,7 @@ class Pass {
         const BlockRef& ref = blocks_[b];
         s.stats[c].count(ref.type, fleet_.types[ref.type], work_[c].state[b],
                          ref.block->households.active_heaters,
-                         work_[c].codes.data() + b * BLOCK_HEATERS);
+                         work_[c].codes.data() + b * BLOCK_HEATERS, kernel_);
     }
     void reduce_stats() {
         for (std::size_t c = 0; c < work_.size(); ++c) {
