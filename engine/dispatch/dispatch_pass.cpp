@@ -1,5 +1,6 @@
 #include "dispatch_pass.hpp"
 
+#include <tbb/cache_aligned_allocator.h>
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
@@ -625,7 +626,11 @@ class Pass {
     std::vector<std::int64_t> counts_;
     std::vector<std::uint64_t> keys_;          // switch_crossing's, reused
     std::vector<std::int32_t> bucket_counts_;  // [bucket * types + type]
-    tbb::enumerable_thread_specific<ThreadScratch> scratch_;
+    // scratch() runs once per block and minute: a native thread-local key per pass instead of
+    // the default hash of the thread's id.
+    tbb::enumerable_thread_specific<ThreadScratch, tbb::cache_aligned_allocator<ThreadScratch>,
+                                    tbb::ets_key_per_instance>
+        scratch_;
 };
 
 }  // namespace
