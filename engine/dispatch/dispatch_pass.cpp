@@ -83,12 +83,16 @@ struct Stats {
           hist(2 * types * std::size_t(b.count)) {}
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
-    // [(off_or_on * bins + bin) * types + type]: the heaters off that may switch on, then those
-    // on that may switch off (a heater is one or the other: one increment each); a bin's types
-    // side by side for the walk over the bins.
+    // [(type * 2 + off_or_on) * bins + bin]: per type, the heaters off that may switch on, then
+    // those on that may switch off (a heater is one or the other: one increment each). A
+    // type's bins side by side: the pass's blocks come type by type, so a block's increments
+    // fall in the few cache lines of its type's occupied bins, which the blocks before it
+    // used too.
     std::vector<std::int32_t> hist;
-    const std::int32_t* hist_of(int action) const {  // [bin * types + type] of the action
-        return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
+    // The heaters of type k in `bin` that `action` may switch.
+    std::int32_t in_bin(int action, std::size_t k, int bin) const {
+        const std::size_t side = action > 0 ? 0 : 1;
+        return hist[(k * 2 + side) * std::size_t(bins.count) + std::size_t(bin)];
     }
 
     // The kernel's codes and counts of the block (in its instruction set), then the
@@ -97,13 +101,13 @@ struct Stats {
                std::uint32_t* codes, const kernels::Kernel& kernel) {
         const kernels::ControllerCounts n =
             kernel.controller_codes(st, active, {t.theta_max, t.theta_lo, bins.fine}, codes);
-        std::int32_t* hist_k = hist.data() + k;
-        const std::size_t types = on.size(), off_bins = std::size_t(bins.count);
+        const std::size_t count = std::size_t(bins.count);
+        std::int32_t* hist_k = hist.data() + k * 2 * count;
         for (int i = 0; i < active; ++i) {
             const std::uint32_t code = codes[i];
             const std::size_t bin = code & kernels::CODE_BIN_MASK;
             const std::size_t may_off = (code & kernels::CODE_MAY_OFF) != 0;
-            hist_k[(may_off * off_bins + bin) * types] += int(code > kernels::CODE_BIN_MASK);
+            hist_k[may_off * count + bin] += int(code > kernels::CODE_BIN_MASK);
         }
         on[k] += n.on;
         on_below_max[k] += n.on_below_max;
@@ -340,7 +344,6 @@ class Pass {
     // Whole bins in priority order while the target stays unmet (`deficit`) or met (excess).
     void walk_bins(Working& w, int t, int action, bool deficit) {
         w.action = action;
-        const std::int32_t* hist = w.stats.hist_of(action);
         const std::size_t types = fleet_.types.size();
         const int count = bins_.count;
         double estimate = fleet_power_mw(fleet_, w.stats.on);
@@ -348,7 +351,7 @@ class Pass {
             const int bin = action > 0 ? i : count - 1 - i;
             double added = 0.0;
             for (std::size_t k = 0; k < types; ++k) {
-                const std::int32_t n = hist[std::size_t(bin) * types + k];
+                const std::int32_t n = w.stats.in_bin(action, k, bin);
                 w.switched[k] += n;
                 added += fleet_.types[k].weight_mw * n;
             }
@@ -356,7 +359,7 @@ class Pass {
             estimate += action * added;
             if (target_met(w, action, t, estimate) == deficit) {
                 for (std::size_t k = 0; k < types; ++k)
-                    w.switched[k] -= hist[std::size_t(bin) * types + k];
+                    w.switched[k] -= w.stats.in_bin(action, k, bin);
                 w.crossing = bin;
                 w.gather = true;
                 return;
