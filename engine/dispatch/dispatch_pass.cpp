@@ -80,14 +80,14 @@ struct Stats {
           on_below_max(types),
           can_on(types),
           can_off(types),
-          hist(2 * types * std::size_t(b.count)) {}
+          hist(2 * types * std::size_t(b.count) + 1) {}
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
     // [(type * 2 + off_or_on) * bins + bin]: per type, the heaters off that may switch on, then
     // those on that may switch off (a heater is one or the other: one increment each). A
     // type's bins side by side: the pass's blocks come type by type, so a block's increments
     // fall in the few cache lines of its type's occupied bins, which the blocks before it
-    // used too.
+    // used too. The last entry counts the heaters the controller may not switch, never read.
     std::vector<std::int32_t> hist;
     // The heaters of type k in `bin` that `action` may switch.
     std::int32_t in_bin(int action, std::size_t k, int bin) const {
@@ -96,19 +96,23 @@ struct Stats {
     }
 
     // The kernel's codes and counts of the block (in its instruction set), then the
-    // histogram's scattered increments from the codes.
+    // histogram's increments: each heater's entry from its code in a loop the compiler
+    // vectorizes, so that the scattered increments are a load and an add each.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
                std::uint32_t* codes, const kernels::Kernel& kernel) {
         const kernels::ControllerCounts n =
             kernel.controller_codes(st, active, {t.theta_max, t.theta_lo, bins.fine}, codes);
-        const std::size_t count = std::size_t(bins.count);
-        std::int32_t* hist_k = hist.data() + k * 2 * count;
+        const std::uint32_t count = std::uint32_t(bins.count);
+        const std::uint32_t first = std::uint32_t(k) * 2 * count;
+        const std::uint32_t unswitchable = std::uint32_t(hist.size() - 1);
+        std::uint32_t entry[BLOCK_HEATERS];
         for (int i = 0; i < active; ++i) {
-            const std::uint32_t code = codes[i];
-            const std::size_t bin = code & kernels::CODE_BIN_MASK;
-            const std::size_t may_off = (code & kernels::CODE_MAY_OFF) != 0;
-            hist_k[may_off * count + bin] += int(code > kernels::CODE_BIN_MASK);
+            const std::uint32_t code = codes[i], bin = code & kernels::CODE_BIN_MASK;
+            entry[i] = code & kernels::CODE_MAY_OFF  ? first + count + bin
+                       : code & kernels::CODE_MAY_ON ? first + bin
+                                                     : unswitchable;
         }
+        for (int i = 0; i < active; ++i) ++hist[entry[i]];
         on[k] += n.on;
         on_below_max[k] += n.on_below_max;
         can_on[k] += n.may_on;
