@@ -3,7 +3,8 @@
 // kernel computes them in its own instruction set, right after the minute step has left the
 // block's states in L1, and the reference one heater at a time. The bins are exact float
 // operations (clamps, a truncation, sums of whole numbers below 2^24) and exactly rounded
-// ones (theta + 16, times the scale), so every kernel gives the reference's codes.
+// ones (theta + 16, times the scale), and the entries are whole numbers below 2^24 too, so
+// every kernel gives the reference's codes.
 #pragma once
 
 #include <algorithm>
@@ -31,7 +32,9 @@ inline ControllerCounts controller_codes(const ThermalBlock& st, int active,
     const F fine = F(float(bins.fine)), last_fine = F(float(bins.fine - 1));
     const F scale = F(float(bins.fine) / 32.0f);
     const F theta_max = F(bins.theta_max), theta_lo = F(bins.theta_lo);
-    const F may_on_flag = F(float(CODE_MAY_ON)), may_off_flag = F(float(CODE_MAY_OFF));
+    const F may_on_entry = F(float(bins.may_on_entry)),
+            may_off_entry = F(float(bins.may_off_entry));
+    const F none_entry = F(float(bins.none_entry));
     ControllerCounts n;
     for (int h = 0; h < active; h += W) {
         const F theta = load_lanes(st.theta_c + h, F{});
@@ -50,11 +53,11 @@ inline ControllerCounts controller_codes(const ThermalBlock& st, int active,
         const F mid_bin = whole(clamp_lanes((theta + F(16.0f)) * scale, zero, fine));
         const F mid = below + select(last_fine < mid_bin, last_fine, mid_bin);
         const F bin = select(theta < F(-16.0f), low, select(theta >= F(16.0f), high, mid));
-        store_whole(codes + h,
-                    bin + select(may_on, may_on_flag, zero) + select(may_off, may_off_flag, zero));
+        store_whole(codes + h, select(may_off, may_off_entry + bin,
+                                      select(may_on, may_on_entry + bin, none_entry)));
     }
     // The lanes past the active heaters, which the last lane group may have written.
-    std::fill(codes + active, codes + BLOCK_HEATERS, 0u);
+    std::fill(codes + active, codes + BLOCK_HEATERS, bins.none_entry);
     return n;
 }
 

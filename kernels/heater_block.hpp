@@ -90,18 +90,18 @@ struct TransitionCondition {
 };
 
 // What the dispatch's priority controller (docs/model.md §20) reads off a block's states at
-// a minute's start. Each heater gets a code: its temperature bin of theta = T - T_sp (1 degC
-// bins over [-64, -16), `fine` bins over [-16, 16), 1 degC bins over [16, 32); each part
-// clamped, so the bin is a monotone function of theta) and above it whether the controller
-// may switch it on (off, theta < theta_max) or off (on, theta > theta_lo). A lane past the
-// block's active heaters gets code 0, which has no flag.
+// a minute's start. Each heater's temperature bin of theta = T - T_sp: 1 degC bins over
+// [-64, -16), `fine` bins over [-16, 16), 1 degC bins over [16, 32), each part clamped, so
+// the bin is a monotone function of theta. Its code is its entry in the caller's histogram:
+// may_on_entry + bin if the controller may switch it on (off, theta < theta_max),
+// may_off_entry + bin if it may switch it off (on, theta > theta_lo), none_entry otherwise
+// and for the lanes past the block's active heaters. Entries are below 2^24.
 inline constexpr int CONTROLLER_BINS_BELOW = 48, CONTROLLER_BINS_ABOVE = 16;
-inline constexpr std::uint32_t CODE_MAY_ON = 1u << 16, CODE_MAY_OFF = 1u << 17;
-inline constexpr std::uint32_t CODE_BIN_MASK = CODE_MAY_ON - 1u;
 struct ControllerBins {
     float theta_max;  // T_max - T_sp of the block's type
     float theta_lo;   // T_0^min - T_sp: the comfort limit of switching off
     int fine;         // bins over [-16, 16) degC, at most 1024
+    std::uint32_t may_on_entry, may_off_entry, none_entry;
 };
 // The block's heaters on, on below theta_max, and that the controller may switch on and off.
 struct ControllerCounts {

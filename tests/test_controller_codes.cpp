@@ -37,9 +37,9 @@ std::uint32_t expected_bin(float theta, int fine) {
 }
 
 std::uint32_t expected_code(float theta, bool on, const ControllerBins& b) {
-    const bool may_on = !on && theta < b.theta_max, may_off = on && theta > b.theta_lo;
-    return expected_bin(theta, b.fine) | (may_on ? kernels::CODE_MAY_ON : 0u) |
-           (may_off ? kernels::CODE_MAY_OFF : 0u);
+    if (on && theta > b.theta_lo) return b.may_off_entry + expected_bin(theta, b.fine);
+    if (!on && theta < b.theta_max) return b.may_on_entry + expected_bin(theta, b.fine);
+    return b.none_entry;
 }
 
 // Temperatures at every edge the codes have, and random ones, with random thermostat states.
@@ -71,7 +71,10 @@ TEST_P(ControllerCodesKernel, MatchTheRuleAtEveryEdge) {
     long checked = 0;
     for (int fine : {64, 1024})
         for (int active : {BLOCK_HEATERS, 37, 1}) {
-            const ControllerBins bins{4.5f, -11.25f, fine};
+            // Entries as a pass's type 3 of 5 has them (Stats::hist in dispatch_pass.cpp).
+            const std::uint32_t count = std::uint32_t(kernels::CONTROLLER_BINS_BELOW + fine +
+                                                      kernels::CONTROLLER_BINS_ABOVE);
+            const ControllerBins bins{4.5f, -11.25f, fine, 6 * count, 7 * count, 10 * count};
             const std::vector<std::pair<float, bool>> all = heaters(bins, rng);
             for (std::size_t first = 0; first < all.size(); first += std::size_t(active)) {
                 ThermalBlock st{};
@@ -96,7 +99,8 @@ TEST_P(ControllerCodesKernel, MatchTheRuleAtEveryEdge) {
                 const ControllerCounts got = kernel().controller_codes(st, n, bins, codes);
                 for (int i = 0; i < BLOCK_HEATERS; ++i) {
                     const std::uint32_t code =
-                        i < n ? expected_code(st.theta_c[i], st.on[i] > 0.5f, bins) : 0u;
+                        i < n ? expected_code(st.theta_c[i], st.on[i] > 0.5f, bins)
+                              : bins.none_entry;
                     ASSERT_EQ(codes[i], code)
                         << kernel().name << ", fine " << fine << ", lane " << i << " of " << n
                         << ", theta " << st.theta_c[i] << ", on " << st.on[i];

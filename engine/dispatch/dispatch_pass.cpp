@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
@@ -42,16 +44,20 @@ struct Bins {
     int fine, count;
 };
 
-// A heater's code of the minute as the kernels write it (kernels::ControllerBins): its bin,
-// and above it whether the controller may switch it on or off; `action`'s code for a bin is
-// that of a heater it may switch there.
-inline std::uint32_t code_of(int action, int bin) {
-    return std::uint32_t(bin) | (action > 0 ? kernels::CODE_MAY_ON : kernels::CODE_MAY_OFF);
+// A heater's code of the minute as the kernels write it (kernels::ControllerBins): its entry in
+// the histograms (Stats::hist). `action`'s code for a bin of type k is that of a heater of the
+// type it may switch there; the entry after every type's holds the heaters it may not switch.
+inline std::uint32_t code_of(const Bins& bins, std::size_t k, int action, int bin) {
+    const std::size_t side = action > 0 ? 0 : 1;
+    return std::uint32_t((k * 2 + side) * std::size_t(bins.count) + std::size_t(bin));
+}
+inline std::uint32_t unswitchable_code(const Bins& bins, std::size_t types) {
+    return std::uint32_t(2 * types * std::size_t(bins.count));
 }
 
 // The lanes of a block whose code `select` takes, as bits: the comparisons in a loop the
 // compiler vectorizes, into bytes of 0 or 1, each eight packed into their bits by one multiply.
-// Lanes past a block's active heaters have code 0, which no action's selection takes.
+// Lanes past a block's active heaters have the unswitchable code, which no selection takes.
 template <class Select>
 inline std::uint64_t lanes_where(const std::uint32_t* codes, const Select& select) {
     alignas(16) std::uint8_t hit[BLOCK_HEATERS];
@@ -80,39 +86,38 @@ struct Stats {
           on_below_max(types),
           can_on(types),
           can_off(types),
-          hist(2 * types * std::size_t(b.count) + 1) {}
+          hist(std::size_t(unswitchable_code(b, types)) + 1) {
+        // The kernels form the codes in float lanes (kernels::ControllerBins).
+        if (hist.size() > std::size_t(1) << 24)
+            throw std::length_error("dispatch: " + std::to_string(types) +
+                                    " types need more histogram entries than 2^24");
+    }
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
     // [(type * 2 + off_or_on) * bins + bin]: per type, the heaters off that may switch on, then
     // those on that may switch off (a heater is one or the other: one increment each). A
     // type's bins side by side: the pass's blocks come type by type, so a block's increments
     // fall in the few cache lines of its type's occupied bins, which the blocks before it
-    // used too. The last entry counts the heaters the controller may not switch, never read.
+    // used too. The last entry (unswitchable_code) counts the heaters the controller may not
+    // switch, and is never read.
     std::vector<std::int32_t> hist;
     // The heaters of type k in `bin` that `action` may switch.
     std::int32_t in_bin(int action, std::size_t k, int bin) const {
-        const std::size_t side = action > 0 ? 0 : 1;
-        return hist[(k * 2 + side) * std::size_t(bins.count) + std::size_t(bin)];
+        return hist[code_of(bins, k, action, bin)];
     }
 
-    // The kernel's codes and counts of the block (in its instruction set), then the
-    // histogram's increments: each heater's entry from its code in a loop the compiler
-    // vectorizes, so that the scattered increments are a load and an add each.
+    // The kernel's codes (each heater's entry in the histograms) and counts of the block, in
+    // its instruction set, then the histogram's increments, a load and an add each.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
                std::uint32_t* codes, const kernels::Kernel& kernel) {
-        const kernels::ControllerCounts n =
-            kernel.controller_codes(st, active, {t.theta_max, t.theta_lo, bins.fine}, codes);
-        const std::uint32_t count = std::uint32_t(bins.count);
-        const std::uint32_t first = std::uint32_t(k) * 2 * count;
-        const std::uint32_t unswitchable = std::uint32_t(hist.size() - 1);
-        std::uint32_t entry[BLOCK_HEATERS];
-        for (int i = 0; i < active; ++i) {
-            const std::uint32_t code = codes[i], bin = code & kernels::CODE_BIN_MASK;
-            entry[i] = code & kernels::CODE_MAY_OFF  ? first + count + bin
-                       : code & kernels::CODE_MAY_ON ? first + bin
-                                                     : unswitchable;
-        }
-        for (int i = 0; i < active; ++i) ++hist[entry[i]];
+        const kernels::ControllerBins b{t.theta_max,
+                                        t.theta_lo,
+                                        bins.fine,
+                                        code_of(bins, k, +1, 0),
+                                        code_of(bins, k, -1, 0),
+                                        unswitchable_code(bins, on.size())};
+        const kernels::ControllerCounts n = kernel.controller_codes(st, active, b, codes);
+        for (int i = 0; i < active; ++i) ++hist[codes[i]];
         on[k] += n.on;
         on_below_max[k] += n.on_below_max;
         can_on[k] += n.may_on;
@@ -384,7 +389,8 @@ class Pass {
                     if (!controlled(w, t) || !w.gather) continue;
                     const float* theta = w.state[b].theta_c;
                     const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
-                    const std::uint32_t want = code_of(w.action, w.crossing);
+                    const std::uint32_t want =
+                        code_of(bins_, blocks_[b].type, w.action, w.crossing);
                     for (std::uint64_t lanes = lanes_where(
                              codes, [want](std::uint32_t code) { return code == want; });
                          lanes != 0; lanes &= lanes - 1) {
@@ -582,13 +588,16 @@ class Pass {
     }
 
     // The heaters of bins before the crossing one (in the action's order) that the action may
-    // switch, and the crossing bin's that switch_crossing marked. A code the action may switch
-    // is its flag bit above the bin (code_of), so the bins before the crossing are one unsigned
-    // range of codes: [flag, flag + crossing) on, (flag + crossing, flag + count) off.
+    // switch, and the crossing bin's that switch_crossing marked. The codes of a type's heaters
+    // the action may switch are its bins in order (code_of), so the bins before the crossing
+    // are one unsigned range of codes: [first, first + crossing) on, after the crossing to the
+    // last bin off.
     void apply(Working& w, std::size_t b, kernels::ThermalBlock& st) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
-        const std::uint32_t first = w.action > 0 ? code_of(+1, 0) : code_of(-1, w.crossing + 1);
+        const std::size_t k = blocks_[b].type;
+        const std::uint32_t first =
+            w.action > 0 ? code_of(bins_, k, +1, 0) : code_of(bins_, k, -1, w.crossing + 1);
         const std::uint32_t width =
             std::uint32_t(w.action > 0 ? w.crossing : bins_.count - w.crossing - 1);
         const std::uint64_t lanes =
