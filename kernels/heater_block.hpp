@@ -89,6 +89,28 @@ struct TransitionCondition {
     std::int32_t* on_count;
 };
 
+// What the dispatch's priority controller (docs/model.md §20) reads off a block's states at
+// a minute's start. Each heater's temperature bin of theta = T - T_sp: 1 degC bins over
+// [-64, -16), `fine` bins over [-16, 16), 1 degC bins over [16, 32), each part clamped, so
+// the bin is a monotone function of theta. Its code is its entry in the caller's histogram:
+// may_on_entry + bin if the controller may switch it on (off, theta < theta_max),
+// may_off_entry + bin if it may switch it off (on, theta > theta_lo), none_entry otherwise
+// and for the lanes past the block's active heaters. Entries are below 2^24.
+inline constexpr int CONTROLLER_BINS_BELOW = 48, CONTROLLER_BINS_ABOVE = 16;
+struct ControllerBins {
+    float theta_max;  // T_max - T_sp of the block's type
+    float theta_lo;   // T_0^min - T_sp: the comfort limit of switching off
+    int fine;         // bins over [-16, 16) degC, at most 1024
+    std::uint32_t may_on_entry, may_off_entry, none_entry;
+};
+// The block's heaters on, on below theta_max, and that the controller may switch on and off.
+struct ControllerCounts {
+    std::int32_t on = 0, on_below_max = 0, may_on = 0, may_off = 0;
+};
+// Writes the codes of the block's BLOCK_HEATERS lanes and returns its counts.
+using ControllerCodesFn = ControllerCounts (*)(const ThermalBlock&, int active_heaters,
+                                               const ControllerBins&, std::uint32_t* codes);
+
 // A batch of Philox4x32-10 counters {c0, c1[i], c2, c3[i]} with one key {k0, k1}: the random
 // words of many heaters (or draws) at once. out[w * stride + i] receives word w of counter i.
 // The arrays hold `count` rounded up to a multiple of PHILOX_BATCH_ALIGN entries.

@@ -1,5 +1,6 @@
 #include "dispatch_pass.hpp"
 
+#include <tbb/cache_aligned_allocator.h>
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
@@ -26,43 +29,35 @@ double fleet_power_mw(const ControlledFleet& fleet, std::span<const std::int64_t
 
 namespace {
 
-// The controller's temperature bins of theta = T - T_sp: fine over [-16, 16) degC, where the
-// tanks of a fleet mostly are (about 2 heaters of each type a bin on average there, from 64
-// to 1024 bins: finer makes the crossing bin's heaters fewer, a histogram beyond L2 costs
-// more than it saves), 1 degC wide below (from -64) and above (to 32). The bins before the one
-// where the target is crossed are switched whole and only that bin's heaters are ranked, so a
-// minute costs a pass over the heaters, not a sort of them. A bin follows theta's order: each part
-// is a monotone rounding, scaled, and the parts follow each other.
+// The controller's temperature bins of theta = T - T_sp (kernels::ControllerBins, where the
+// kernels bin each heater): fine over [-16, 16) degC, where the tanks of a fleet mostly are
+// (about 2 heaters of each type a bin on average there, from 64 to 1024 bins: finer makes the
+// crossing bin's heaters fewer, a histogram beyond L2 costs more than it saves), 1 degC wide
+// below (from -64) and above (to 32). The bins before the one where the target is crossed are
+// switched whole and only that bin's heaters are ranked, so a minute costs a pass over the
+// heaters, not a sort of them. A bin follows theta's order, so this ranks as a sort would.
 struct Bins {
-    static constexpr int BELOW = 48, ABOVE = 16;  // 1 degC each over [-64, -16) and [16, 32)
     Bins(long heaters, std::size_t types)
         : fine(int(std::clamp<unsigned long>(
               std::bit_ceil((unsigned long)(heaters) / (2 * types) + 1), 64, 1024))),
-          count(BELOW + fine + ABOVE),
-          scale(float(fine) / 32.0f) {}
+          count(kernels::CONTROLLER_BINS_BELOW + fine + kernels::CONTROLLER_BINS_ABOVE) {}
     int fine, count;
-    float scale;
-    // Branch-free (each part clamped into its own range, then selected), so that the stats
-    // count's loop vectorizes.
-    int of(float theta) const {
-        const int low = int(std::clamp(theta + 64.0f, 0.0f, float(BELOW - 1)));
-        const int high = BELOW + fine + int(std::clamp(theta - 16.0f, 0.0f, float(ABOVE - 1)));
-        const int mid =
-            BELOW + std::min(fine - 1, int(std::clamp((theta + 16.0f) * scale, 0.0f, float(fine))));
-        return theta < -16.0f ? low : theta >= 16.0f ? high : mid;
-    }
 };
 
-// A heater's code of the minute as Stats::count writes it: its bin, and above it whether the
-// controller may switch it on (bit 16) or off (bit 17); `action`'s code for a bin is that of
-// a heater it may switch there.
-inline std::uint32_t code_of(int action, int bin) {
-    return std::uint32_t(bin) | (action > 0 ? 1u << 16 : 1u << 17);
+// A heater's code of the minute as the kernels write it (kernels::ControllerBins): its entry in
+// the histograms (Stats::hist). `action`'s code for a bin of type k is that of a heater of the
+// type it may switch there; the entry after every type's holds the heaters it may not switch.
+inline std::uint32_t code_of(const Bins& bins, std::size_t k, int action, int bin) {
+    const std::size_t side = action > 0 ? 0 : 1;
+    return std::uint32_t((k * 2 + side) * std::size_t(bins.count) + std::size_t(bin));
+}
+inline std::uint32_t unswitchable_code(const Bins& bins, std::size_t types) {
+    return std::uint32_t(2 * types * std::size_t(bins.count));
 }
 
 // The lanes of a block whose code `select` takes, as bits: the comparisons in a loop the
 // compiler vectorizes, into bytes of 0 or 1, each eight packed into their bits by one multiply.
-// Lanes past a block's active heaters have code 0, which no action's selection takes.
+// Lanes past a block's active heaters have the unswitchable code, which no selection takes.
 template <class Select>
 inline std::uint64_t lanes_where(const std::uint32_t* codes, const Select& select) {
     alignas(16) std::uint8_t hit[BLOCK_HEATERS];
@@ -91,51 +86,42 @@ struct Stats {
           on_below_max(types),
           can_on(types),
           can_off(types),
-          hist(2 * types * std::size_t(b.count)) {}
+          hist(std::size_t(unswitchable_code(b, types)) + 1) {
+        // The kernels form the codes in float lanes (kernels::ControllerBins).
+        if (hist.size() > std::size_t(1) << 24)
+            throw std::length_error("dispatch: " + std::to_string(types) +
+                                    " types need more histogram entries than 2^24");
+    }
     Bins bins;
     std::vector<std::int64_t> on, on_below_max, can_on, can_off;
-    // [(off_or_on * bins + bin) * types + type]: the heaters off that may switch on, then those
-    // on that may switch off (a heater is one or the other: one increment each); a bin's types
-    // side by side for the walk over the bins.
+    // [(type * 2 + off_or_on) * bins + bin]: per type, the heaters off that may switch on, then
+    // those on that may switch off (a heater is one or the other: one increment each). A
+    // type's bins side by side: the pass's blocks come type by type, so a block's increments
+    // fall in the few cache lines of its type's occupied bins, which the blocks before it
+    // used too. The last entry (unswitchable_code) counts the heaters the controller may not
+    // switch, and is never read.
     std::vector<std::int32_t> hist;
-    const std::int32_t* hist_of(int action) const {  // [bin * types + type] of the action
-        return hist.data() + (action > 0 ? 0 : on.size() * std::size_t(bins.count));
+    // The heaters of type k in `bin` that `action` may switch.
+    std::int32_t in_bin(int action, std::size_t k, int bin) const {
+        return hist[code_of(bins, k, action, bin)];
     }
 
-    // Branch-free: the counts are sums of comparisons and each heater's code (code_of) its bin
-    // and flags, in a loop the compiler vectorizes; the histogram's scattered increments
-    // follow in a loop of their own.
+    // The kernel's codes (each heater's entry in the histograms) and counts of the block, in
+    // its instruction set, then the histogram's increments, a load and an add each.
     void count(std::size_t k, const FleetType& t, const kernels::ThermalBlock& st, int active,
-               std::uint32_t* codes) {
-        std::int32_t n_on = 0, n_below = 0, n_up = 0, n_down = 0;
-        const float theta_max = t.theta_max, theta_lo = t.theta_lo;
-        for (int i = 0; i < active; ++i) {
-            const float theta = st.theta_c[i];
-            const int is_on = st.on[i] > 0.5f;
-            const int below_max = theta < theta_max;
-            // The controller may switch on only heaters off below T_max, off only those on
-            // above T_lo (docs/model.md §20).
-            const int may_on = (1 - is_on) & below_max;
-            const int may_off = is_on & int(theta > theta_lo);
-            const int bin = bins.of(theta);
-            n_on += is_on;
-            n_below += is_on & below_max;
-            n_up += may_on;
-            n_down += may_off;
-            codes[i] =
-                std::uint32_t(bin) | std::uint32_t(may_on) << 16 | std::uint32_t(may_off) << 17;
-        }
-        std::int32_t* hist_k = hist.data() + k;
-        const std::size_t types = on.size(), off_bins = std::size_t(bins.count);
-        for (int i = 0; i < active; ++i) {
-            const std::uint32_t code = codes[i];
-            const std::size_t bin = code & 0xffffu, is_on = (code >> 17) & 1u;
-            hist_k[(is_on * off_bins + bin) * types] += int((code >> 16) != 0);
-        }
-        on[k] += n_on;
-        on_below_max[k] += n_below;
-        can_on[k] += n_up;
-        can_off[k] += n_down;
+               std::uint32_t* codes, const kernels::Kernel& kernel) {
+        const kernels::ControllerBins b{t.theta_max,
+                                        t.theta_lo,
+                                        bins.fine,
+                                        code_of(bins, k, +1, 0),
+                                        code_of(bins, k, -1, 0),
+                                        unswitchable_code(bins, on.size())};
+        const kernels::ControllerCounts n = kernel.controller_codes(st, active, b, codes);
+        for (int i = 0; i < active; ++i) ++hist[codes[i]];
+        on[k] += n.on;
+        on_below_max[k] += n.on_below_max;
+        can_on[k] += n.may_on;
+        can_off[k] += n.may_off;
     }
     // this = other (the first thread's part: the arrays swapped) or this += other, and other
     // back to zero for the next minute (exact integers: the order of the threads' parts does
@@ -309,7 +295,7 @@ class Pass {
         const BlockRef& ref = blocks_[b];
         s.stats[c].count(ref.type, fleet_.types[ref.type], work_[c].state[b],
                          ref.block->households.active_heaters,
-                         work_[c].codes.data() + b * BLOCK_HEATERS);
+                         work_[c].codes.data() + b * BLOCK_HEATERS, kernel_);
     }
     void reduce_stats() {
         for (std::size_t c = 0; c < work_.size(); ++c) {
@@ -367,7 +353,6 @@ class Pass {
     // Whole bins in priority order while the target stays unmet (`deficit`) or met (excess).
     void walk_bins(Working& w, int t, int action, bool deficit) {
         w.action = action;
-        const std::int32_t* hist = w.stats.hist_of(action);
         const std::size_t types = fleet_.types.size();
         const int count = bins_.count;
         double estimate = fleet_power_mw(fleet_, w.stats.on);
@@ -375,7 +360,7 @@ class Pass {
             const int bin = action > 0 ? i : count - 1 - i;
             double added = 0.0;
             for (std::size_t k = 0; k < types; ++k) {
-                const std::int32_t n = hist[std::size_t(bin) * types + k];
+                const std::int32_t n = w.stats.in_bin(action, k, bin);
                 w.switched[k] += n;
                 added += fleet_.types[k].weight_mw * n;
             }
@@ -383,7 +368,7 @@ class Pass {
             estimate += action * added;
             if (target_met(w, action, t, estimate) == deficit) {
                 for (std::size_t k = 0; k < types; ++k)
-                    w.switched[k] -= hist[std::size_t(bin) * types + k];
+                    w.switched[k] -= w.stats.in_bin(action, k, bin);
                 w.crossing = bin;
                 w.gather = true;
                 return;
@@ -404,7 +389,8 @@ class Pass {
                     if (!controlled(w, t) || !w.gather) continue;
                     const float* theta = w.state[b].theta_c;
                     const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
-                    const std::uint32_t want = code_of(w.action, w.crossing);
+                    const std::uint32_t want =
+                        code_of(bins_, blocks_[b].type, w.action, w.crossing);
                     for (std::uint64_t lanes = lanes_where(
                              codes, [want](std::uint32_t code) { return code == want; });
                          lanes != 0; lanes &= lanes - 1) {
@@ -602,13 +588,16 @@ class Pass {
     }
 
     // The heaters of bins before the crossing one (in the action's order) that the action may
-    // switch, and the crossing bin's that switch_crossing marked. A code the action may switch
-    // is its flag bit above the bin (code_of), so the bins before the crossing are one unsigned
-    // range of codes: [flag, flag + crossing) on, (flag + crossing, flag + count) off.
+    // switch, and the crossing bin's that switch_crossing marked. The codes of a type's heaters
+    // the action may switch are its bins in order (code_of), so the bins before the crossing
+    // are one unsigned range of codes: [first, first + crossing) on, after the crossing to the
+    // last bin off.
     void apply(Working& w, std::size_t b, kernels::ThermalBlock& st) {
         const std::uint64_t marks = w.marks[b];
         w.marks[b] = 0;
-        const std::uint32_t first = w.action > 0 ? code_of(+1, 0) : code_of(-1, w.crossing + 1);
+        const std::size_t k = blocks_[b].type;
+        const std::uint32_t first =
+            w.action > 0 ? code_of(bins_, k, +1, 0) : code_of(bins_, k, -1, w.crossing + 1);
         const std::uint32_t width =
             std::uint32_t(w.action > 0 ? w.crossing : bins_.count - w.crossing - 1);
         const std::uint64_t lanes =
@@ -653,7 +642,11 @@ class Pass {
     std::vector<std::int64_t> counts_;
     std::vector<std::uint64_t> keys_;          // switch_crossing's, reused
     std::vector<std::int32_t> bucket_counts_;  // [bucket * types + type]
-    tbb::enumerable_thread_specific<ThreadScratch> scratch_;
+    // scratch() runs once per block and minute: a native thread-local key per pass instead of
+    // the default hash of the thread's id.
+    tbb::enumerable_thread_specific<ThreadScratch, tbb::cache_aligned_allocator<ThreadScratch>,
+                                    tbb::ets_key_per_instance>
+        scratch_;
 };
 
 }  // namespace
