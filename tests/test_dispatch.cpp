@@ -235,8 +235,8 @@ TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
 }
 
 // A tiny dispatch run: Sicily, August, one start, up and down.
-ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0) {
-    Scenario s = SmallFleet::scenario(192);
+ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long heaters = 192) {
+    Scenario s = SmallFleet::scenario(heaters);
     s.dispatch().present = true;
     s.dispatch().dispatch_directions = {"up", "down"};
     s.dispatch().dispatch_start_min = {19 * 60};
@@ -444,11 +444,14 @@ TEST(Products, QualifyAtTheSmallestLowerBoundOverTheStarts) {
 class DispatchKernel : public test::KernelTest {};
 
 TEST_P(DispatchKernel, EveryKernelAndThreadCountGivesTheReferenceBits) {
-    const ModelRun expected = dispatch_run(reference_kernel());
+    // Each type's last block of 5 heaters: a partial lane group of every kernel's width, which
+    // the SIMD kernels form differently from the reference (one lane at a time).
+    constexpr long heaters = 3 * kernels::BLOCK_HEATERS + 5;
+    const ModelRun expected = dispatch_run(reference_kernel(), -1.0, heaters);
     for (int threads : {1, 2}) {
         tbb::task_arena arena(threads);
         ModelRun got;
-        arena.execute([&] { got = dispatch_run(kernel()); });
+        arena.execute([&] { got = dispatch_run(kernel(), -1.0, heaters); });
         ASSERT_EQ(got.dispatches.size(), expected.dispatches.size());
         for (std::size_t i = 0; i < got.dispatches.size(); ++i) {
             const DispatchResult &a = got.dispatches[i], &b = expected.dispatches[i];
