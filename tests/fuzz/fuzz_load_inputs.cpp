@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "data_table.hpp"
 #include "fuzz_common.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
 
 using ewhflex::InputError;

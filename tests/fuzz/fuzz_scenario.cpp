@@ -4,10 +4,16 @@
 // InputError is the expected outcome for bad bytes; anything else is a finding.
 #include <cstdint>
 
+#include "data_table.hpp"
+#include "demand_table.hpp"
+#include "flexibility_table.hpp"
 #include "fuzz_common.hpp"
 #include "input_error.hpp"
 #include "inputs.hpp"
+#include "room_table.hpp"
+#include "run_table.hpp"
 #include "scenario.hpp"
+#include "thermal_table.hpp"
 
 using ewhflex::InputError;
 
