@@ -41,7 +41,7 @@ ewhflex_layer(aggregate USES model
   SOURCES area_months.cpp area_profiles.cpp battery.cpp battery_identification.cpp
     event_results.cpp flexibility.cpp)
 ewhflex_layer(dispatch USES aggregate
-  SOURCES dispatch_assignment.cpp dispatch_codec.cpp dispatch_pass.cpp dispatch_run.cpp
+  SOURCES bid_search.cpp dispatch_assignment.cpp dispatch_codec.cpp dispatch_pass.cpp dispatch_run.cpp
     dispatch_spec.cpp product_results.cpp)
 ewhflex_layer(run USES dispatch
   SOURCES model_run.cpp)

@@ -34,6 +34,7 @@ add_executable(ewhflex_tests
   test_events.cpp
   test_sweep_schedule.cpp
   test_work_split.cpp
+  test_bid_search.cpp
   test_dispatch_assignment.cpp
   test_condition_list.cpp
   test_identity.cpp

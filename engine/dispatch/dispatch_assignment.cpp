@@ -9,7 +9,7 @@
 namespace ewhflex {
 namespace {
 
-// A dispatch steps its fleet about 5 candidate passes over the window (the bisection, plus
+// A dispatch steps its fleet about 5 candidate passes over the window (the search, plus
 // the probe of the first minute; `candidate_passes` in dispatch.csv averages 4-5) and one final
 // pass over window and horizon, for the whole fleet and again for each replica's sub-fleet
 // (the same factor for every dispatch of a run, so left out).

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bid_search.hpp"
 #include "cluster.hpp"
 #include "condition_kinds.hpp"
 #include "dispatch_assignment.hpp"
@@ -24,15 +25,6 @@
 
 namespace ewhflex {
 namespace {
-
-// Bids tried side by side in one candidate pass: each pass narrows the bracket five-fold
-// where one bid would halve it, and the bids share the pass's flows and households.
-constexpr int BIDS_PER_PASS = 4;
-
-// Bisection ends when the bracket is narrower than this (docs/model.md §20).
-double bracket_tolerance(double hi) {
-    return std::max(0.1, 0.002 * hi);
-}
 
 // Heaters on per (replica, type, minute since the start) of a continuation from the cursor.
 using Counts = std::vector<std::vector<std::vector<std::int64_t>>>;  // [type][replica][minute]
@@ -57,37 +49,30 @@ std::vector<double> fleet_power_series(const ControlledFleet& f, const DispatchC
     return out;
 }
 
-struct Bracket {
-    double lo, hi;
-    int passes;
-};
-
-// The largest bid shown to hold through the window: bisection with BIDS_PER_PASS bids a
-// pass, from [0, hi) where hi is known not to hold; a `guess` (a sub-fleet's, from the whole
-// fleet's firm MW) places the first pass's bids around it. Holding is taken as monotone in
-// the bid: the first failing bid of a pass is the new upper end.
-Bracket firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
-                 const kernels::Kernel& kernel, double guess = 0.0) {
-    Bracket b{0.0, hi, 0};
-    while (b.hi - b.lo >= bracket_tolerance(b.hi)) {
+// The largest bid shown to hold through the window (docs/model.md §20): the bids of each
+// candidate pass placed by BidSearch from what the pass before showed, from [0, hi) where hi is
+// known not to hold; a `guess` (a sub-fleet's, from the whole fleet's firm MW) places the first
+// pass's bids around it.
+BidSearch firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
+                   const kernels::Kernel& kernel, double guess = 0.0) {
+    BidSearch search(hi, window_plan.window, guess);
+    while (!search.done()) {
         std::vector<CandidateTrace> bids;
-        for (int i = 1; i <= BIDS_PER_PASS; ++i) {
-            const double spread = b.lo + (b.hi - b.lo) * i / (BIDS_PER_PASS + 1);
-            const double near = guess * (0.94 + 0.04 * i);  // 0.98, 1.02, 1.06, 1.10 of it
-            bids.push_back(CandidateTrace::at(
-                b.passes == 0 && guess > b.lo && guess * 1.1 < b.hi ? near : spread));
+        for (double bid : search.next_bids()) bids.push_back(CandidateTrace::at(bid));
+        std::vector<BidProbe> probes;
+        for (const CandidateTrace& t : run_pass(f, window_plan, bids, true, kernel)) {
+            BidProbe p{t.bid, t.failed_at < 0};
+            if (p.held)
+                p.margin_mw =
+                    *std::min_element(t.limit_mw.begin(), t.limit_mw.begin() + window_plan.window) -
+                    t.bid;
+            else
+                p.held_minutes = t.failed_at;
+            probes.push_back(p);
         }
-        const std::vector<CandidateTrace> traces = run_pass(f, window_plan, bids, true, kernel);
-        ++b.passes;
-        for (const CandidateTrace& t : traces) {
-            if (t.failed_at >= 0) {
-                b.hi = t.bid;
-                break;
-            }
-            b.lo = t.bid;
-        }
+        search.record(probes);
     }
-    return b;
+    return search;
 }
 
 // The bracket's upper end: just above the power limit at the start (no larger bid can be met
@@ -146,11 +131,11 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
     r.area = area;
     r.month = s.run().months[mi];
     r.spec = spec;
-    const Bracket firm =
+    const BidSearch firm =
         firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel);
-    failing_out = firm.hi;
-    r.firm_mw = firm.lo;
-    r.candidate_passes = firm.passes;
+    failing_out = firm.hi();
+    r.firm_mw = firm.lo();
+    r.candidate_passes = firm.passes();
 
     // The firm bid through the window and the release, beside the base itself.
     plan.length = spec.length_min();
@@ -191,11 +176,11 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
             fleet_power_series(part, c, area, st.base, rep, st.length);
         PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
                            part_base, c.cancel};
-        const Bracket g = firm_bid(
+        const BidSearch g = firm_bid(
             part, part_plan,
             first_upper_end(part, part_plan, std::numeric_limits<double>::infinity(), c.kernel),
             c.kernel, r.firm_mw);
-        r.replica_firm_mw.push_back(g.lo);
+        r.replica_firm_mw.push_back(g.lo());
         part_plan.length = spec.length_min();
         const CandidateTrace at_firm =
             run_pass(part, part_plan, {CandidateTrace::at(r.firm_mw)}, false, c.kernel)[0];

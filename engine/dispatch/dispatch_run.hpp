@@ -1,5 +1,5 @@
 // The dispatches of a run (docs/model.md §20): for every area, month and dispatch spec, the
-// firm MW the priority controller holds through the window (bisection on the bid), its
+// firm MW the priority controller holds through the window (a bracketed search on the bid), its
 // interval from the replicas dispatched alone, and for the firm bid the trajectory, rebound,
 // recovery, net and stored energy and cold shares, beside the open-loop step's delivered MW
 // and the potential Delta P for the same start and window.
@@ -44,7 +44,7 @@ struct DispatchResult {
     double net_energy_mwh = 0.0;
     double stored_mwh_at_horizon = 0.0;  // heat still stored relative to base at the end
     double cold_share_base = 0.0, cold_share_dispatch = 0.0;
-    int candidate_passes = 0;  // of the whole fleet's bisection
+    int candidate_passes = 0;  // of the whole fleet's search for the firm bid
     // Minute t = 0 .. window + horizon - 1 after the start, at the firm bid.
     std::vector<double> base_mw, dispatched_mw, delta_se_mw;
 };
