@@ -187,6 +187,8 @@ struct Working {
 
 // How many blocks ahead step() prefetches a block's next flows.
 constexpr std::size_t FLOW_PREFETCH_BLOCKS = 4;
+// Blocks whose crossing-bin lanes gather() finds before it reads their temperatures.
+constexpr std::size_t GATHER_RUN_BLOCKS = 16;
 
 class Pass {
   public:
@@ -216,8 +218,11 @@ class Pass {
         }
         counts_.resize(fleet.types.size());
         flow_at_.resize(blocks_.size());
-        for (std::size_t b = 0; b < blocks_.size(); ++b)
+        flows_.resize(blocks_.size());
+        for (std::size_t b = 0; b < blocks_.size(); ++b) {
             flow_at_[b] = blocks_[b].block->first_at(start_);
+            flows_[b] = blocks_[b].block->flows.data();
+        }
     }
 
     std::vector<CandidateTrace> run() {
@@ -382,20 +387,35 @@ class Pass {
         bool needed = false;
         for (const Working& w : work_) needed = needed || (controlled(w, t) && w.gather);
         if (needed) {
-            for_each_block([&](std::size_t b) {
+            // A run of blocks at a time: the codes (read in order) say which lanes are in the
+            // crossing bin, their temperatures are prefetched, and only then read for the keys;
+            // read at once, each block's would be a miss to memory at N = 10^5.
+            const std::size_t runs = (blocks_.size() + GATHER_RUN_BLOCKS - 1) / GATHER_RUN_BLOCKS;
+            parallel_items(runs, 1, [&](std::size_t run) {
                 ThreadScratch& s = scratch();
+                const std::size_t first = run * GATHER_RUN_BLOCKS;
+                const std::size_t last = std::min(blocks_.size(), first + GATHER_RUN_BLOCKS);
+                std::uint64_t hits[GATHER_RUN_BLOCKS];
                 for (std::size_t c = 0; c < work_.size(); ++c) {
                     const Working& w = work_[c];
                     if (!controlled(w, t) || !w.gather) continue;
-                    const float* theta = w.state[b].theta_c;
-                    const std::uint32_t* codes = w.codes.data() + b * BLOCK_HEATERS;
-                    const std::uint32_t want =
-                        code_of(bins_, blocks_[b].type, w.action, w.crossing);
-                    for (std::uint64_t lanes = lanes_where(
-                             codes, [want](std::uint32_t code) { return code == want; });
-                         lanes != 0; lanes &= lanes - 1) {
-                        const int i = std::countr_zero(lanes);
-                        s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                    for (std::size_t b = first; b < last; ++b) {
+                        const std::uint32_t want =
+                            code_of(bins_, blocks_[b].type, w.action, w.crossing);
+                        const std::uint64_t lanes =
+                            lanes_where(w.codes.data() + b * BLOCK_HEATERS,
+                                        [want](std::uint32_t code) { return code == want; });
+                        hits[b - first] = lanes;
+                        for (std::uint64_t left = lanes; left != 0; left &= left - 1)
+                            __builtin_prefetch(w.state[b].theta_c + std::countr_zero(left));
+                    }
+                    for (std::size_t b = first; b < last; ++b) {
+                        const float* theta = w.state[b].theta_c;
+                        for (std::uint64_t lanes = hits[b - first]; lanes != 0;
+                             lanes &= lanes - 1) {
+                            const int i = std::countr_zero(lanes);
+                            s.contenders[c].push_back(priority_key(w.action, theta[i], b, i));
+                        }
                     }
                 }
             });
@@ -514,7 +534,7 @@ class Pass {
             // does not follow from block to block: at N = 10^5 they are hundreds of MB, and
             // every block's next flow would be a miss to memory.
             if (const std::size_t ahead = b + FLOW_PREFETCH_BLOCKS; ahead < blocks_.size())
-                __builtin_prefetch(blocks_[ahead].block->flows.data() + flow_at_[ahead]);
+                __builtin_prefetch(flows_[ahead] + flow_at_[ahead]);
             std::size_t at = flow_at_[b];
             ref.block->fill_row(m, offset, s.rows.data(), at);
             flow_at_[b] = at;
@@ -638,6 +658,10 @@ class Pass {
     std::vector<BlockRef> blocks_;
     Bins bins_{0, 1};
     std::vector<std::size_t> flow_at_;
+    // Each block's flows, side by side: the prefetch of a block's next flow reads its address
+    // here, where reading it from the block would itself be a miss to memory (one per block
+    // and minute at N = 10^5).
+    std::vector<const SparseFlow*> flows_;
     std::vector<Working> work_;
     std::vector<std::int64_t> counts_;
     std::vector<std::uint64_t> keys_;          // switch_crossing's, reused
