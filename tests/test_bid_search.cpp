@@ -2,7 +2,7 @@
 // whose threshold b* is known: it ends with lo <= b* < hi narrower than the tolerance, lo a bid
 // shown to hold and hi one shown to fail, every bid inside the bracket; it reads the margins
 // and failure minutes (an estimate that is right closes the bracket in two passes) and still
-// ends within a bisection's passes when they mislead it.
+// ends within about twice a bisection's passes when they mislead it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,8 +29,9 @@ struct Outcome {
     std::vector<std::vector<double>> bids;  // per pass
 };
 
-Outcome search(const SyntheticFleet& f, double hi, int window, double guess = 0.0) {
-    BidSearch s(hi, window, guess);
+Outcome search(const SyntheticFleet& f, double hi, int window, double guess = 0.0,
+               double spread = 0.0) {
+    BidSearch s(hi, window, guess, spread);
     Outcome out;
     while (!s.done()) {
         const std::vector<double> bids = s.next_bids();
@@ -65,9 +66,9 @@ void expect_closed(const Outcome& o, double threshold) {
     EXPECT_LT(o.hi - o.lo, bracket_tolerance(o.hi));
 }
 
-// Passes of a bisection with one bid a pass from [0, hi) to the tolerance, and one more.
-int bisection_passes(double hi) {
-    return int(std::ceil(std::log2(hi / bracket_tolerance(hi)))) + 1;
+// Passes of a bisection with one bid a pass from [0, hi) to the tolerance at b*, and one more.
+int bisection_passes(double hi, double threshold) {
+    return int(std::ceil(std::log2(hi / bracket_tolerance(threshold)))) + 1;
 }
 
 TEST(BidSearch, ToleranceIsATenthOfAMegawattOrTwoPerMilleOfTheUpperEnd) {
@@ -138,24 +139,38 @@ TEST(BidSearch, TheFirstPassTriesTheTopOfTheBracket) {
     expect_closed(o, f.threshold);
 }
 
-// A sub-fleet's search starts around the whole fleet's b*, at 0.99 and 1.01 of it.
-TEST(BidSearch, ASubFleetsFirstPassIsAroundTheGuess) {
+// A guess places the first pass's pair around it: at (1 -+ spread) of it (a replica's search,
+// from the replicas before it), or, with no spread (the whole fleet's, from the replicas' mean),
+// the pair that closes the bracket when b* lies between them: then one pass ends the search.
+TEST(BidSearch, TheFirstPassIsAPairAroundTheGuess) {
     const SyntheticFleet f{101.0, [](double b) { return 101.0 - b; }, [](double) { return 10; }};
-    const Outcome o = search(f, 400.0, 60, 100.0);
-    ASSERT_GE(o.bids.size(), 1u);
-    ASSERT_EQ(o.bids[0].size(), 2u);
-    EXPECT_DOUBLE_EQ(o.bids[0][0], 99.0);
-    EXPECT_DOUBLE_EQ(o.bids[0][1], 101.0);
-    expect_closed(o, f.threshold);
-    // A guess outside the bracket is not used.
-    const Outcome outside = search(f, 400.0, 60, 500.0);
-    ASSERT_EQ(outside.bids[0].size(), 1u);
-    expect_closed(outside, f.threshold);
+    const Outcome spread = search(f, 400.0, 60, 100.0, 0.01);
+    ASSERT_GE(spread.bids.size(), 1u);
+    ASSERT_EQ(spread.bids[0].size(), 2u);
+    EXPECT_DOUBLE_EQ(spread.bids[0][0], 99.0);
+    EXPECT_DOUBLE_EQ(spread.bids[0][1], 101.0);
+    expect_closed(spread, f.threshold);
+
+    const double close = 0.99 * bracket_tolerance(101.05);
+    const Outcome closing = search(f, 400.0, 60, 101.05);
+    ASSERT_EQ(closing.passes, 1);
+    ASSERT_EQ(closing.bids[0].size(), 2u);
+    EXPECT_DOUBLE_EQ(closing.bids[0][0], 101.05 - close / 2);
+    EXPECT_DOUBLE_EQ(closing.bids[0][1], 101.05 + close / 2);
+    expect_closed(closing, f.threshold);
+
+    // A guess outside the bracket is not used: the first pass tries the top alone.
+    for (double spread_of_guess : {0.0, 0.01}) {
+        const Outcome outside = search(f, 400.0, 60, 500.0, spread_of_guess);
+        ASSERT_EQ(outside.bids[0].size(), 1u);
+        expect_closed(outside, f.threshold);
+    }
 }
 
 // Margins and failure minutes that mislead every estimate, and fleets where nothing holds or
-// everything up to the top does: the search still ends closed, within a bisection's passes
-// (plus the few its estimates cost before the midpoint takes over).
+// everything up to the top does: the search still ends closed, within twice the passes of a
+// bisection to the tolerance at b* (the midpoint joins every pass that did not halve the
+// bracket).
 TEST(BidSearch, MisleadingEstimatesStillEndClosed) {
     const int window = 60;
     const std::vector<std::function<double(double)>> margins{
@@ -173,7 +188,7 @@ TEST(BidSearch, MisleadingEstimatesStillEndClosed) {
             for (const auto& h : helds) {
                 const Outcome o = search({threshold, m, h}, hi, window);
                 expect_closed(o, threshold);
-                EXPECT_LE(o.passes, 2 * bisection_passes(hi)) << threshold;
+                EXPECT_LE(o.passes, 2 * bisection_passes(hi, threshold)) << threshold;
             }
     }
 }

@@ -8,20 +8,31 @@ double bracket_tolerance(double hi) {
     return std::max(0.1, 0.002 * hi);
 }
 
-BidSearch::BidSearch(double hi, int window_min, double guess)
-    : hi_(hi), window_(window_min), guess_(guess) {}
+namespace {
+
+// Two bids this far apart around `centre` close the bracket when b* lies between them: the
+// tolerance grows with the upper end, so the pair's own is at least that at its centre.
+double closing_width(double centre) {
+    return 0.99 * bracket_tolerance(centre);
+}
+
+}  // namespace
+
+BidSearch::BidSearch(double hi, int window_min, double guess, double guess_spread)
+    : hi_(hi), window_(window_min), guess_(guess), guess_spread_(guess_spread) {}
 
 bool BidSearch::done() const {
     return hi_ - lo_ < bracket_tolerance(hi_);
 }
 
 std::vector<double> BidSearch::next_bids() const {
-    // A pair of bids this far apart closes the bracket when b* lies between them.
-    const double close = 0.99 * bracket_tolerance(hi_);
+    const double close = closing_width(hi_);
     std::vector<double> bids;
     if (passes_ == 0) {
-        if (guess_ > lo_ && guess_ < hi_)
-            bids = {0.99 * guess_, 1.01 * guess_};
+        if (guess_ > lo_ && guess_ < hi_ && guess_spread_ > 0.0)
+            bids = {(1.0 - guess_spread_) * guess_, (1.0 + guess_spread_) * guess_};
+        else if (guess_ > lo_ && guess_ < hi_)
+            bids = {guess_ - closing_width(guess_) / 2, guess_ + closing_width(guess_) / 2};
         else
             bids = {hi_ - close};  // many bids are bound by the first minute's limit alone
     } else {
@@ -47,7 +58,7 @@ std::vector<double> BidSearch::next_bids() const {
         const double span = from_above - from_below;
         if (span <= 2 * close) {
             const double centre = from_below + span / 2;
-            bids = {centre - close / 2, centre + close / 2};
+            bids = {centre - closing_width(centre) / 2, centre + closing_width(centre) / 2};
         } else if (span < 8 * close) {
             bids = {from_below + 0.6 * close, from_above - 0.6 * close};
         } else {

@@ -28,9 +28,10 @@ struct BidProbe {
 
 class BidSearch {
   public:
-    // `hi` is known not to hold; `guess` > 0 (a sub-fleet's search, from the whole fleet's b*)
-    // places the first pass's bids around it.
-    BidSearch(double hi, int window_min, double guess = 0.0);
+    // `hi` is known not to hold. A `guess` inside the bracket places the first pass's two bids
+    // around it: at (1 -+ spread) of it, or, with a spread of 0, the pair that closes the
+    // bracket when b* lies between them.
+    BidSearch(double hi, int window_min, double guess = 0.0, double guess_spread = 0.0);
 
     bool done() const;
     // The next pass's bids, increasing, strictly inside (lo, hi): one to three of them.
@@ -46,10 +47,11 @@ class BidSearch {
   private:
     double lo_ = 0.0, hi_;
     int window_;
-    double guess_;
+    double guess_, guess_spread_;
     int passes_ = 0;
     // The bracket's width before the last pass: a pass that did not halve it makes the next
-    // one try the midpoint too, so that poor estimates cost about twice a bisection's passes at most.
+    // one try the midpoint too, so that poor estimates cost about twice a bisection's passes at
+    // most.
     double width_before_ = 0.0;
     // The two largest held bids with their margins (first: the larger), and the estimate of
     // b* from below that the failing bids gave.

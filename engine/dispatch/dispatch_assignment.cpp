@@ -9,10 +9,10 @@
 namespace ewhflex {
 namespace {
 
-// A dispatch steps its fleet about 5 candidate passes over the window (the search, plus
-// the probe of the first minute; `candidate_passes` in dispatch.csv averages 4-5) and one final
-// pass over window and horizon, for the whole fleet and again for each replica's sub-fleet
-// (the same factor for every dispatch of a run, so left out).
+// A dispatch steps its fleet a few candidate windows (the search's passes, each of one to three
+// bids, plus the probe of the first minute) and one final pass over window and horizon, for
+// the whole fleet and again for each replica's sub-fleet (the same factor for every dispatch of
+// a run, so left out).
 std::int64_t dispatch_cost(const DispatchSpec& d) {
     return 6 * std::int64_t(d.window_min) + d.horizon_min;
 }

@@ -49,13 +49,15 @@ std::vector<double> fleet_power_series(const ControlledFleet& f, const DispatchC
     return out;
 }
 
+// A replica's search starts at 0.99 and 1.01 of the mean of the replicas' firm MW before it.
+constexpr double REPLICA_GUESS_SPREAD = 0.01;
+
 // The largest bid shown to hold through the window (docs/model.md §20): the bids of each
 // candidate pass placed by BidSearch from what the pass before showed, from [0, hi) where hi is
-// known not to hold; a `guess` (a sub-fleet's, from the whole fleet's firm MW) places the first
-// pass's bids around it.
+// known not to hold, the first pass's around `guess` when it is given (BidSearch).
 BidSearch firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
-                   const kernels::Kernel& kernel, double guess = 0.0) {
-    BidSearch search(hi, window_plan.window, guess);
+                   const kernels::Kernel& kernel, double guess, double guess_spread) {
+    BidSearch search(hi, window_plan.window, guess, guess_spread);
     while (!search.done()) {
         std::vector<CandidateTrace> bids;
         for (double bid : search.next_bids()) bids.push_back(CandidateTrace::at(bid));
@@ -131,8 +133,37 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
     r.area = area;
     r.month = s.run().months[mi];
     r.spec = spec;
+
+    // The replicas' sub-fleets first, each dispatched alone with its own search: their firm MW
+    // give the interval, and each search starts around the mean of those before it. The whole
+    // fleet's search then starts with a pair of bids that closes its bracket around the mean of
+    // them all (docs/model.md §20), which at N = 10^5 often lies within the tolerance of b*.
+    struct SubFleet {
+        ControlledFleet fleet;
+        std::vector<double> base;
+    };
+    auto sub_fleet = [&](int rep) {
+        SubFleet f{area_fleet(c, m, area, mi, rep, replica_n[std::size_t(rep)]), {}};
+        f.base = fleet_power_series(f.fleet, c, area, st.base, rep, st.length);
+        return f;
+    };
+    double replica_sum = 0.0;
+    for (int rep = 0; rep < replicas; ++rep) {
+        const SubFleet part = sub_fleet(rep);
+        const PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
+                                 part.base, c.cancel};
+        const BidSearch g =
+            firm_bid(part.fleet, part_plan,
+                     first_upper_end(part.fleet, part_plan, std::numeric_limits<double>::infinity(),
+                                     c.kernel),
+                     c.kernel, rep > 0 ? replica_sum / rep : 0.0, REPLICA_GUESS_SPREAD);
+        r.replica_firm_mw.push_back(g.lo());
+        replica_sum += g.lo();
+    }
+
     const BidSearch firm =
-        firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel);
+        firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel,
+                 replicas > 0 ? replica_sum / replicas : 0.0, 0.0);
     failing_out = firm.hi();
     r.firm_mw = firm.lo();
     r.candidate_passes = firm.passes();
@@ -167,25 +198,16 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         r.open_loop_mw =
             std::min(r.open_loop_mw, sign * (stepped[std::size_t(t)] - base[std::size_t(t)]));
 
-    // The replicas' sub-fleets, each dispatched alone: their firm MW for the interval, and
-    // their deviation at the whole fleet's firm bid for its standard error.
+    // Each replica's deviation at the whole fleet's firm bid, for its standard error.
     std::vector<std::vector<double>> replica_delta;
     for (int rep = 0; rep < replicas; ++rep) {
-        const ControlledFleet part = area_fleet(c, m, area, mi, rep, replica_n[std::size_t(rep)]);
-        const std::vector<double> part_base =
-            fleet_power_series(part, c, area, st.base, rep, st.length);
-        PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
-                           part_base, c.cancel};
-        const BidSearch g = firm_bid(
-            part, part_plan,
-            first_upper_end(part, part_plan, std::numeric_limits<double>::infinity(), c.kernel),
-            c.kernel, r.firm_mw);
-        r.replica_firm_mw.push_back(g.lo());
-        part_plan.length = spec.length_min();
+        const SubFleet part = sub_fleet(rep);
+        const PassPlan part_plan{sign,      spec.window_min, spec.length_min(), spec.rebound_cap,
+                                 part.base, c.cancel};
         const CandidateTrace at_firm =
-            run_pass(part, part_plan, {CandidateTrace::at(r.firm_mw)}, false, c.kernel)[0];
+            run_pass(part.fleet, part_plan, {CandidateTrace::at(r.firm_mw)}, false, c.kernel)[0];
         std::vector<double> dev(r.base_mw.size());
-        for (std::size_t t = 0; t < dev.size(); ++t) dev[t] = at_firm.power_mw[t] - part_base[t];
+        for (std::size_t t = 0; t < dev.size(); ++t) dev[t] = at_firm.power_mw[t] - part.base[t];
         replica_delta.push_back(std::move(dev));
     }
     const Interval interval(replicas);
