@@ -2,12 +2,14 @@
 // whose threshold b* is known: it ends with lo <= b* < hi narrower than the tolerance, lo a bid
 // shown to hold and hi one shown to fail, every bid inside the bracket; it reads the margins
 // and failure minutes (an estimate that is right closes the bracket in two passes) and still
-// ends within a bisection's passes when they mislead it.
+// ends within a bisection's passes when they mislead it; and, probe by probe, each pass's bids
+// are those §20's estimates and placements give.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "bid_search.hpp"
@@ -78,6 +80,13 @@ TEST(BidSearch, ToleranceIsATenthOfAMegawattOrTwoPerMilleOfTheUpperEnd) {
     EXPECT_TRUE(narrow.done());  // a bracket already narrower: b* = 0
     EXPECT_EQ(narrow.lo(), 0.0);
     EXPECT_FALSE(BidSearch(0.1, 60).done());
+    // The rule reads the tolerance of the upper end, not the lower: 1000 - 998.002 = 1.998 is
+    // below tol(1000) = 2 though above tol(998.002) = 1.996.
+    BidSearch close(1000.0, 60);
+    const BidProbe held{998.002, true, 0.0, 0};
+    close.record(std::span(&held, 1));
+    EXPECT_TRUE(close.done());
+    EXPECT_EQ(close.lo(), 998.002);
 }
 
 // Bids tried by a search, over all its passes.
@@ -151,6 +160,83 @@ TEST(BidSearch, ASubFleetsFirstPassIsAroundTheGuess) {
     const Outcome outside = search(f, 400.0, 60, 500.0);
     ASSERT_EQ(outside.bids[0].size(), 1u);
     expect_closed(outside, f.threshold);
+}
+
+BidProbe held(double bid, double margin_mw) {
+    return {bid, true, margin_mw, 0};
+}
+BidProbe failed(double bid, int held_minutes) {
+    return {bid, false, 0.0, held_minutes};
+}
+
+// The bids a search over [0, hi) places after the passes shown (each pass's probes in bid order).
+std::vector<double> bids_after(double hi, int window,
+                               const std::vector<std::vector<BidProbe>>& passes) {
+    BidSearch s(hi, window);
+    for (const std::vector<BidProbe>& pass : passes) s.record(pass);
+    return s.next_bids();
+}
+
+void expect_bids(const std::vector<double>& got, const std::vector<double>& expected) {
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-9) << i;
+}
+
+// docs/model.md §20, "Where the bids go", case by case: U from the largest held bid's margin
+// and the line through the two largest held bids' margins, L from the failing bids' b m / D
+// (the first failing bid of a pass is the new upper end, the rest are not read), the bracket
+// alone when U <= L, and the three placements by U - L against w = 0.99 tol(hi).
+TEST(BidSearch, BidsLieWhereTheEstimatesPutThem) {
+    const int window = 60;
+    // U = 100 + 50, L = lo = 100; a wide span: 5 % in from either end.
+    expect_bids(bids_after(1000.0, window, {{held(100.0, 50.0)}}), {102.5, 147.5});
+    // The margins 300 at 100 and 150 at 200 meet 0 at 300, below 200 + 150.
+    expect_bids(bids_after(1000.0, window, {{held(100.0, 300.0), held(200.0, 150.0)}}),
+                {205.0, 295.0});
+    // The same held bids seen over two passes: the line is still theirs (and the second pass,
+    // [200, 1000) after [100, 1000), did not halve the bracket: its midpoint too).
+    expect_bids(bids_after(1000.0, window, {{held(100.0, 300.0)}, {held(200.0, 150.0)}}),
+                {205.0, 295.0, 600.0});
+    // 800 failed after 30 of 60 minutes: L = 400; 900's probe is not read (hi = 800, not 900).
+    expect_bids(
+        bids_after(1000.0, window, {{held(100.0, 1e6), failed(800.0, 30), failed(900.0, 20)}}),
+        {420.0, 780.0});
+    // U = 110 <= L = 250: the estimates disagree, the bracket [100, 500) alone.
+    expect_bids(bids_after(1000.0, window, {{held(100.0, 10.0), failed(500.0, 30)}}),
+                {120.0, 480.0});
+    // L = 500, U = 504 against w = 0.99 * 1.2: 2w < U - L < 8w.
+    const double w = 0.99 * bracket_tolerance(600.0);
+    expect_bids(bids_after(1000.0, window, {{held(400.0, 104.0), failed(600.0, 50)}}),
+                {500.0 + 0.6 * w, 504.0 - 0.6 * w});
+    // 998 failed after 995 of 998 minutes: L = 995, U = 900 + 96 = 996, U - L <= 2w with
+    // w = 0.99 tol(998): the pair w apart about 995.5, which closes the bracket when b* lies
+    // between them.
+    const int long_window = 998;
+    const double w_narrow = 0.99 * bracket_tolerance(998.0);
+    const std::vector<BidProbe> narrow{held(900.0, 96.0), failed(998.0, 995)};
+    const std::vector<double> pair = bids_after(1000.0, long_window, {narrow});
+    expect_bids(pair, {995.5 - w_narrow / 2, 995.5 + w_narrow / 2});
+    ASSERT_EQ(pair.size(), 2u);
+    BidSearch closing(1000.0, long_window);
+    closing.record(narrow);
+    const BidProbe between[] = {held(pair[0], 0.5), failed(pair[1], 997)};
+    closing.record(between);
+    EXPECT_TRUE(closing.done());
+    // A bid of the pair below lo is dropped: U = 501, L = lo = 500, w = 0.99 * 2.
+    expect_bids(bids_after(1000.0, window, {{held(500.0, 1.0)}}), {500.5 + 0.99});
+}
+
+// A pass after the first that did not halve the bracket makes the next one try its midpoint
+// too; one that did does not.
+TEST(BidSearch, APassThatDidNotHalveTheBracketAddsItsMidpoint) {
+    const int window = 60;
+    const std::vector<BidProbe> top{failed(990.0, 0)};
+    // [50, 980) after [0, 990): not halved; U = 980, L = 50.
+    expect_bids(bids_after(1000.0, window, {top, {held(50.0, 1e6), failed(980.0, 0)}}),
+                {96.5, 515.0, 933.5});
+    // [400, 500) after [0, 990): halved; U = 500, L = 400.
+    expect_bids(bids_after(1000.0, window, {top, {held(400.0, 1e6), failed(500.0, 0)}}),
+                {405.0, 495.0});
 }
 
 // Margins and failure minutes that mislead every estimate, and fleets where nothing holds or

@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <memory>
 
 #include "activation_table.hpp"
+#include "bid_search.hpp"
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
 #include "dispatch_table.hpp"
@@ -17,6 +20,7 @@
 #include "product_results.hpp"
 #include "run_table.hpp"
 #include "scenario.hpp"
+#include "simulation.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -293,6 +297,70 @@ TEST(Dispatch, ReplicaSubFleetsStandForTheWholeArea) {
         double mean = 0.0;
         for (double g : d.replica_firm_mw) mean += g / double(d.replica_firm_mw.size());
         EXPECT_DOUBLE_EQ(mean, d.replica_mean_mw);
+    }
+}
+
+// The search of docs/model.md §20 over candidate passes of the window as the model states it:
+// the bids BidSearch places, run side by side; a held bid's margin the least of (power limit -
+// b) over the window's minutes, a failing bid's minutes those it held before its first failing
+// minute; the upper end just above the first minute's limit, or a shorter window's failing bid.
+BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double known_failing,
+                      double guess) {
+    const PassPlan first{plan.sign, plan.window, 1, plan.rebound_cap, plan.base_mw};
+    const double limit =
+        run_pass(f, first, {CandidateTrace::at(0.0)}, true, reference_kernel())[0].limit_mw[0];
+    BidSearch s(std::min(known_failing, std::max(0.0, limit) + 1e-6), plan.window, guess);
+    while (!s.done()) {
+        std::vector<CandidateTrace> bids;
+        for (double b : s.next_bids()) bids.push_back(CandidateTrace::at(b));
+        std::vector<BidProbe> probes;
+        for (const CandidateTrace& c : run_pass(f, plan, bids, true, reference_kernel())) {
+            double least = std::numeric_limits<double>::infinity();
+            for (int m = 0; m < plan.window && c.failed_at < 0; ++m)
+                least = std::min(least, c.limit_mw[std::size_t(m)]);
+            probes.push_back(c.failed_at < 0 ? BidProbe{c.bid, true, least - c.bid, 0}
+                                             : BidProbe{c.bid, false, 0.0, c.failed_at});
+        }
+        s.record(probes);
+    }
+    return s;
+}
+
+// Each dispatch's b*, its candidate passes and each replica's G_r are those searches': the
+// whole fleet's from its own limit or the shorter window's failing bid, each sub-fleet's
+// against its own base from its own limit, its first bids placed about the whole fleet's b*.
+TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
+    const long heaters = 192;
+    const ModelRun r = dispatch_run(reference_kernel(), -1.0, heaters);
+    const SmallFleet whole(heaters, 19 * 60);
+    const std::vector<long> replica_n = replica_heaters(heaters, 3);
+    std::map<int, double> failing;  // per direction: the shorter window's failing bid
+    for (const DispatchResult& d : r.dispatches) {
+        const int sign = direction_kind(d.spec.direction).sign;
+        ASSERT_EQ(d.base_mw, whole.base(d.spec.length_min(), reference_kernel()));
+        const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
+        const auto known = failing.find(sign);
+        const BidSearch s = firm_search(
+            whole.fleet, plan,
+            known == failing.end() ? std::numeric_limits<double>::infinity() : known->second, 0.0);
+        failing[sign] = s.hi();
+        EXPECT_EQ(d.firm_mw, s.lo()) << d.spec.window_min << " sign " << sign;
+        EXPECT_EQ(d.candidate_passes, s.passes()) << d.spec.window_min << " sign " << sign;
+        ASSERT_EQ(d.replica_firm_mw.size(), replica_n.size());
+        for (int rep = 0; rep < int(replica_n.size()); ++rep) {
+            const ControlledFleet part =
+                area_fleet(whole.context, whole.month, 0, 0, rep, replica_n[std::size_t(rep)]);
+            const std::vector<double> zero(std::size_t(d.spec.window_min), 0.0);
+            const std::vector<double> part_base =
+                run_pass(part, {+1, 0, d.spec.window_min, -1.0, zero}, {CandidateTrace::base()},
+                         false, reference_kernel())[0]
+                    .power_mw;
+            const PassPlan part_plan{sign, d.spec.window_min, d.spec.window_min, -1.0, part_base};
+            const BidSearch g =
+                firm_search(part, part_plan, std::numeric_limits<double>::infinity(), d.firm_mw);
+            EXPECT_EQ(d.replica_firm_mw[std::size_t(rep)], g.lo())
+                << d.spec.window_min << " sign " << sign << " replica " << rep;
+        }
     }
 }
 
