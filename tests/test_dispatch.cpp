@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "activation_table.hpp"
 #include "bid_search.hpp"
@@ -39,7 +40,10 @@ const kernels::Kernel& reference_kernel() {
 // dispatches, and the fleets of its measured day at a start.
 struct SmallFleet {
     explicit SmallFleet(long heaters, int start, const kernels::Kernel& kernel = reference_kernel())
-        : s(scenario(heaters)),
+        : SmallFleet(scenario(heaters), start, kernel) {}
+    // The fleets of another scenario of the same area and month (its run's dispatches too).
+    SmallFleet(Scenario from, int start, const kernels::Kernel& kernel)
+        : s(std::move(from)),
           in(load_inputs(s)),
           run(run_model(s, in, kernel)),
           draws(s, in.hot_water_share_percent),
@@ -239,7 +243,7 @@ TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
 }
 
 // A tiny dispatch run: Sicily, August, one start, up and down.
-ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long heaters = 192) {
+Scenario dispatch_scenario(double cap, long heaters) {
     Scenario s = SmallFleet::scenario(heaters);
     s.dispatch().present = true;
     s.dispatch().dispatch_directions = {"up", "down"};
@@ -247,8 +251,11 @@ ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long hea
     s.dispatch().dispatch_windows_min = {30, 90};
     s.dispatch().dispatch_horizon_min = 120;
     s.dispatch().dispatch_rebound_cap = cap;
-    const Inputs in = load_inputs(s);
-    return run_model(s, in, kernel);
+    return s;
+}
+ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long heaters = 192) {
+    const Scenario s = dispatch_scenario(cap, heaters);
+    return run_model(s, load_inputs(s), kernel);
 }
 
 TEST(Dispatch, RespectsTheReboundCapAtEveryMinute) {
@@ -330,12 +337,15 @@ BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double kno
 // whole fleet's from its own limit or the shorter window's failing bid, each sub-fleet's
 // against its own base from its own limit, its first bids placed about the whole fleet's b*.
 TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
-    const long heaters = 192;
-    const ModelRun r = dispatch_run(reference_kernel(), -1.0, heaters);
-    const SmallFleet whole(heaters, 19 * 60);
-    const std::vector<long> replica_n = replica_heaters(heaters, 3);
+    const long heaters = 128;  // two blocks a type, one a replica
+    Scenario s = dispatch_scenario(-1.0, heaters);
+    s.run().replicas = 2;
+    s.dispatch().dispatch_horizon_min = 0;
+    const SmallFleet whole(s, 19 * 60, reference_kernel());
+    ASSERT_EQ(whole.run.dispatches.size(), 4u);
+    const std::vector<long> replica_n = replica_heaters(heaters, 2);
     std::map<int, double> failing;  // per direction: the shorter window's failing bid
-    for (const DispatchResult& d : r.dispatches) {
+    for (const DispatchResult& d : whole.run.dispatches) {
         const int sign = direction_kind(d.spec.direction).sign;
         ASSERT_EQ(d.base_mw, whole.base(d.spec.length_min(), reference_kernel()));
         const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
