@@ -7,9 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "activation_table.hpp"
+#include "bid_search.hpp"
 #include "condition_kinds.hpp"
 #include "dispatch_run.hpp"
 #include "dispatch_table.hpp"
@@ -17,6 +21,7 @@
 #include "product_results.hpp"
 #include "run_table.hpp"
 #include "scenario.hpp"
+#include "simulation.hpp"
 #include "test_support.hpp"
 
 namespace ewhflex {
@@ -35,7 +40,10 @@ const kernels::Kernel& reference_kernel() {
 // dispatches, and the fleets of its measured day at a start.
 struct SmallFleet {
     explicit SmallFleet(long heaters, int start, const kernels::Kernel& kernel = reference_kernel())
-        : s(scenario(heaters)),
+        : SmallFleet(scenario(heaters), start, kernel) {}
+    // The fleets of another scenario of the same area and month (its run's dispatches too).
+    SmallFleet(Scenario from, int start, const kernels::Kernel& kernel)
+        : s(std::move(from)),
           in(load_inputs(s)),
           run(run_model(s, in, kernel)),
           draws(s, in.hot_water_share_percent),
@@ -235,7 +243,7 @@ TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
 }
 
 // A tiny dispatch run: Sicily, August, one start, up and down.
-ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long heaters = 192) {
+Scenario dispatch_scenario(double cap, long heaters) {
     Scenario s = SmallFleet::scenario(heaters);
     s.dispatch().present = true;
     s.dispatch().dispatch_directions = {"up", "down"};
@@ -243,8 +251,11 @@ ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long hea
     s.dispatch().dispatch_windows_min = {30, 90};
     s.dispatch().dispatch_horizon_min = 120;
     s.dispatch().dispatch_rebound_cap = cap;
-    const Inputs in = load_inputs(s);
-    return run_model(s, in, kernel);
+    return s;
+}
+ModelRun dispatch_run(const kernels::Kernel& kernel, double cap = -1.0, long heaters = 192) {
+    const Scenario s = dispatch_scenario(cap, heaters);
+    return run_model(s, load_inputs(s), kernel);
 }
 
 TEST(Dispatch, RespectsTheReboundCapAtEveryMinute) {
@@ -293,6 +304,80 @@ TEST(Dispatch, ReplicaSubFleetsStandForTheWholeArea) {
         double mean = 0.0;
         for (double g : d.replica_firm_mw) mean += g / double(d.replica_firm_mw.size());
         EXPECT_DOUBLE_EQ(mean, d.replica_mean_mw);
+    }
+}
+
+// The search of docs/model.md §20 over candidate passes of the window as the model states it:
+// the bids BidSearch places, run side by side; a held bid's margin the least of (power limit -
+// b) over the window's minutes, a failing bid's minutes those it held before its first failing
+// minute; the upper end just above the first minute's limit, or a shorter window's failing bid.
+BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double known_failing,
+                      double guess, double guess_spread) {
+    const PassPlan first{plan.sign, plan.window, 1, plan.rebound_cap, plan.base_mw};
+    const double limit =
+        run_pass(f, first, {CandidateTrace::at(0.0)}, true, reference_kernel())[0].limit_mw[0];
+    BidSearch s(std::min(known_failing, std::max(0.0, limit) + 1e-6), plan.window, guess,
+                guess_spread);
+    while (!s.done()) {
+        std::vector<CandidateTrace> bids;
+        for (double b : s.next_bids()) bids.push_back(CandidateTrace::at(b));
+        std::vector<BidProbe> probes;
+        for (const CandidateTrace& c : run_pass(f, plan, bids, true, reference_kernel())) {
+            double least = std::numeric_limits<double>::infinity();
+            for (int m = 0; m < plan.window && c.failed_at < 0; ++m)
+                least = std::min(least, c.limit_mw[std::size_t(m)]);
+            probes.push_back(c.failed_at < 0 ? BidProbe{c.bid, true, least - c.bid, 0}
+                                             : BidProbe{c.bid, false, 0.0, c.failed_at});
+        }
+        s.record(probes);
+    }
+    return s;
+}
+
+// Each dispatch's b*, its candidate passes and each replica's G_r are those searches', in the
+// order of docs/model.md §20: each sub-fleet's first, against its own base from its own limit,
+// its first bids at 0.99 and 1.01 of the mean of the replicas before it; then the whole fleet's
+// from its own limit or the shorter window's failing bid, its first pass the closing pair about
+// the mean of every G_r.
+TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
+    const long heaters = 128;  // two blocks a type, one a replica
+    Scenario s = dispatch_scenario(-1.0, heaters);
+    s.run().replicas = 2;
+    s.dispatch().dispatch_horizon_min = 0;
+    const SmallFleet whole(s, 19 * 60, reference_kernel());
+    ASSERT_EQ(whole.run.dispatches.size(), 4u);
+    const std::vector<long> replica_n = replica_heaters(heaters, 2);
+    std::map<int, double> failing;  // per direction: the shorter window's failing bid
+    for (const DispatchResult& d : whole.run.dispatches) {
+        const int sign = direction_kind(d.spec.direction).sign;
+        ASSERT_EQ(d.base_mw, whole.base(d.spec.length_min(), reference_kernel()));
+        ASSERT_EQ(d.replica_firm_mw.size(), replica_n.size());
+        double sum = 0.0;
+        for (int rep = 0; rep < int(replica_n.size()); ++rep) {
+            const ControlledFleet part =
+                area_fleet(whole.context, whole.month, 0, 0, rep, replica_n[std::size_t(rep)]);
+            const std::vector<double> zero(std::size_t(d.spec.window_min), 0.0);
+            const std::vector<double> part_base =
+                run_pass(part, {+1, 0, d.spec.window_min, -1.0, zero}, {CandidateTrace::base()},
+                         false, reference_kernel())[0]
+                    .power_mw;
+            const PassPlan part_plan{sign, d.spec.window_min, d.spec.window_min, -1.0, part_base};
+            const BidSearch g =
+                firm_search(part, part_plan, std::numeric_limits<double>::infinity(),
+                            rep > 0 ? sum / rep : 0.0, 0.01);
+            EXPECT_EQ(d.replica_firm_mw[std::size_t(rep)], g.lo())
+                << d.spec.window_min << " sign " << sign << " replica " << rep;
+            sum += g.lo();
+        }
+        const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
+        const auto known = failing.find(sign);
+        const BidSearch w = firm_search(
+            whole.fleet, plan,
+            known == failing.end() ? std::numeric_limits<double>::infinity() : known->second,
+            sum / double(replica_n.size()), 0.0);
+        failing[sign] = w.hi();
+        EXPECT_EQ(d.firm_mw, w.lo()) << d.spec.window_min << " sign " << sign;
+        EXPECT_EQ(d.candidate_passes, w.passes()) << d.spec.window_min << " sign " << sign;
     }
 }
 
