@@ -168,6 +168,12 @@ TEST(BidSearch, TheFirstPassIsAPairAroundTheGuess) {
     EXPECT_DOUBLE_EQ(closing.bids[0][1], 101.05 + close / 2);
     expect_closed(closing, f.threshold);
 
+    // A spread narrower than the closing pair is the closing pair.
+    const Outcome narrow = search(f, 400.0, 60, 101.05, 1e-4);
+    ASSERT_EQ(narrow.bids[0].size(), 2u);
+    EXPECT_DOUBLE_EQ(narrow.bids[0][0], 101.05 - close / 2);
+    EXPECT_DOUBLE_EQ(narrow.bids[0][1], 101.05 + close / 2);
+
     // A guess outside the bracket is not used: the first pass tries the top alone.
     for (double spread_of_guess : {0.0, 0.01}) {
         const Outcome outside = search(f, 400.0, 60, 500.0, spread_of_guess);

@@ -336,23 +336,29 @@ BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double kno
 
 // Each dispatch's b*, its candidate passes and each replica's G_r are those searches', in the
 // order of docs/model.md §20: each sub-fleet's first, against its own base from its own limit,
-// its first bids at 0.99 and 1.01 of the mean of the replicas before it; then the whole fleet's
-// from its own limit or the shorter window's failing bid, its first pass the closing pair about
-// the mean of every G_r.
+// its first pair about the mean of the replicas before it, at 1 -+ 1 % of it after one and at
+// 1 -+ their relative standard deviation after two or more; then the whole fleet's from its own
+// limit or the shorter window's failing bid, its first pass the closing pair about the mean of
+// every G_r.
 TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
-    const long heaters = 128;  // two blocks a type, one a replica
+    const long heaters = 192;  // three blocks a type, one a replica
     Scenario s = dispatch_scenario(-1.0, heaters);
-    s.run().replicas = 2;
+    s.run().replicas = 3;
     s.dispatch().dispatch_horizon_min = 0;
     const SmallFleet whole(s, 19 * 60, reference_kernel());
     ASSERT_EQ(whole.run.dispatches.size(), 4u);
-    const std::vector<long> replica_n = replica_heaters(heaters, 2);
+    const std::vector<long> replica_n = replica_heaters(heaters, 3);
     std::map<int, double> failing;  // per direction: the shorter window's failing bid
     for (const DispatchResult& d : whole.run.dispatches) {
         const int sign = direction_kind(d.spec.direction).sign;
         ASSERT_EQ(d.base_mw, whole.base(d.spec.length_min(), reference_kernel()));
         ASSERT_EQ(d.replica_firm_mw.size(), replica_n.size());
-        double sum = 0.0;
+        std::vector<double> before;  // G_r of the replicas searched so far
+        auto mean_of = [](const std::vector<double>& g) {
+            double m = 0.0;
+            for (double v : g) m += v / double(g.size());
+            return m;
+        };
         for (int rep = 0; rep < int(replica_n.size()); ++rep) {
             const ControlledFleet part =
                 area_fleet(whole.context, whole.month, 0, 0, rep, replica_n[std::size_t(rep)]);
@@ -362,19 +368,25 @@ TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
                          false, reference_kernel())[0]
                     .power_mw;
             const PassPlan part_plan{sign, d.spec.window_min, d.spec.window_min, -1.0, part_base};
+            const double mean = before.empty() ? 0.0 : mean_of(before);
+            double spread = 0.01;
+            if (before.size() >= 2 && mean > 0.0) {
+                double squares = 0.0;
+                for (double v : before) squares += (v - mean) * (v - mean);
+                spread = std::sqrt(squares / double(before.size() - 1)) / mean;
+            }
             const BidSearch g =
-                firm_search(part, part_plan, std::numeric_limits<double>::infinity(),
-                            rep > 0 ? sum / rep : 0.0, 0.01);
+                firm_search(part, part_plan, std::numeric_limits<double>::infinity(), mean, spread);
             EXPECT_EQ(d.replica_firm_mw[std::size_t(rep)], g.lo())
                 << d.spec.window_min << " sign " << sign << " replica " << rep;
-            sum += g.lo();
+            before.push_back(g.lo());
         }
         const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
         const auto known = failing.find(sign);
         const BidSearch w = firm_search(
             whole.fleet, plan,
             known == failing.end() ? std::numeric_limits<double>::infinity() : known->second,
-            sum / double(replica_n.size()), 0.0);
+            mean_of(before), 0.0);
         failing[sign] = w.hi();
         EXPECT_EQ(d.firm_mw, w.lo()) << d.spec.window_min << " sign " << sign;
         EXPECT_EQ(d.candidate_passes, w.passes()) << d.spec.window_min << " sign " << sign;

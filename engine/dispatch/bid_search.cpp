@@ -29,12 +29,13 @@ std::vector<double> BidSearch::next_bids() const {
     const double close = closing_width(hi_);
     std::vector<double> bids;
     if (passes_ == 0) {
-        if (guess_ > lo_ && guess_ < hi_ && guess_spread_ > 0.0)
-            bids = {(1.0 - guess_spread_) * guess_, (1.0 + guess_spread_) * guess_};
-        else if (guess_ > lo_ && guess_ < hi_)
-            bids = {guess_ - closing_width(guess_) / 2, guess_ + closing_width(guess_) / 2};
-        else
+        if (guess_ > lo_ && guess_ < hi_) {
+            // A spread narrower than the closing pair is the closing pair.
+            const double half = std::max(guess_spread_ * guess_, closing_width(guess_) / 2);
+            bids = {guess_ - half, guess_ + half};
+        } else {
             bids = {hi_ - close};  // many bids are bound by the first minute's limit alone
+        }
     } else {
         // Where b* lies by the estimates. From above: a held bid's margin, since a larger bid
         // cannot find more room under the limit than the smaller one left (b + margin), and,

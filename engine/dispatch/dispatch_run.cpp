@@ -49,8 +49,21 @@ std::vector<double> fleet_power_series(const ControlledFleet& f, const DispatchC
     return out;
 }
 
-// A replica's search starts at 0.99 and 1.01 of the mean of the replicas' firm MW before it.
-constexpr double REPLICA_GUESS_SPREAD = 0.01;
+// Where a replica's search starts: the mean of the replicas' firm MW before it, and the spread
+// of its first pair, their relative standard deviation once two are known (1 % before).
+struct ReplicaGuess {
+    double mean = 0.0, spread = 0.01;
+};
+ReplicaGuess replica_guess(const std::vector<double>& before) {
+    ReplicaGuess g;
+    if (before.empty()) return g;
+    for (double v : before) g.mean += v / double(before.size());
+    if (before.size() < 2 || g.mean <= 0.0) return g;
+    double squares = 0.0;
+    for (double v : before) squares += (v - g.mean) * (v - g.mean);
+    g.spread = std::sqrt(squares / double(before.size() - 1)) / g.mean;
+    return g;
+}
 
 // The largest bid shown to hold through the window (docs/model.md §20): the bids of each
 // candidate pass placed by BidSearch from what the pass before showed, from [0, hi) where hi is
@@ -147,23 +160,22 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         f.base = fleet_power_series(f.fleet, c, area, st.base, rep, st.length);
         return f;
     };
-    double replica_sum = 0.0;
     for (int rep = 0; rep < replicas; ++rep) {
         const SubFleet part = sub_fleet(rep);
         const PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
                                  part.base, c.cancel};
+        const ReplicaGuess guess = replica_guess(r.replica_firm_mw);
         const BidSearch g =
             firm_bid(part.fleet, part_plan,
                      first_upper_end(part.fleet, part_plan, std::numeric_limits<double>::infinity(),
                                      c.kernel),
-                     c.kernel, rep > 0 ? replica_sum / rep : 0.0, REPLICA_GUESS_SPREAD);
+                     c.kernel, guess.mean, guess.spread);
         r.replica_firm_mw.push_back(g.lo());
-        replica_sum += g.lo();
     }
 
     const BidSearch firm =
         firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel,
-                 replicas > 0 ? replica_sum / replicas : 0.0, 0.0);
+                 replica_guess(r.replica_firm_mw).mean, 0.0);
     failing_out = firm.hi();
     r.firm_mw = firm.lo();
     r.candidate_passes = firm.passes();
