@@ -97,6 +97,17 @@ std::size_t bids_tried(const Outcome& o) {
     return n;
 }
 
+// A search that reads what its probes show ends closed within `passes`, in fewer passes and
+// bids than the same search of a fleet whose probes show nothing (`blind`).
+void expect_shorter_than_blind(const Outcome& o, const Outcome& blind, double threshold,
+                               int passes) {
+    expect_closed(o, threshold);
+    expect_closed(blind, threshold);
+    EXPECT_LE(o.passes, passes) << threshold;
+    EXPECT_LT(o.passes, blind.passes) << threshold;
+    EXPECT_LT(bids_tried(o), bids_tried(blind)) << threshold;
+}
+
 // The fleet's room under its limit shrinks one for one with the bid (a down bid bound by the
 // heaters it may not switch off): the held bids' margins point at b*, and the search takes
 // fewer passes and bids than with margins that show nothing.
@@ -108,11 +119,7 @@ TEST(BidSearch, MarginsThatShrinkWithTheBidShortenTheSearch) {
             search({threshold, [=](double b) { return threshold - b; }, fails_at_once}, hi, 60);
         const Outcome blind =
             search({threshold, [](double) { return 0.0; }, fails_at_once}, hi, 60);
-        expect_closed(o, threshold);
-        expect_closed(blind, threshold);
-        EXPECT_LE(o.passes, 6) << threshold;
-        EXPECT_LT(o.passes, blind.passes) << threshold;
-        EXPECT_LT(bids_tried(o), bids_tried(blind)) << threshold;
+        expect_shorter_than_blind(o, blind, threshold, 6);
     }
 }
 
@@ -128,11 +135,7 @@ TEST(BidSearch, FailureMinutesOfAnEnergyBoundBidShortenTheSearch) {
                    4.0 * threshold, window);
         const Outcome blind =
             search({threshold, roomy, [](double) { return 0; }}, 4.0 * threshold, window);
-        expect_closed(o, threshold);
-        expect_closed(blind, threshold);
-        EXPECT_LE(o.passes, 5) << threshold;
-        EXPECT_LT(o.passes, blind.passes) << threshold;
-        EXPECT_LT(bids_tried(o), bids_tried(blind)) << threshold;
+        expect_shorter_than_blind(o, blind, threshold, 5);
     }
 }
 
