@@ -29,8 +29,8 @@ struct BidProbe {
 class BidSearch {
   public:
     // `hi` is known not to hold. A `guess` inside the bracket places the first pass's two bids
-    // around it: at (1 -+ spread) of it, or, with a spread of 0, the pair that closes the
-    // bracket when b* lies between them.
+    // around it: at (1 -+ spread) of it, never closer than the pair that closes the bracket
+    // when b* lies between them (a spread of 0: that pair).
     BidSearch(double hi, int window_min, double guess = 0.0, double guess_spread = 0.0);
 
     bool done() const;
