@@ -173,9 +173,11 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         r.replica_firm_mw.push_back(g.lo());
     }
 
+    // mean(G_r): the whole fleet's guess, and reported (replicas pool less, so it runs low).
+    r.replica_mean_mw = replica_guess(r.replica_firm_mw).mean;
     const BidSearch firm =
         firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel,
-                 replica_guess(r.replica_firm_mw).mean, 0.0);
+                 r.replica_mean_mw, 0.0);
     failing_out = firm.hi();
     r.firm_mw = firm.lo();
     r.candidate_passes = firm.passes();
@@ -226,8 +228,6 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
     const double half = interval.half_width(r.replica_firm_mw);
     r.firm_lo_mw = r.firm_mw - half;
     r.firm_hi_mw = r.firm_mw + half;
-    r.replica_mean_mw = 0.0;
-    for (double g : r.replica_firm_mw) r.replica_mean_mw += g / double(replicas);
     r.delta_se_mw.resize(r.base_mw.size());
     std::vector<double> values(std::size_t(replicas), 0.0);
     for (std::size_t t = 0; t < r.delta_se_mw.size(); ++t) {
