@@ -110,6 +110,43 @@ void BM_candidate_pass(benchmark::State& state) {
                       std::string(f.kernel.name) + (held < 0 ? ", held" : ", failed"));
 }
 
+// The same candidate on one replica's sub-fleet (replica 0 of R, N / R heaters per type, every
+// R-th block of each type): the searches for the interval's G_r run on such fleets, whose
+// blocks lie apart in the type fleets' arrays.
+void BM_replica_pass(benchmark::State& state) {
+    SicilyFleet& f = SicilyFleet::get(state.range(0));
+    const int sign = int(state.range(1));
+    const int replicas = replicas_used(f.s.run());
+    const ControlledFleet part =
+        area_fleet(f.context, f.month, 0, 0, 0, replica_heaters(f.s.run().heaters, replicas)[0]);
+    tbb::task_arena one(1);
+    std::vector<double> base;
+    double bid = 0.0;
+    int held = 0;
+    one.execute([&] {
+        const std::vector<double> zero(WINDOW_MIN, 0.0);
+        base = run_pass(part, {sign, 0, WINDOW_MIN, -1.0, zero}, {CandidateTrace::base()}, false,
+                        f.kernel)[0]
+                   .power_mw;
+        const PassPlan first{sign, WINDOW_MIN, 1, -1.0, base};
+        bid = 0.5 *
+              run_pass(part, first, {CandidateTrace::at(0.0)}, true, f.kernel)[0].limit_mw.front();
+    });
+    const PassPlan plan{sign, WINDOW_MIN, WINDOW_MIN, -1.0, base};
+    for (auto _ : state)
+        one.execute([&] {
+            const auto t = run_pass(part, plan, {CandidateTrace::at(bid)}, false, f.kernel);
+            held = t[0].failed_at;
+            benchmark::DoNotOptimize(t.data());
+        });
+    long heaters = 0;
+    for (const FleetType& t : part.types)
+        for (const FleetBlock& b : t.fleet->blocks())
+            if (b.replica == 0) heaters += b.households.active_heaters;
+    per_heater_minute(state, double(heaters) * WINDOW_MIN,
+                      std::string(f.kernel.name) + (held < 0 ? ", held" : ", failed"));
+}
+
 // The open-loop step of the same fleet, start and window: one event condition.
 void BM_event_condition(benchmark::State& state) {
     SicilyFleet& f = SicilyFleet::get(state.range(0));
@@ -162,6 +199,7 @@ void fleets_and_directions(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_candidate_pass)->Apply(fleets_and_directions);
+BENCHMARK(BM_replica_pass)->Apply(fleets_and_directions);
 BENCHMARK(BM_event_condition)->Apply(fleets_and_directions);
 BENCHMARK(BM_dispatch_run)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 

@@ -42,7 +42,7 @@ ewhflex_layer(aggregate USES model
     event_results.cpp flexibility.cpp)
 ewhflex_layer(dispatch USES aggregate
   SOURCES bid_search.cpp dispatch_assignment.cpp dispatch_codec.cpp dispatch_pass.cpp dispatch_run.cpp
-    dispatch_spec.cpp product_results.cpp)
+    dispatch_spec.cpp product_results.cpp window_flows.cpp)
 ewhflex_layer(run USES dispatch
   SOURCES model_run.cpp)
 ewhflex_layer(output USES run

@@ -36,6 +36,7 @@ add_executable(ewhflex_tests
   test_work_split.cpp
   test_bid_search.cpp
   test_dispatch_assignment.cpp
+  test_window_flows.cpp
   test_condition_list.cpp
   test_identity.cpp
   test_event_windows.cpp

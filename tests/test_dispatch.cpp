@@ -145,8 +145,9 @@ std::vector<double> brute_force(const ControlledFleet& f, const PassPlan& plan, 
         power.push_back(fleet_power_mw(f, on));
         const int m = start + t, offset = m >= MINUTES_PER_DAY ? MINUTES_PER_DAY : 0;
         for (std::size_t b = 0; b < blocks.size(); ++b) {
-            std::size_t at = blocks[b]->first_at(m);
-            blocks[b]->fill_row(m, offset, aligned, at);
+            float* row = aligned + std::size_t(m - offset) * BLOCK_HEATERS;
+            std::fill(row, row + BLOCK_HEATERS, 0.0f);
+            blocks[b]->scatter(m, m + 1, offset, aligned);
             test::step_one(reference_kernel().step_block, f.types[block_type[b]].fleet->base(),
                            blocks[b]->households, state[b], aligned, m - offset, m - offset + 1,
                            on_scratch.data());

@@ -8,12 +8,14 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "cancel.hpp"
 #include "parallel_items.hpp"
+#include "window_flows.hpp"
 
 namespace ewhflex {
 
@@ -185,8 +187,6 @@ struct Working {
     std::vector<std::int64_t> switched;
 };
 
-// How many blocks ahead step() prefetches a block's next flows.
-constexpr std::size_t FLOW_PREFETCH_BLOCKS = 4;
 // Blocks whose crossing-bin lanes gather() finds before it reads their temperatures.
 constexpr std::size_t GATHER_RUN_BLOCKS = 16;
 
@@ -217,12 +217,12 @@ class Pass {
             }
         }
         counts_.resize(fleet.types.size());
-        flow_at_.resize(blocks_.size());
-        flows_.resize(blocks_.size());
-        for (std::size_t b = 0; b < blocks_.size(); ++b) {
-            flow_at_[b] = blocks_[b].block->first_at(start_);
-            flows_[b] = blocks_[b].block->flows.data();
-        }
+        int controlled_minutes = 0;
+        for (const Working& w : work_)
+            controlled_minutes = std::max(controlled_minutes, std::min(w.free_from, plan.length));
+        std::vector<const FleetBlock*> blocks;
+        for (const BlockRef& b : blocks_) blocks.push_back(b.block);
+        flows_.emplace(blocks, start_, controlled_minutes);
     }
 
     std::vector<CandidateTrace> run() {
@@ -530,14 +530,7 @@ class Pass {
             const BlockRef& ref = blocks_[b];
             const FleetType& type = fleet_.types[ref.type];
             s.conditions.clear();
-            // Each block's flows are a heap array of their own, which the hardware prefetcher
-            // does not follow from block to block: at N = 10^5 they are hundreds of MB, and
-            // every block's next flow would be a miss to memory.
-            if (const std::size_t ahead = b + FLOW_PREFETCH_BLOCKS; ahead < blocks_.size())
-                __builtin_prefetch(flows_[ahead] + flow_at_[ahead]);
-            std::size_t at = flow_at_[b];
-            ref.block->fill_row(m, offset, s.rows.data(), at);
-            flow_at_[b] = at;
+            flows_->fill_row(t, b, s.rows.data() + std::size_t(m - offset) * BLOCK_HEATERS);
             for (std::size_t c = 0; c < work_.size(); ++c) {
                 Working& w = work_[c];
                 if (!controlled(w, t)) continue;
@@ -657,11 +650,7 @@ class Pass {
     int start_ = 0;
     std::vector<BlockRef> blocks_;
     Bins bins_{0, 1};
-    std::vector<std::size_t> flow_at_;
-    // Each block's flows, side by side: the prefetch of a block's next flow reads its address
-    // here, where reading it from the block would itself be a miss to memory (one per block
-    // and minute at N = 10^5).
-    std::vector<const SparseFlow*> flows_;
+    std::optional<WindowFlows> flows_;  // the minutes stepped under the controller
     std::vector<Working> work_;
     std::vector<std::int64_t> counts_;
     std::vector<std::uint64_t> keys_;          // switch_crossing's, reused

@@ -76,13 +76,6 @@ std::size_t FleetBlock::scatter(int from, int to, int offset, float* rows) const
     return i;
 }
 
-void FleetBlock::fill_row(int m, int offset, float* rows, std::size_t& at) const {
-    float* row = rows + std::size_t(m - offset) * BLOCK_HEATERS;
-    std::fill(row, row + BLOCK_HEATERS, 0.0f);
-    while (at < flows.size() && flows[at].minute < m) ++at;
-    for (; at < flows.size() && flows[at].minute == m; ++at) row[flows[at].lane] = flows[at].lpm;
-}
-
 TypeFleet::TypeFleet(const Scenario& s, const DrawModel& draws, std::uint32_t type_id,
                      const kernels::StepParams& base, int measured_day,
                      const kernels::Kernel& kernel, const std::atomic<bool>* cancel)

@@ -40,9 +40,6 @@ struct FleetBlock {
     // The flows of minutes [from, to) into dense rows `rows[(m - offset) * 64 + lane]` that
     // are zero there; returns the position after the last flow used.
     std::size_t scatter(int from, int to, int offset, float* rows) const;
-    // Zeroes row (m - offset) and writes the flows of minute m into it, from position `at` on
-    // (the caller's cursor, moved past them).
-    void fill_row(int m, int offset, float* rows, std::size_t& at) const;
     // The first position whose minute is at least m.
     std::size_t first_at(int m) const;
     // Steps `conds` through minutes [from, to) of the dispatch day on dense rows (one per
