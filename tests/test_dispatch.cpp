@@ -211,6 +211,50 @@ TEST(DispatchController, ABidOfZeroIsTheBaseByTheBit) {
     }
 }
 
+// A held bid's pass with its states kept, continued through a horizon, is the one pass over
+// window and horizon by the bit (the final pass of a dispatch continues the search's); only
+// the held bids keep states, and a continuation under a rebound cap is refused.
+TEST(DispatchController, AHeldPassContinuedFromItsStatesIsOnePassByTheBit) {
+    const int start = 17 * 60, window = 45, horizon = 75;
+    const SmallFleet fleet(256, start);
+    const std::vector<double> base = fleet.base(window + horizon, reference_kernel());
+    for (int sign : {+1, -1}) {
+        const PassPlan first{sign, window, 1, -1.0, base};
+        const double limit =
+            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
+                .limit_mw[0];
+        const PassPlan whole{sign, window, window + horizon, -1.0, base};
+        PassPlan search{sign, window, window, -1.0, base};
+        search.keep_states = true;
+        // A bid that holds, and one past the limit that fails in the first minute.
+        const std::vector<CandidateTrace> searched = run_pass(
+            fleet.fleet, search, {CandidateTrace::at(0.3 * limit), CandidateTrace::at(1.5 * limit)},
+            true, reference_kernel());
+        ASSERT_EQ(searched[0].failed_at, -1) << "sign " << sign;
+        ASSERT_GE(searched[1].failed_at, 0) << "sign " << sign;
+        EXPECT_FALSE(searched[0].state.empty());
+        EXPECT_TRUE(searched[1].state.empty()) << "a failing bid keeps no states";
+        const std::vector<CandidateTrace> continued = run_pass(
+            fleet.fleet, whole, {CandidateTrace::base(), searched[0]}, false, reference_kernel());
+        const std::vector<CandidateTrace> once =
+            run_pass(fleet.fleet, whole, {CandidateTrace::base(), CandidateTrace::at(0.3 * limit)},
+                     false, reference_kernel());
+        ASSERT_EQ(continued[1].power_mw.size(), std::size_t(window + horizon));
+        EXPECT_EQ(continued[1].power_mw, once[1].power_mw) << "sign " << sign;
+        EXPECT_EQ(continued[1].heat_mwh, once[1].heat_mwh);
+        EXPECT_EQ(continued[1].episodes, once[1].episodes);
+        EXPECT_EQ(continued[1].cold_episodes, once[1].cold_episodes);
+        EXPECT_EQ(continued[1].failed_at, -1);
+        EXPECT_EQ(continued[0].power_mw, once[0].power_mw);
+        EXPECT_NE(continued[1].heat_mwh, continued[0].heat_mwh) << "the bid moved the fleet";
+
+        PassPlan capped = whole;
+        capped.rebound_cap = 0.5;
+        EXPECT_THROW(run_pass(fleet.fleet, capped, {searched[0]}, false, reference_kernel()),
+                     std::logic_error);
+    }
+}
+
 TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
     const int start = 3 * 60, window = 60;
     const SmallFleet fleet(256, start);

@@ -203,6 +203,10 @@ class Pass {
         for (const BlockRef& b : blocks_) heaters += b.block->households.active_heaters;
         bins_ = Bins(heaters, fleet.types.size());
         for (CandidateTrace& t : traces) {
+            if (!t.state.empty()) {
+                continue_from_states(std::move(t));
+                continue;
+            }
             work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
             Working& w = work_.back();
             w.free_from = !w.trace.controlled      ? 0
@@ -254,6 +258,23 @@ class Pass {
     }
 
   private:
+    // A trace that an earlier pass stepped to its last minute, with its states: stepped on
+    // from there without the controller, its episodes counted on from its states.
+    void continue_from_states(CandidateTrace t) {
+        if (t.state.size() != blocks_.size() || plan_.rebound_cap >= 0.0 ||
+            int(t.power_mw.size()) < plan_.window || int(t.power_mw.size()) > plan_.length)
+            throw std::logic_error(
+                "run_pass: a trace continued from its states needs one state per block (" +
+                std::to_string(t.state.size()) + " of " + std::to_string(blocks_.size()) +
+                "), free release and its window stepped (" + std::to_string(t.power_mw.size()) +
+                " minutes of " + std::to_string(plan_.window) + ")");
+        t.episodes = t.cold_episodes = t.heat_mwh = 0.0;  // formed again from the states
+        std::vector<kernels::ThermalBlock> state = std::move(t.state);
+        work_.emplace_back(std::move(t), fleet_.types.size(), blocks_.size(), bins_);
+        work_.back().state = std::move(state);
+        work_.back().free_from = 0;
+    }
+
     // Whether minute t of the candidate is stepped minute by minute, under the controller.
     static bool controlled(const Working& w, int t) { return w.alive && t < w.free_from; }
 
@@ -641,6 +662,8 @@ class Pass {
             w.trace.cold_episodes += heaters * cold[k];
             w.trace.heat_mwh += type.capacity_mwh_c * theta[k];
         }
+        if (plan_.keep_states && w.trace.controlled && w.trace.failed_at < 0)
+            w.trace.state = std::move(w.state);
     }
 
     const ControlledFleet& fleet_;

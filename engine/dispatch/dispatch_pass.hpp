@@ -43,6 +43,9 @@ struct PassPlan {
     double rebound_cap = -1.0;                  // c after the window; -1: free release
     std::span<const double> base_mw;            // P_base(t), t = 0 .. length - 1 since the start
     const std::atomic<bool>* cancel = nullptr;  // polled every minute (cancel.hpp)
+    // The states of the bids that held through the pass, kept in their traces (so that a later
+    // pass continues one instead of stepping its window again).
+    bool keep_states = false;
 };
 
 // What the pass gives per candidate.
@@ -56,6 +59,10 @@ struct CandidateTrace {
     std::vector<double> limit_mw;
     double episodes = 0.0, cold_episodes = 0.0;  // real heaters' episodes from the start on
     double heat_mwh = 0.0;  // sum of capacity x theta over the fleet after the last minute
+    // The fleet's states after the last minute (per block of the pass), when the plan kept
+    // them. A trace given to run_pass with its states is continued from them: released at
+    // its last minute, as free release does at a window's end.
+    std::vector<kernels::ThermalBlock> state;
 
     static CandidateTrace at(double bid) {
         CandidateTrace t;
@@ -70,7 +77,8 @@ struct CandidateTrace {
 };
 
 // Steps the candidates from the fleet's cursor (the dispatch start) for plan.length minutes,
-// or, for a controlled candidate, until its first failure when `stop_on_fail`.
+// or, for a controlled candidate, until its first failure when `stop_on_fail`; a trace with
+// states from its last minute on, without the controller (free release only).
 std::vector<CandidateTrace> run_pass(const ControlledFleet& fleet, const PassPlan& plan,
                                      std::vector<CandidateTrace> candidates, bool stop_on_fail,
                                      const kernels::Kernel& kernel);

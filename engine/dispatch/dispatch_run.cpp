@@ -67,15 +67,22 @@ ReplicaGuess replica_guess(const std::vector<double>& before) {
 
 // The largest bid shown to hold through the window (docs/model.md §20): the bids of each
 // candidate pass placed by BidSearch from what the pass before showed, from [0, hi) where hi is
-// known not to hold, the first pass's around `guess` when it is given (BidSearch).
-BidSearch firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
-                   const kernels::Kernel& kernel, double guess, double guess_spread) {
-    BidSearch search(hi, window_plan.window, guess, guess_spread);
+// known not to hold, the first pass's around `guess` when it is given (BidSearch). With
+// `window_plan.keep_states`, the trace of the bid at the bracket's lower end with its states.
+struct FirmBid {
+    BidSearch search;
+    std::optional<CandidateTrace> at_lo;  // with its states after the window
+};
+FirmBid firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
+                 const kernels::Kernel& kernel, double guess, double guess_spread) {
+    FirmBid firm{BidSearch(hi, window_plan.window, guess, guess_spread), std::nullopt};
+    BidSearch& search = firm.search;
     while (!search.done()) {
         std::vector<CandidateTrace> bids;
         for (double bid : search.next_bids()) bids.push_back(CandidateTrace::at(bid));
         std::vector<BidProbe> probes;
-        for (const CandidateTrace& t : run_pass(f, window_plan, bids, true, kernel)) {
+        std::vector<CandidateTrace> traces = run_pass(f, window_plan, bids, true, kernel);
+        for (const CandidateTrace& t : traces) {
             BidProbe p{t.bid, t.failed_at < 0};
             if (p.held)
                 p.margin_mw =
@@ -86,8 +93,10 @@ BidSearch firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double
             probes.push_back(p);
         }
         search.record(probes);
+        for (CandidateTrace& t : traces)
+            if (!t.state.empty() && t.bid == search.lo()) firm.at_lo = std::move(t);
     }
-    return search;
+    return firm;
 }
 
 // The bracket's upper end: just above the power limit at the start (no larger bid can be met
@@ -165,27 +174,34 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         const PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
                                  part.base, c.cancel};
         const ReplicaGuess guess = replica_guess(r.replica_firm_mw);
-        const BidSearch g =
+        const FirmBid g =
             firm_bid(part.fleet, part_plan,
                      first_upper_end(part.fleet, part_plan, std::numeric_limits<double>::infinity(),
                                      c.kernel),
                      c.kernel, guess.mean, guess.spread);
-        r.replica_firm_mw.push_back(g.lo());
+        r.replica_firm_mw.push_back(g.search.lo());
     }
 
     // mean(G_r): the whole fleet's guess, and reported (replicas pool less, so it runs low).
     r.replica_mean_mw = replica_guess(r.replica_firm_mw).mean;
-    const BidSearch firm =
-        firm_bid(whole, plan, first_upper_end(whole, plan, known_failing, c.kernel), c.kernel,
-                 r.replica_mean_mw, 0.0);
-    failing_out = firm.hi();
-    r.firm_mw = firm.lo();
-    r.candidate_passes = firm.passes();
+    // Under free release the firm bid's pass of the search is continued through the horizon
+    // below, rather than its window stepped again; a rebound cap controls the horizon too.
+    PassPlan search_plan = plan;
+    search_plan.keep_states = spec.rebound_cap < 0.0;
+    FirmBid firm =
+        firm_bid(whole, search_plan, first_upper_end(whole, plan, known_failing, c.kernel),
+                 c.kernel, r.replica_mean_mw, 0.0);
+    failing_out = firm.search.hi();
+    r.firm_mw = firm.search.lo();
+    r.candidate_passes = firm.search.passes();
 
     // The firm bid through the window and the release, beside the base itself.
     plan.length = spec.length_min();
-    const std::vector<CandidateTrace> final_pass = run_pass(
-        whole, plan, {CandidateTrace::base(), CandidateTrace::at(r.firm_mw)}, false, c.kernel);
+    const std::vector<CandidateTrace> final_pass =
+        run_pass(whole, plan,
+                 {CandidateTrace::base(),
+                  firm.at_lo ? std::move(*firm.at_lo) : CandidateTrace::at(r.firm_mw)},
+                 false, c.kernel);
     const CandidateTrace& b = final_pass[0];
     const CandidateTrace& d = final_pass[1];
     r.base_mw.assign(base.begin(), base.begin() + spec.length_min());
