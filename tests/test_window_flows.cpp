@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "window_flows.hpp"
@@ -40,7 +41,7 @@ std::vector<float> scattered_row(const FleetBlock& block, int m) {
 }
 
 TEST(WindowFlows, FillsTheRowsTheBlocksOwnFlowsGive) {
-    const std::vector<FleetBlock> blocks = blocks_with_draws();
+    std::vector<FleetBlock> blocks = blocks_with_draws();
     // Every block, and a replica's every other block in reverse (any pass order).
     const std::vector<const FleetBlock*> all{&blocks[0], &blocks[1], &blocks[2],
                                              &blocks[3], &blocks[4], &blocks[5]};
@@ -50,6 +51,7 @@ TEST(WindowFlows, FillsTheRowsTheBlocksOwnFlowsGive) {
     for (const auto& order : {all, some})
         for (const auto& [from, minutes] :
              {std::pair{180, 60}, std::pair{1380, 240}, std::pair{2640, 240}}) {
+            for (FleetBlock& b : blocks) b.cursor_flow = b.first_at(from);  // the fleet's cursor
             const WindowFlows flows(order, from, minutes);
             for (int t = 0; t < minutes; ++t)
                 for (std::size_t b = 0; b < order.size(); ++b) {
@@ -62,6 +64,17 @@ TEST(WindowFlows, FillsTheRowsTheBlocksOwnFlowsGive) {
                 }
         }
     EXPECT_GT(draws, 500) << "the windows hold draws";
+}
+
+TEST(WindowFlows, RefusesFlowsReadFromAnotherMinutesPosition) {
+    std::vector<FleetBlock> blocks = blocks_with_draws();
+    const std::vector<const FleetBlock*> first{&blocks[0]};
+    blocks[0].cursor_flow = blocks[0].first_at(600);
+    EXPECT_NO_THROW(WindowFlows(first, 600, 30));
+    for (std::size_t wrong : {blocks[0].first_at(600) + 1, blocks[0].first_at(599) - 1}) {
+        blocks[0].cursor_flow = wrong;
+        EXPECT_THROW(WindowFlows(first, 600, 30), std::logic_error) << "position " << wrong;
+    }
 }
 
 }  // namespace

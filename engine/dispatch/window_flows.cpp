@@ -9,18 +9,25 @@
 namespace ewhflex {
 namespace {
 
-// f(flow) for the block's flows of minutes [from, to), in order.
+// f(flow) for the block's flows of minutes [from, to), in order, from its cursor's flow (no
+// search through a day of flows for every block of every pass).
 template <class F>
 void each_flow(const FleetBlock& block, int from, int to, const F& f) {
-    for (std::size_t i = block.first_at(from); i < block.flows.size() && block.flows[i].minute < to;
-         ++i)
-        f(block.flows[i]);
+    const std::size_t first = block.cursor_flow;
+    const std::vector<SparseFlow>& flows = block.flows;
+    if (first > flows.size() || (first > 0 && flows[first - 1].minute >= from) ||
+        (first < flows.size() && flows[first].minute < from))
+        throw std::logic_error("dispatch: a block's flows read from position " +
+                               std::to_string(first) + ", not its cursor minute " +
+                               std::to_string(from) + "'s");
+    for (std::size_t i = first; i < flows.size() && flows[i].minute < to; ++i) f(flows[i]);
 }
 
 }  // namespace
 
 WindowFlows::WindowFlows(std::span<const FleetBlock* const> blocks, int from, int minutes)
     : blocks_(blocks.size()), first_(std::size_t(minutes) * blocks.size() + 1, 0) {
+    if (minutes == 0) return;  // a pass the controller does not step
     const int to = from + minutes;
     // Each block's flows per minute, then their starts as a running sum in minute-major order,
     // then each block's flows copied to their places (a block's flows of a minute follow each

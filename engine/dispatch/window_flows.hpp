@@ -16,7 +16,8 @@ namespace ewhflex {
 
 class WindowFlows {
   public:
-    // Minutes [from, from + minutes) of the fleet's dispatch day, for `blocks` in pass order.
+    // Minutes [from, from + minutes) of the fleet's dispatch day, for `blocks` in pass order,
+    // read from each block's cursor_flow on: `from` is their fleets' cursor minute.
     WindowFlows(std::span<const FleetBlock* const> blocks, int from, int minutes);
 
     // Minute `from + t`'s flows of block b into the row of 64 lanes (zero where none).

@@ -115,7 +115,7 @@ void TypeFleet::advance_to(int minute, const kernels::Kernel& kernel) {
     parallel_items(blocks_.size(), 1, [&](std::size_t b) {
         FleetBlock& block = blocks_[b];
         float* rows = scratch.local().rows.data();
-        block.scatter(cursor_, minute, 0, rows);
+        block.cursor_flow = block.scatter(cursor_, minute, 0, rows);
         const kernels::BlockCondition cond{&base_, &block.state, nullptr};
         block.step(kernel, rows, cursor_, minute, {&cond, 1});
         std::fill(rows + std::size_t(cursor_) * BLOCK_HEATERS,

@@ -34,6 +34,7 @@ struct FleetBlock {
     kernels::HouseholdBlock households{};
     kernels::ThermalBlock state{};  // the base condition at the fleet's cursor minute
     std::vector<SparseFlow> flows;  // ascending minute, then lane
+    std::size_t cursor_flow = 0;    // the first of `flows` at or after the cursor minute
     long first_heater = 0;
     int replica = 0;  // block index modulo the replicas (simulation.hpp)
 
