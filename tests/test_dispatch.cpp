@@ -74,6 +74,14 @@ struct SmallFleet {
     ControlledFleet fleet;
 };
 
+// The power limit of the direction at the start's minute (a bid of 0 stepped one minute).
+double first_minute_limit(const SmallFleet& fleet, int sign, int window,
+                          const std::vector<double>& base) {
+    const PassPlan first{sign, window, 1, -1.0, base};
+    return run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
+        .limit_mw[0];
+}
+
 // docs/model.md §20 as written: every minute the whole fleet sorted by priority, heaters
 // switched one at a time while the rule says so, then every block stepped one minute.
 std::vector<double> brute_force(const ControlledFleet& f, const PassPlan& plan, double bid,
@@ -171,10 +179,7 @@ TEST(DispatchController, SwitchesTheHeatersABruteForceControllerSwitches) {
     for (int sign : {+1, -1}) {
         // Small bids, and bids near and past the fleet's limit, where every switchable heater
         // is switched and the limits (T_max, the comfort limit) decide.
-        const PassPlan first{sign, window, 1, -1.0, base};
-        const double limit =
-            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
-                .limit_mw[0];
+        const double limit = first_minute_limit(fleet, sign, window, base);
         for (double cap : {-1.0, 0.0, 0.25})
             for (double bid : {0.3, 2.0, 6.0, 0.9 * limit, 1.5 * limit}) {
                 const PassPlan plan{sign, window, window + horizon, cap, base};
@@ -219,10 +224,7 @@ TEST(DispatchController, AHeldPassContinuedFromItsStatesIsOnePassByTheBit) {
     const SmallFleet fleet(256, start);
     const std::vector<double> base = fleet.base(window + horizon, reference_kernel());
     for (int sign : {+1, -1}) {
-        const PassPlan first{sign, window, 1, -1.0, base};
-        const double limit =
-            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
-                .limit_mw[0];
+        const double limit = first_minute_limit(fleet, sign, window, base);
         const PassPlan whole{sign, window, window + horizon, -1.0, base};
         PassPlan search{sign, window, window, -1.0, base};
         search.keep_states = true;
@@ -261,10 +263,7 @@ TEST(DispatchController, HoldingIsMonotoneInTheBidAndNeverAboveThePowerLimit) {
     const std::vector<double> base = fleet.base(window, reference_kernel());
     for (int sign : {+1, -1}) {
         const PassPlan plan{sign, window, window, -1.0, base};
-        const PassPlan first{sign, window, 1, -1.0, base};
-        const double limit =
-            run_pass(fleet.fleet, first, {CandidateTrace::at(0.0)}, false, reference_kernel())[0]
-                .limit_mw[0];
+        const double limit = first_minute_limit(fleet, sign, window, base);
         ASSERT_GT(limit, 0.0);
         std::vector<CandidateTrace> bids;  // from 0 to past the limit at the start
         for (int i = 0; i <= 40; ++i) bids.push_back(CandidateTrace::at(limit * 1.2 * i / 40));
