@@ -14,6 +14,7 @@
 #include "condition_kinds.hpp"
 #include "data_location.hpp"
 #include "demand_table.hpp"
+#include "dispatch_table.hpp"
 #include "file_access.hpp"
 #include "heater_block.hpp"
 #include "input_error.hpp"
@@ -185,6 +186,25 @@ TEST(Limits, EachPartOfTheRunEstimateIsAtLeastWhatItStandsFor) {
     EXPECT_GE(run_bytes(s, in, 3) - run_bytes(s, in, 2), worker);
     // The whole: every type's tallies and every area's profiles at least.
     EXPECT_GE(run_bytes(s, in, 1), c.types * c.type_tallies() + c.areas * c.area_profiles());
+}
+
+// Dispatches count, beside their fleets, the draws a pass lays out minute by minute over its
+// controlled minutes (a 32-bit start per block and minute): the longest window's, and with a
+// rebound cap its horizon too, which the controller steps as well.
+TEST(Limits, TheDispatchPartCountsThePassDrawsOfItsLongestControlledMinutes) {
+    const Inputs& in = test::paper_inputs();
+    Scenario hour = estimated();
+    hour.dispatch().present = true;
+    hour.dispatch().dispatch_windows_min = {15, 60};
+    hour.dispatch().dispatch_horizon_min = 360;
+    Scenario day = hour;
+    day.dispatch().dispatch_windows_min = {15, 1440};
+    Scenario capped = hour;
+    capped.dispatch().dispatch_rebound_cap = 0.5;
+    const Counts c(hour, in);
+    const double blocks = c.types * double(hour.run().heaters) / kernels::BLOCK_HEATERS;
+    EXPECT_GE(run_bytes(day, in, 2) - run_bytes(hour, in, 2), blocks * 1380 * 4);
+    EXPECT_GE(run_bytes(capped, in, 2) - run_bytes(hour, in, 2), blocks * 360 * 4);
 }
 
 // Events add at least the area sums (full sample base and event, and a deviation per

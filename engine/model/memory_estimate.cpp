@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "demand_table.hpp"
 #include "dispatch_table.hpp"
 #include "input_error.hpp"
+#include "products.hpp"
 #include "run_table.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
@@ -130,17 +132,31 @@ MemoryEstimate run_memory_estimate(const Scenario& s, const Inputs& in, int thre
                  double(s.run().areas.size()) * event_tally_bytes(s) * (replicas + 2) /
                      (2 * replicas)});
     // Dispatches: one month's fleets of every type (households, base states and the sparse
-    // flows of two days: a heater draws in about daily_volume / mean flow minutes a day), and
-    // the states of the candidates of a pass over the largest area (docs/model.md §20).
+    // flows of two days: a heater draws in about daily_volume / mean flow minutes a day), the
+    // states of the candidates of a pass over the largest area and of the firm bid's kept
+    // pass, and that pass's draws laid out minute by minute over its controlled minutes (a
+    // start per block and minute, a lane and a flow per draw; docs/model.md §20).
     if (s.dispatch().present) {
         const double draw_minutes =
             s.demand().daily_volume_l /
                 (0.5 * (s.demand().draw_min_flow_lpm + s.demand().draw_max_flow_lpm)) +
             s.demand().draw_max_duration_min;
+        int controlled_min = 0;
+        bool capped = s.dispatch().dispatch_rebound_cap >= 0.0;
+        for (int w : s.dispatch().dispatch_windows_min)
+            controlled_min = std::max(controlled_min, w);
+        for (const Product& product : in.products) {
+            controlled_min = std::max(controlled_min, product.window_min);
+            capped = capped || product.rebound_cap >= 0.0;
+        }
+        if (capped) controlled_min += s.dispatch().dispatch_horizon_min;
+        const double window_draws =
+            controlled_min * (double(sizeof(std::uint32_t)) / kernels::BLOCK_HEATERS +
+                              draw_minutes / 1440.0 * (sizeof(std::uint8_t) + sizeof(float)));
         const double per_heater =
             double(sizeof(FleetBlock)) / kernels::BLOCK_HEATERS +
             2 * draw_minutes * double(sizeof(SparseFlow)) +
-            8 * double(sizeof(kernels::ThermalBlock)) / kernels::BLOCK_HEATERS;
+            8 * double(sizeof(kernels::ThermalBlock)) / kernels::BLOCK_HEATERS + window_draws;
         e.parts.push_back({fmt::format("the dispatch fleets of {} types x {} heaters", types(in),
                                        s.run().heaters),
                            "fewer run.heaters, zones or classes",
