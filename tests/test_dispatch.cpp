@@ -434,6 +434,11 @@ TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
         failing[sign] = w.hi();
         EXPECT_EQ(d.firm_mw, w.lo()) << d.spec.window_min << " sign " << sign;
         EXPECT_EQ(d.candidate_passes, w.passes()) << d.spec.window_min << " sign " << sign;
+        // The final figures are b*'s own (the search's pass of b*, continued), by the bit.
+        const CandidateTrace at_firm = run_pass(whole.fleet, plan, {CandidateTrace::at(d.firm_mw)},
+                                                false, reference_kernel())[0];
+        EXPECT_EQ(d.dispatched_mw, at_firm.power_mw) << d.spec.window_min << " sign " << sign;
+        EXPECT_EQ(d.cold_share_dispatch, at_firm.cold_episodes / at_firm.episodes);
     }
 }
 
