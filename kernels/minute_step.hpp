@@ -117,6 +117,7 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
     constexpr int W = LANES<F>;
     LaneGroup<F> g[CONDS][HEATER_GROUPS];
     Mask<F> was_drawing[HEATER_GROUPS];  // the previous minute had a draw
+    unsigned drawing_before[HEATER_GROUPS];  // its lanes at the call's start, as stored
     unsigned active_bits[HEATER_GROUPS];
     StepConstants<F> constants[CONDS];
     std::int32_t* on_count[CONDS];
@@ -137,6 +138,7 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
                               cond[0].state->was_drawing + h);
         }));
         was_drawing[j] = load_lanes(cond[0].state->was_drawing + h, F{}) > F(0.0f);
+        drawing_before[j] = lane_bits(was_drawing[j]);
         active_bits[j] = active_lane_bits<F>(hh.active_heaters, h);
         for (int c = 0; c < CONDS; ++c) {
             const ThermalBlock& st = *cond[c].state;
@@ -191,12 +193,17 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
             }
         }
     }
+    // The draw flags are stored only where they changed (they are every condition's): a caller
+    // stepping one minute at a time, as the dispatch's controller does, then writes back the
+    // lines of the temperatures and switches alone for most blocks.
     for (int j = 0; j < HEATER_GROUPS; ++j) {
         const int h = first_heater + j * W;
+        const bool drawing_changed = lane_bits(was_drawing[j]) != drawing_before[j];
         for (int c = 0; c < CONDS; ++c) {
             ThermalBlock& st = *cond[c].state;
             store_lanes(st.theta_c + h, g[c][j].theta_c);
-            store_lanes(st.was_drawing + h, select(was_drawing[j], F(1.0f), F(0.0f)));
+            if (drawing_changed)
+                store_lanes(st.was_drawing + h, select(was_drawing[j], F(1.0f), F(0.0f)));
             store_lanes(st.on + h, select(g[c][j].on, F(1.0f), F(0.0f)));
         }
     }
