@@ -32,12 +32,11 @@ std::vector<FleetBlock> blocks_with_draws() {
     return blocks;
 }
 
-// Minute m of the block's flows as a zeroed row and scatter().
-std::vector<float> scattered_row(const FleetBlock& block, int m) {
+// The block's flows of minutes [from, to) as dense rows of the dispatch day, by scatter().
+std::vector<float> scattered_rows(const FleetBlock& block, int from, int to) {
     std::vector<float> rows(std::size_t(DISPATCH_DAY_MINUTES) * BLOCK_HEATERS, 0.0f);
-    block.scatter(m, m + 1, 0, rows.data());
-    return {rows.begin() + std::ptrdiff_t(m) * BLOCK_HEATERS,
-            rows.begin() + std::ptrdiff_t(m + 1) * BLOCK_HEATERS};
+    block.scatter(from, to, 0, rows.data());
+    return rows;
 }
 
 TEST(WindowFlows, FillsTheRowsTheBlocksOwnFlowsGive) {
@@ -53,15 +52,18 @@ TEST(WindowFlows, FillsTheRowsTheBlocksOwnFlowsGive) {
              {std::pair{180, 60}, std::pair{1380, 240}, std::pair{2640, 240}}) {
             for (FleetBlock& b : blocks) b.cursor_flow = b.first_at(from);  // the fleet's cursor
             const WindowFlows flows(order, from, minutes);
-            for (int t = 0; t < minutes; ++t)
-                for (std::size_t b = 0; b < order.size(); ++b) {
+            for (std::size_t b = 0; b < order.size(); ++b) {
+                const std::vector<float> rows = scattered_rows(*order[b], from, from + minutes);
+                for (int t = 0; t < minutes; ++t) {
                     std::vector<float> row(BLOCK_HEATERS, std::nanf(""));  // overwritten whole
                     flows.fill_row(t, b, row.data());
-                    const std::vector<float> expected = scattered_row(*order[b], from + t);
-                    ASSERT_EQ(row, expected) << "minute " << from + t << ", block " << b;
+                    const auto expected = rows.begin() + std::ptrdiff_t(from + t) * BLOCK_HEATERS;
+                    ASSERT_TRUE(std::equal(row.begin(), row.end(), expected))
+                        << "minute " << from + t << ", block " << b;
                     draws += int(std::count_if(row.begin(), row.end(),
                                                [](float lpm) { return lpm > 0.0f; }));
                 }
+            }
         }
     EXPECT_GT(draws, 500) << "the windows hold draws";
 }
