@@ -384,11 +384,13 @@ BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double kno
 // 1 -+ their relative standard deviation after two or more; then the whole fleet's from its own
 // limit or the shorter window's failing bid, its first pass the closing pair about the mean of
 // every G_r.
-TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
+void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows) {
+    SCOPED_TRACE("windows " + std::to_string(windows[0]) + ", " + std::to_string(windows[1]));
     const long heaters = 192;  // three blocks a type, one a replica
     Scenario s = dispatch_scenario(-1.0, heaters);
     s.run().replicas = 3;
     s.dispatch().dispatch_horizon_min = 0;
+    s.dispatch().dispatch_windows_min = windows;
     const SmallFleet whole(s, 19 * 60, reference_kernel());
     ASSERT_EQ(whole.run.dispatches.size(), 4u);
     const std::vector<long> replica_n = replica_heaters(heaters, 3);
@@ -440,6 +442,13 @@ TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
         EXPECT_EQ(d.dispatched_mw, at_firm.power_mw) << d.spec.window_min << " sign " << sign;
         EXPECT_EQ(d.cold_share_dispatch, at_firm.cold_episodes / at_firm.episodes);
     }
+}
+
+TEST(Dispatch, TheFirmBidsAreTheSearchesOfTheirFleets) {
+    // Windows far apart, and a minute apart, where the longer window's bracket is topped by
+    // the shorter one's failing bid and b* lies just under it.
+    for (const std::vector<int>& windows : {std::vector<int>{30, 90}, std::vector<int>{30, 31}})
+        firm_bids_are_the_searches_of_their_fleets(windows);
 }
 
 // Without a horizon the heat the bid stored is still in the tanks at its end: more than base
