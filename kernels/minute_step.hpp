@@ -116,7 +116,7 @@ inline void step_lane_groups(const HouseholdBlock& hh, const float* flow_rows, M
                              const BlockCondition* cond, int first_heater) {
     constexpr int W = LANES<F>;
     LaneGroup<F> g[CONDS][HEATER_GROUPS];
-    Mask<F> was_drawing[HEATER_GROUPS];  // the previous minute had a draw
+    Mask<F> was_drawing[HEATER_GROUPS];      // the previous minute had a draw
     unsigned drawing_before[HEATER_GROUPS];  // its lanes at the call's start, as stored
     unsigned active_bits[HEATER_GROUPS];
     StepConstants<F> constants[CONDS];
