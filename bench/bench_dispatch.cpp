@@ -48,15 +48,6 @@ struct SicilyFleet {
           month(month_fleets(context, 0, 0)) {
         for (TypeFleet& f : month.fleets) f.advance_to(START_MIN, kernel);
         fleet = area_fleet(context, month, 0, 0, -1, s.run().heaters);
-        const std::vector<double> zero(WINDOW_MIN, 0.0);
-        const PassPlan plan{+1, 0, WINDOW_MIN, -1.0, zero};
-        base = run_pass(fleet, plan, {CandidateTrace::base()}, false, kernel)[0].power_mw;
-    }
-    long heaters() const {
-        long n = 0;
-        for (const FleetType& t : fleet.types)
-            for (const FleetBlock& b : t.fleet->blocks()) n += b.households.active_heaters;
-        return n;
     }
     static SicilyFleet& get(long heaters) {
         static std::map<long, std::unique_ptr<SicilyFleet>> fleets;
@@ -73,7 +64,6 @@ struct SicilyFleet {
     DispatchContext context;
     MonthFleets month;
     ControlledFleet fleet;
-    std::vector<double> base;
 };
 
 void per_heater_minute(benchmark::State& state, double heater_minutes, const std::string& label) {
@@ -83,68 +73,62 @@ void per_heater_minute(benchmark::State& state, double heater_minutes, const std
     state.SetLabel(label);
 }
 
-// One candidate bid over the window (direction up or down), stepped to the window's end even
-// if it fails (a failing bid stops earlier and costs less). The bid is half the power limit
-// of the first minute, so that the controller switches every minute.
-void BM_candidate_pass(benchmark::State& state) {
-    SicilyFleet& f = SicilyFleet::get(state.range(0));
+// The heaters of a controlled fleet: every block of its types, or its replica's.
+long fleet_heaters(const ControlledFleet& fleet) {
+    long n = 0;
+    for (const FleetType& t : fleet.types)
+        for (const FleetBlock& b : t.fleet->blocks())
+            if (fleet.replica < 0 || b.replica == fleet.replica) n += b.households.active_heaters;
+    return n;
+}
+
+// One candidate bid over the window (direction up or down) on `fleet`, against its own base,
+// stepped to the window's end even if it fails (a failing bid stops earlier and costs less).
+// The bid is half the power limit of the first minute, so that the controller switches every
+// minute.
+void time_candidate_pass(benchmark::State& state, const ControlledFleet& fleet,
+                         const kernels::Kernel& kernel) {
     const int sign = int(state.range(1));
-    const PassPlan plan{sign, WINDOW_MIN, WINDOW_MIN, -1.0, f.base};
     tbb::task_arena one(1);
+    std::vector<double> base;
     double bid = 0.0;
     one.execute([&] {
-        PassPlan first = plan;
-        first.length = 1;
-        bid =
-            0.5 *
-            run_pass(f.fleet, first, {CandidateTrace::at(0.0)}, true, f.kernel)[0].limit_mw.front();
+        const std::vector<double> zero(WINDOW_MIN, 0.0);
+        base = run_pass(fleet, {sign, 0, WINDOW_MIN, -1.0, zero}, {CandidateTrace::base()}, false,
+                        kernel)[0]
+                   .power_mw;
+        const PassPlan first{sign, WINDOW_MIN, 1, -1.0, base};
+        bid = 0.5 *
+              run_pass(fleet, first, {CandidateTrace::at(0.0)}, true, kernel)[0].limit_mw.front();
     });
+    const PassPlan plan{sign, WINDOW_MIN, WINDOW_MIN, -1.0, base};
     int held = 0;
     for (auto _ : state)
         one.execute([&] {
-            const auto t = run_pass(f.fleet, plan, {CandidateTrace::at(bid)}, false, f.kernel);
+            const auto t = run_pass(fleet, plan, {CandidateTrace::at(bid)}, false, kernel);
             held = t[0].failed_at;
             benchmark::DoNotOptimize(t.data());
         });
-    per_heater_minute(state, double(f.heaters()) * WINDOW_MIN,
-                      std::string(f.kernel.name) + (held < 0 ? ", held" : ", failed"));
+    per_heater_minute(state, double(fleet_heaters(fleet)) * WINDOW_MIN,
+                      std::string(kernel.name) + (held < 0 ? ", held" : ", failed"));
+}
+
+// The candidate on the whole area's fleet.
+void BM_candidate_pass(benchmark::State& state) {
+    const SicilyFleet& f = SicilyFleet::get(state.range(0));
+    time_candidate_pass(state, f.fleet, f.kernel);
 }
 
 // The same candidate on one replica's sub-fleet (replica 0 of R, N / R heaters per type, every
 // R-th block of each type): the searches for the interval's G_r run on such fleets, whose
 // blocks lie apart in the type fleets' arrays.
 void BM_replica_pass(benchmark::State& state) {
-    SicilyFleet& f = SicilyFleet::get(state.range(0));
-    const int sign = int(state.range(1));
+    const SicilyFleet& f = SicilyFleet::get(state.range(0));
     const int replicas = replicas_used(f.s.run());
-    const ControlledFleet part =
-        area_fleet(f.context, f.month, 0, 0, 0, replica_heaters(f.s.run().heaters, replicas)[0]);
-    tbb::task_arena one(1);
-    std::vector<double> base;
-    double bid = 0.0;
-    int held = 0;
-    one.execute([&] {
-        const std::vector<double> zero(WINDOW_MIN, 0.0);
-        base = run_pass(part, {sign, 0, WINDOW_MIN, -1.0, zero}, {CandidateTrace::base()}, false,
-                        f.kernel)[0]
-                   .power_mw;
-        const PassPlan first{sign, WINDOW_MIN, 1, -1.0, base};
-        bid = 0.5 *
-              run_pass(part, first, {CandidateTrace::at(0.0)}, true, f.kernel)[0].limit_mw.front();
-    });
-    const PassPlan plan{sign, WINDOW_MIN, WINDOW_MIN, -1.0, base};
-    for (auto _ : state)
-        one.execute([&] {
-            const auto t = run_pass(part, plan, {CandidateTrace::at(bid)}, false, f.kernel);
-            held = t[0].failed_at;
-            benchmark::DoNotOptimize(t.data());
-        });
-    long heaters = 0;
-    for (const FleetType& t : part.types)
-        for (const FleetBlock& b : t.fleet->blocks())
-            if (b.replica == 0) heaters += b.households.active_heaters;
-    per_heater_minute(state, double(heaters) * WINDOW_MIN,
-                      std::string(f.kernel.name) + (held < 0 ? ", held" : ", failed"));
+    time_candidate_pass(
+        state,
+        area_fleet(f.context, f.month, 0, 0, 0, replica_heaters(f.s.run().heaters, replicas)[0]),
+        f.kernel);
 }
 
 // The open-loop step of the same fleet, start and window: one event condition.
