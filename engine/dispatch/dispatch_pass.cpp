@@ -164,11 +164,13 @@ inline std::size_t key_block(std::uint64_t key) {
 
 // One candidate's state through the pass and the controller's decision of the current minute.
 struct Working {
-    Working(CandidateTrace t, std::size_t types, std::size_t blocks, const Bins& bins)
+    // `states`: the candidate's per block at the pass's first minute.
+    Working(CandidateTrace t, std::vector<kernels::ThermalBlock> states, std::size_t types,
+            const Bins& bins)
         : trace(std::move(t)),
-          state(blocks),
-          marks(blocks, 0),
-          codes(blocks * BLOCK_HEATERS),
+          state(std::move(states)),
+          marks(state.size(), 0),
+          codes(state.size() * BLOCK_HEATERS),
           stats(types, bins),
           switched(types) {}
     CandidateTrace trace;
@@ -207,18 +209,19 @@ class Pass {
                 continue_from_states(std::move(t));
                 continue;
             }
-            work_.emplace_back(std::move(t), fleet.types.size(), blocks_.size(), bins_);
+            std::vector<kernels::ThermalBlock> states;
+            states.reserve(blocks_.size());
+            for (const BlockRef& b : blocks_) {
+                kernels::ThermalBlock& st = states.emplace_back(b.block->state);
+                // Episodes from the start on, for the cold shares of the dispatch.
+                std::fill(std::begin(st.episodes), std::end(st.episodes), 0.0f);
+                std::fill(std::begin(st.cold_episodes), std::end(st.cold_episodes), 0.0f);
+            }
+            work_.emplace_back(std::move(t), std::move(states), fleet.types.size(), bins_);
             Working& w = work_.back();
             w.free_from = !w.trace.controlled      ? 0
                           : plan.rebound_cap < 0.0 ? std::min(plan.window, plan.length)
                                                    : plan.length;
-            for (std::size_t b = 0; b < blocks_.size(); ++b) {
-                w.state[b] = blocks_[b].block->state;
-                // Episodes from the start on, for the cold shares of the dispatch.
-                std::fill(std::begin(w.state[b].episodes), std::end(w.state[b].episodes), 0.0f);
-                std::fill(std::begin(w.state[b].cold_episodes), std::end(w.state[b].cold_episodes),
-                          0.0f);
-            }
         }
         counts_.resize(fleet.types.size());
         int controlled_minutes = 0;
@@ -269,9 +272,8 @@ class Pass {
                 "), free release and its window stepped (" + std::to_string(t.power_mw.size()) +
                 " minutes of " + std::to_string(plan_.window) + ")");
         t.episodes = t.cold_episodes = t.heat_mwh = 0.0;  // formed again from the states
-        std::vector<kernels::ThermalBlock> state = std::move(t.state);
-        work_.emplace_back(std::move(t), fleet_.types.size(), blocks_.size(), bins_);
-        work_.back().state = std::move(state);
+        std::vector<kernels::ThermalBlock> states = std::move(t.state);
+        work_.emplace_back(std::move(t), std::move(states), fleet_.types.size(), bins_);
         work_.back().free_from = 0;
     }
 
