@@ -263,6 +263,50 @@ TEST(BidSearch, APassThatDidNotHalveTheBracketAddsItsMidpoint) {
                 {405.0, 495.0});
 }
 
+// The bids a search over [0, hi) places after `known` was seeded (and after the passes shown).
+BidSearch seeded(double hi, int window, const std::vector<BidProbe>& known, double guess = 0.0,
+                 double spread = 0.0) {
+    BidSearch s(hi, window, guess, spread);
+    s.seed(known);
+    return s;
+}
+
+// docs/model.md §20, "Probes shared by windows": the probes another window's search ran narrow
+// the bracket before the first pass and feed the estimates as a pass's probes do, without
+// counting as a pass; a held bid at or above the lowest failing one is not read, nor is a
+// probe outside the bracket.
+TEST(BidSearch, SeededProbesNarrowTheBracketAndFeedTheEstimates) {
+    const int window = 60;
+    // lo = 100, hi = 800, U = 150 <= L = 400: the bracket alone, 5 % in from either end.
+    BidSearch a = seeded(1000.0, window, {failed(800.0, 30), held(100.0, 50.0), held(60.0, 1e6)});
+    EXPECT_EQ(a.lo(), 100.0);
+    EXPECT_EQ(a.hi(), 800.0);
+    EXPECT_EQ(a.passes(), 0);
+    expect_bids(a.next_bids(), {135.0, 765.0});
+    // The two largest held bids' margins meet 0 at 300: U = 300, L = lo = 200.
+    expect_bids(seeded(1000.0, window, {held(200.0, 150.0), held(100.0, 300.0)}).next_bids(),
+                {205.0, 295.0});
+    // Of two failing bids the lower is the upper end and its b m / D the estimate from below;
+    // the held bid above it is not read: L = 200, U = hi = 400.
+    BidSearch b = seeded(1000.0, window, {held(500.0, 10.0), failed(700.0, 10), failed(400.0, 30)});
+    EXPECT_EQ(b.lo(), 0.0);
+    EXPECT_EQ(b.hi(), 400.0);
+    expect_bids(b.next_bids(), {210.0, 390.0});
+    // Probes outside the bracket are not read: the first pass is the top of the bracket.
+    const double top = 300.0 - 0.99 * bracket_tolerance(300.0);
+    expect_bids(seeded(300.0, window, {failed(500.0, 10), held(350.0, 1.0)}).next_bids(), {top});
+    // Seeded inside the bracket, a guess still places the first pass about it.
+    const double half = 0.01 * 250.0;
+    expect_bids(
+        seeded(1000.0, window, {held(100.0, 1e6), failed(800.0, 50)}, 250.0, 0.01).next_bids(),
+        {250.0 - half, 250.0 + half});
+    // A seed that closes the bracket ends the search before any pass.
+    BidSearch closed = seeded(1000.0, window, {held(100.0, 0.0), failed(100.05, 59)});
+    EXPECT_TRUE(closed.done());
+    EXPECT_EQ(closed.lo(), 100.0);
+    EXPECT_EQ(closed.passes(), 0);
+}
+
 // Margins and failure minutes that mislead every estimate, and fleets where nothing holds or
 // everything up to the top does: the search still ends closed, within twice the passes of a
 // bisection to the tolerance at b* (the midpoint joins every pass that did not halve the

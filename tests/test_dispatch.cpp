@@ -351,27 +351,43 @@ TEST(Dispatch, ReplicaSubFleetsStandForTheWholeArea) {
     }
 }
 
+// A candidate that a fleet's searches of one start and direction ran: its bid, the minutes it
+// held (the window's when it held through it) and the power limit of each minute it stepped.
+struct Tried {
+    double bid;
+    int held;
+    std::vector<double> limit_mw;
+};
+
 // The search of docs/model.md §20 over candidate passes of the window as the model states it:
 // the bids BidSearch places, run side by side; a held bid's margin the least of (power limit -
 // b) over the window's minutes, a failing bid's minutes those it held before its first failing
-// minute; the upper end just above the first minute's limit, or a shorter window's failing bid.
-BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double known_failing,
-                      double guess, double guess_spread) {
+// minute; the upper end just above the first minute's limit; and before the first pass what
+// the fleet's earlier candidates (`tried`, to which this search's are added) show of this
+// window: held if they held at least its minutes, with the margin over its minutes.
+BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double guess,
+                      double guess_spread, std::vector<Tried>& tried) {
     const PassPlan first{plan.sign, plan.window, 1, plan.rebound_cap, plan.base_mw};
     const double limit =
         run_pass(f, first, {CandidateTrace::at(0.0)}, true, reference_kernel())[0].limit_mw[0];
-    BidSearch s(std::min(known_failing, std::max(0.0, limit) + 1e-6), plan.window, guess,
-                guess_spread);
+    BidSearch s(std::max(0.0, limit) + 1e-6, plan.window, guess, guess_spread);
+    auto probe = [&](double bid, int held, const std::vector<double>& limits) {
+        if (held < plan.window) return BidProbe{bid, false, 0.0, held};
+        double least = std::numeric_limits<double>::infinity();
+        for (int m = 0; m < plan.window; ++m) least = std::min(least, limits[std::size_t(m)]);
+        return BidProbe{bid, true, least - bid, 0};
+    };
+    std::vector<BidProbe> known;
+    for (const Tried& t : tried) known.push_back(probe(t.bid, t.held, t.limit_mw));
+    s.seed(known);
     while (!s.done()) {
         std::vector<CandidateTrace> bids;
         for (double b : s.next_bids()) bids.push_back(CandidateTrace::at(b));
         std::vector<BidProbe> probes;
         for (const CandidateTrace& c : run_pass(f, plan, bids, true, reference_kernel())) {
-            double least = std::numeric_limits<double>::infinity();
-            for (int m = 0; m < plan.window && c.failed_at < 0; ++m)
-                least = std::min(least, c.limit_mw[std::size_t(m)]);
-            probes.push_back(c.failed_at < 0 ? BidProbe{c.bid, true, least - c.bid, 0}
-                                             : BidProbe{c.bid, false, 0.0, c.failed_at});
+            const int held = c.failed_at < 0 ? plan.window : c.failed_at;
+            probes.push_back(probe(c.bid, held, c.limit_mw));
+            tried.push_back({c.bid, held, c.limit_mw});
         }
         s.record(probes);
     }
@@ -379,11 +395,12 @@ BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double kno
 }
 
 // Each dispatch's b*, its candidate passes and each replica's G_r are those searches', in the
-// order of docs/model.md §20: each sub-fleet's first, against its own base from its own limit,
-// its first pair about the mean of the replicas before it, at 1 -+ 1 % of it after one and at
-// 1 -+ their relative standard deviation after two or more; then the whole fleet's from its own
-// limit or the shorter window's failing bid, its first pass the closing pair about the mean of
-// every G_r.
+// order of docs/model.md §20: direction by direction, the longest window first, each fleet
+// from its own candidates of the direction's longer windows; each sub-fleet's first, against
+// its own base from its own limit, its first pair about the mean of the replicas before it, at
+// 1 -+ s after one (s: the replicas' relative standard deviation of the direction's dispatch
+// before, 1 % for its first) and at 1 -+ their relative standard deviation after two or more;
+// then the whole fleet's, its first pass the closing pair about the mean of every G_r.
 void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows) {
     SCOPED_TRACE("windows " + std::to_string(windows[0]) + ", " + std::to_string(windows[1]));
     const long heaters = 192;  // three blocks a type, one a replica
@@ -394,17 +411,33 @@ void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows)
     const SmallFleet whole(s, 19 * 60, reference_kernel());
     ASSERT_EQ(whole.run.dispatches.size(), 4u);
     const std::vector<long> replica_n = replica_heaters(heaters, 3);
-    std::map<int, double> failing;  // per direction: the shorter window's failing bid
-    for (const DispatchResult& d : whole.run.dispatches) {
+    // Per direction: every fleet's candidates so far (the whole fleet's last), and the spread.
+    std::map<int, std::vector<std::vector<Tried>>> tried;
+    std::map<int, double> spread_before;
+    std::vector<const DispatchResult*> order;
+    for (const DispatchResult& d : whole.run.dispatches) order.push_back(&d);
+    std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+        if (a->spec.direction != b->spec.direction) return a->spec.direction < b->spec.direction;
+        return a->spec.window_min > b->spec.window_min;
+    });
+    auto relative_sd = [](const std::vector<double>& g, double mean) {
+        double squares = 0.0;
+        for (double v : g) squares += (v - mean) * (v - mean);
+        return std::sqrt(squares / double(g.size() - 1)) / mean;
+    };
+    auto mean_of = [](const std::vector<double>& g) {
+        double m = 0.0;
+        for (double v : g) m += v / double(g.size());
+        return m;
+    };
+    for (const DispatchResult* dp : order) {
+        const DispatchResult& d = *dp;
         const int sign = direction_kind(d.spec.direction).sign;
+        std::vector<std::vector<Tried>>& fleets = tried[sign];
+        fleets.resize(replica_n.size() + 1);
         ASSERT_EQ(d.base_mw, whole.base(d.spec.length_min(), reference_kernel()));
         ASSERT_EQ(d.replica_firm_mw.size(), replica_n.size());
         std::vector<double> before;  // G_r of the replicas searched so far
-        auto mean_of = [](const std::vector<double>& g) {
-            double m = 0.0;
-            for (double v : g) m += v / double(g.size());
-            return m;
-        };
         for (int rep = 0; rep < int(replica_n.size()); ++rep) {
             const ControlledFleet part =
                 area_fleet(whole.context, whole.month, 0, 0, rep, replica_n[std::size_t(rep)]);
@@ -415,25 +448,17 @@ void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows)
                     .power_mw;
             const PassPlan part_plan{sign, d.spec.window_min, d.spec.window_min, -1.0, part_base};
             const double mean = before.empty() ? 0.0 : mean_of(before);
-            double spread = 0.01;
-            if (before.size() >= 2 && mean > 0.0) {
-                double squares = 0.0;
-                for (double v : before) squares += (v - mean) * (v - mean);
-                spread = std::sqrt(squares / double(before.size() - 1)) / mean;
-            }
+            double spread = spread_before.count(sign) ? spread_before[sign] : 0.01;
+            if (before.size() >= 2 && mean > 0.0) spread = relative_sd(before, mean);
             const BidSearch g =
-                firm_search(part, part_plan, std::numeric_limits<double>::infinity(), mean, spread);
+                firm_search(part, part_plan, mean, spread, fleets[std::size_t(rep)]);
             EXPECT_EQ(d.replica_firm_mw[std::size_t(rep)], g.lo())
                 << d.spec.window_min << " sign " << sign << " replica " << rep;
             before.push_back(g.lo());
         }
+        if (mean_of(before) > 0.0) spread_before[sign] = relative_sd(before, mean_of(before));
         const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
-        const auto known = failing.find(sign);
-        const BidSearch w = firm_search(
-            whole.fleet, plan,
-            known == failing.end() ? std::numeric_limits<double>::infinity() : known->second,
-            mean_of(before), 0.0);
-        failing[sign] = w.hi();
+        const BidSearch w = firm_search(whole.fleet, plan, mean_of(before), 0.0, fleets.back());
         EXPECT_EQ(d.firm_mw, w.lo()) << d.spec.window_min << " sign " << sign;
         EXPECT_EQ(d.candidate_passes, w.passes()) << d.spec.window_min << " sign " << sign;
         // The final figures are b*'s own (the search's pass of b*, continued), by the bit.

@@ -28,14 +28,12 @@ bool BidSearch::done() const {
 std::vector<double> BidSearch::next_bids() const {
     const double close = closing_width(hi_);
     std::vector<double> bids;
-    if (passes_ == 0) {
-        if (guess_ > lo_ && guess_ < hi_) {
-            // A spread narrower than the closing pair is the closing pair.
-            const double half = std::max(guess_spread_ * guess_, closing_width(guess_) / 2);
-            bids = {guess_ - half, guess_ + half};
-        } else {
-            bids = {hi_ - close};  // many bids are bound by the first minute's limit alone
-        }
+    if (passes_ == 0 && guess_ > lo_ && guess_ < hi_) {
+        // A spread narrower than the closing pair is the closing pair.
+        const double half = std::max(guess_spread_ * guess_, closing_width(guess_) / 2);
+        bids = {guess_ - half, guess_ + half};
+    } else if (passes_ == 0 && !seeded_) {
+        bids = {hi_ - close};  // many bids are bound by the first minute's limit alone
     } else {
         // Where b* lies by the estimates. From above: a held bid's margin, since a larger bid
         // cannot find more room under the limit than the smaller one left (b + margin), and,
@@ -72,6 +70,28 @@ std::vector<double> BidSearch::next_bids() const {
     bids.erase(std::unique(bids.begin(), bids.end()), bids.end());
     if (bids.empty()) bids.push_back((lo_ + hi_) / 2);
     return bids;
+}
+
+void BidSearch::seed(std::span<const BidProbe> known) {
+    const BidProbe* failing = nullptr;
+    for (const BidProbe& p : known)
+        if (!p.held && p.bid > lo_ && p.bid < (failing ? failing->bid : hi_)) failing = &p;
+    std::vector<BidProbe> held;
+    for (const BidProbe& p : known)
+        if (p.held && p.bid > lo_ && p.bid < (failing ? failing->bid : hi_)) held.push_back(p);
+    std::sort(held.begin(), held.end(),
+              [](const BidProbe& a, const BidProbe& b) { return a.bid < b.bid; });
+    for (const BidProbe& p : held) {
+        lo_ = p.bid;
+        top_held_[1] = top_held_[0];
+        top_held_[0] = p;
+        ++held_seen_;
+    }
+    if (failing) {
+        hi_ = failing->bid;
+        from_failures_ = std::max(from_failures_, failing->bid * failing->held_minutes / window_);
+    }
+    seeded_ = seeded_ || failing || !held.empty();
 }
 
 void BidSearch::record(std::span<const BidProbe> probes) {

@@ -33,6 +33,12 @@ class BidSearch {
     // when b* lies between them (a spread of 0: that pair).
     BidSearch(double hi, int window_min, double guess = 0.0, double guess_spread = 0.0);
 
+    // Probes of the same fleet, start and direction that searches of other windows ran, as
+    // they read for this window (docs/model.md §20, "Probes shared by windows"): before the
+    // first pass they narrow the bracket and feed the estimates as a pass's probes do, without
+    // counting as a pass. A held bid at or above the lowest failing one is not read.
+    void seed(std::span<const BidProbe> known);
+
     bool done() const;
     // The next pass's bids, increasing, strictly inside (lo, hi): one to three of them.
     std::vector<double> next_bids() const;
@@ -49,6 +55,7 @@ class BidSearch {
     int window_;
     double guess_, guess_spread_;
     int passes_ = 0;
+    bool seeded_ = false;  // seed() moved an end of the bracket
     // The bracket's width before the last pass: a pass that did not halve it makes the next
     // one try the midpoint too, so that poor estimates cost about twice a bisection's passes at
     // most.

@@ -1,7 +1,7 @@
 // Which rank computes which dispatches of a run (docs/scale-out.md, "Dispatches"). A unit is
 // every dispatch of one area at one start of one month's measured day: the dispatches of a
-// unit share their bracket (a longer window's search starts from a shorter one's failing
-// bid, docs/model.md §20), so a unit is computed whole, by one rank. The units are laid end
+// unit share their searches' probes (a shorter window's search starts from the longer ones',
+// docs/model.md §20), so a unit is computed whole, by one rank. The units are laid end
 // to end in the standalone run's order (month, day, start, area) and cut into one contiguous
 // range per rank of nearly equal estimated cost: a rank then builds the fleets of few
 // (month, day) pairs and steps them through few starts. The cut depends only on the scenario,

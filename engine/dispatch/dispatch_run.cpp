@@ -49,13 +49,47 @@ std::vector<double> fleet_power_series(const ControlledFleet& f, const DispatchC
     return out;
 }
 
+// A candidate of an earlier search of the same fleet, start and direction: the minutes its bid
+// held (the window's, when it held through it) and the power limit of each minute it stepped.
+// Until a window's end the controller acts alike whatever the window, so the candidate reads
+// for any window (docs/model.md §20, "Probes shared by windows").
+struct LoggedProbe {
+    double bid;
+    int held_minutes;
+    std::vector<double> limit_mw;
+};
+using ProbeLog = std::vector<LoggedProbe>;
+
+// The logged probes as they read for a window of `window` minutes.
+std::vector<BidProbe> probes_for_window(const ProbeLog& log, int window) {
+    std::vector<BidProbe> out;
+    for (const LoggedProbe& p : log) {
+        if (p.held_minutes < window) {
+            out.push_back({p.bid, false, 0.0, p.held_minutes});
+            continue;
+        }
+        const auto first = p.limit_mw.begin();
+        out.push_back({p.bid, true, *std::min_element(first, first + window) - p.bid, 0});
+    }
+    return out;
+}
+
+// What the dispatches of a unit in one direction pass on to the next (docs/model.md §20): every
+// fleet's probes, and the replicas' relative spread, which the second replica's first pair takes.
+struct DirectionLog {
+    ProbeLog whole;
+    std::vector<ProbeLog> replicas;
+    double replica_spread = 0.01;
+};
+
 // Where a replica's search starts: the mean of the replicas' firm MW before it, and the spread
-// of its first pair, their relative standard deviation once two are known (1 % before).
+// of its first pair, their relative standard deviation once two are known (`prior` before).
 struct ReplicaGuess {
     double mean = 0.0, spread = 0.01;
 };
-ReplicaGuess replica_guess(const std::vector<double>& before) {
+ReplicaGuess replica_guess(const std::vector<double>& before, double prior) {
     ReplicaGuess g;
+    g.spread = prior;
     if (before.empty()) return g;
     for (double v : before) g.mean += v / double(before.size());
     if (before.size() < 2 || g.mean <= 0.0) return g;
@@ -67,16 +101,18 @@ ReplicaGuess replica_guess(const std::vector<double>& before) {
 
 // The largest bid shown to hold through the window (docs/model.md §20): the bids of each
 // candidate pass placed by BidSearch from what the pass before showed, from [0, hi) where hi is
-// known not to hold, the first pass's around `guess` when it is given (BidSearch). With
-// `window_plan.keep_states`, the trace of the bid at the bracket's lower end with its states.
+// known not to hold and from the fleet's logged probes, to which the search's are added; the
+// first pass's around `guess` when it is given (BidSearch). With `window_plan.keep_states`, the
+// trace of the bid at the bracket's lower end with its states, when a pass of the search held it.
 struct FirmBid {
     BidSearch search;
     std::optional<CandidateTrace> at_lo;  // with its states after the window
 };
 FirmBid firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double hi,
-                 const kernels::Kernel& kernel, double guess, double guess_spread) {
+                 const kernels::Kernel& kernel, double guess, double guess_spread, ProbeLog& log) {
     FirmBid firm{BidSearch(hi, window_plan.window, guess, guess_spread), std::nullopt};
     BidSearch& search = firm.search;
+    search.seed(probes_for_window(log, window_plan.window));
     while (!search.done()) {
         std::vector<CandidateTrace> bids;
         for (double bid : search.next_bids()) bids.push_back(CandidateTrace::at(bid));
@@ -91,6 +127,7 @@ FirmBid firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double h
             else
                 p.held_minutes = t.failed_at;
             probes.push_back(p);
+            log.push_back({t.bid, p.held ? window_plan.window : t.failed_at, t.limit_mw});
         }
         search.record(probes);
         for (CandidateTrace& t : traces)
@@ -100,14 +137,14 @@ FirmBid firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double h
 }
 
 // The bracket's upper end: just above the power limit at the start (no larger bid can be met
-// in the first minute), or a bid already known to fail over a shorter window.
-double first_upper_end(const ControlledFleet& f, const PassPlan& plan, double known_failing,
+// in the first minute).
+double first_upper_end(const ControlledFleet& f, const PassPlan& plan,
                        const kernels::Kernel& kernel) {
     PassPlan first = plan;
     first.length = 1;
     const std::vector<CandidateTrace> probe =
         run_pass(f, first, {CandidateTrace::at(0.0)}, true, kernel);
-    return std::min(known_failing, std::max(0.0, probe.front().limit_mw.front()) + 1e-6);
+    return std::max(0.0, probe.front().limit_mw.front()) + 1e-6;
 }
 
 // Everything the dispatches of one start need, computed once per (month, day, start).
@@ -139,10 +176,11 @@ StartState start_state(const DispatchContext& c, MonthFleets& m,
     return st;
 }
 
-// One dispatch of one area on one measured day.
+// One dispatch of one area on one measured day, from what the unit's dispatches before it in
+// the same direction showed, which it updates.
 DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, const StartState& st,
                             std::size_t area, std::size_t mi, const DispatchSpec& spec,
-                            double known_failing, double& failing_out) {
+                            DirectionLog& log) {
     const Scenario& s = c.scenario;
     const int replicas = replicas_used(s.run());
     const std::vector<long> replica_n = replica_heaters(s.run().heaters, replicas);
@@ -173,25 +211,23 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         const SubFleet part = sub_fleet(rep);
         const PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
                                  part.base, c.cancel};
-        const ReplicaGuess guess = replica_guess(r.replica_firm_mw);
+        const ReplicaGuess guess = replica_guess(r.replica_firm_mw, log.replica_spread);
         const FirmBid g =
-            firm_bid(part.fleet, part_plan,
-                     first_upper_end(part.fleet, part_plan, std::numeric_limits<double>::infinity(),
-                                     c.kernel),
-                     c.kernel, guess.mean, guess.spread);
+            firm_bid(part.fleet, part_plan, first_upper_end(part.fleet, part_plan, c.kernel),
+                     c.kernel, guess.mean, guess.spread, log.replicas[std::size_t(rep)]);
         r.replica_firm_mw.push_back(g.search.lo());
     }
 
     // mean(G_r): the whole fleet's guess, and reported (replicas pool less, so it runs low).
-    r.replica_mean_mw = replica_guess(r.replica_firm_mw).mean;
+    const ReplicaGuess replicas_seen = replica_guess(r.replica_firm_mw, log.replica_spread);
+    r.replica_mean_mw = replicas_seen.mean;
+    if (replicas >= 2) log.replica_spread = replicas_seen.spread;
     // Under free release the firm bid's pass of the search is continued through the horizon
     // below, rather than its window stepped again; a rebound cap controls the horizon too.
     PassPlan search_plan = plan;
     search_plan.keep_states = spec.rebound_cap < 0.0;
-    FirmBid firm =
-        firm_bid(whole, search_plan, first_upper_end(whole, plan, known_failing, c.kernel),
-                 c.kernel, r.replica_mean_mw, 0.0);
-    failing_out = firm.search.hi();
+    FirmBid firm = firm_bid(whole, search_plan, first_upper_end(whole, plan, c.kernel), c.kernel,
+                            r.replica_mean_mw, 0.0, log.whole);
     r.firm_mw = firm.search.lo();
     r.candidate_passes = firm.search.passes();
 
@@ -304,25 +340,32 @@ ControlledFleet area_fleet(const DispatchContext& c, const MonthFleets& m, std::
 
 namespace {
 
-// Every dispatch of one unit: one area's at one start, in spec order, appended to `out` (the
-// rank's results, `total` when complete). A longer window cannot hold a bid that a shorter
-// one of the same direction and start does not: its failing bid bounds the next bracket.
+// Every dispatch of one unit: one area's at one start, appended to `out` in spec order (the
+// rank's results, `total` when complete). They are computed direction by direction, the longest
+// window first, each from what those before it in its direction showed (DirectionLog): the
+// probes of a longer window bracket a shorter one's b* from both sides (docs/model.md §20).
 void dispatch_unit(const DispatchContext& c, const MonthFleets& m, const StartState& st,
                    const DispatchUnit& u, const std::vector<DispatchSpec>& specs, int total,
                    std::vector<DispatchResult>& out) {
-    std::map<int, double> failing;
-    for (std::size_t i : u.specs) {
-        const DispatchSpec& spec = specs[i];
-        const int key = int(spec.direction);
-        const auto known = failing.find(key);
-        double hi = std::numeric_limits<double>::infinity();
-        DispatchResult r = dispatch_one(c, m, st, u.area, u.month_index, spec,
-                                        known == failing.end() ? hi : known->second, hi);
-        failing[key] = hi;
-        r.measured_day = u.day;
-        out.push_back(std::move(r));
-        if (c.on_done) c.on_done(int(out.size()), total);
+    std::vector<std::size_t> order(u.specs.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const DispatchSpec &x = specs[u.specs[a]], &y = specs[u.specs[b]];
+        if (x.direction != y.direction) return int(x.direction) < int(y.direction);
+        return x.window_min > y.window_min;
+    });
+    std::map<int, DirectionLog> logs;
+    std::vector<DispatchResult> results(u.specs.size());
+    int done = int(out.size());
+    for (std::size_t k : order) {
+        const DispatchSpec& spec = specs[u.specs[k]];
+        DirectionLog& log = logs[int(spec.direction)];
+        log.replicas.resize(std::size_t(replicas_used(c.scenario.run())));
+        results[k] = dispatch_one(c, m, st, u.area, u.month_index, spec, log);
+        results[k].measured_day = u.day;
+        if (c.on_done) c.on_done(++done, total);
     }
+    for (DispatchResult& r : results) out.push_back(std::move(r));
 }
 
 // This rank's units in order, their results in unit order. The fleets of a (month, day) are
