@@ -221,12 +221,13 @@ TEST(BidSearch, BidsLieWhereTheEstimatesPutThem) {
     expect_bids(bids_after(1000.0, window, {{held(100.0, 300.0)}, {held(200.0, 150.0)}}),
                 {205.0, 295.0, 600.0});
     // 800 failed after 30 of 60 minutes: L = 400; 900's probe is not read (hi = 800, not 900).
+    // The pass's lowest bid held and its highest failed: 10 % in, twice the first share.
     expect_bids(
         bids_after(1000.0, window, {{held(100.0, 1e6), failed(800.0, 30), failed(900.0, 20)}}),
-        {420.0, 780.0});
-    // U = 110 <= L = 250: the estimates disagree, the bracket [100, 500) alone.
+        {440.0, 760.0});
+    // U = 110 <= L = 250: the estimates disagree, the bracket [100, 500) alone (10 % in).
     expect_bids(bids_after(1000.0, window, {{held(100.0, 10.0), failed(500.0, 30)}}),
-                {120.0, 480.0});
+                {140.0, 460.0});
     // L = 500, U = 504 against w = 0.99 * 1.2: 2w < U - L < 8w.
     const double w = 0.99 * bracket_tolerance(600.0);
     expect_bids(bids_after(1000.0, window, {{held(400.0, 104.0), failed(600.0, 50)}}),
@@ -250,17 +251,48 @@ TEST(BidSearch, BidsLieWhereTheEstimatesPutThem) {
                 {500.25 + 0.99 * bracket_tolerance(500.25) / 2});
 }
 
+// Each bid goes 5 % of the estimates' span in from its end, twice as far after each pass whose
+// lowest bid held and highest failed (to a third at most), and 5 % again after any other pass.
+TEST(BidSearch, BidsGoFurtherInAfterEachPassThatBStarLayBetween) {
+    const int window = 60;
+    // Passes that halve the bracket (no midpoint), each with b* between its bids; L = lo and
+    // U = hi throughout (the margins reach past hi, the failures end at once).
+    BidSearch s(10000.0, window);
+    const double shares[] = {0.1, 0.2, 1.0 / 3.0, 1.0 / 3.0};
+    double lo = 0.0, hi = 10000.0;
+    for (double share : shares) {
+        lo += 0.3 * (hi - lo);
+        hi -= 0.3 * (hi - lo);
+        const BidProbe pass[] = {held(lo, 1e9), failed(hi, 0)};
+        s.record(pass);
+        const double span = hi - lo;
+        expect_bids(s.next_bids(), {lo + share * span, hi - share * span});
+    }
+    // A pass whose highest bid held too: back to 5 %.
+    const BidProbe both_held[] = {held(lo + 0.3 * (hi - lo), 1e9), held(lo + 0.6 * (hi - lo), 1e9)};
+    s.record(both_held);
+    lo = both_held[1].bid;
+    expect_bids(s.next_bids(), {lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo)});
+    // A pass whose lowest bid failed: 5 % too.
+    BidSearch t(10000.0, window);
+    const BidProbe first[] = {held(1000.0, 1e9), failed(9000.0, 0)};
+    t.record(first);
+    const BidProbe lowest_failed[] = {failed(5000.0, 0), failed(6000.0, 0)};
+    t.record(lowest_failed);
+    expect_bids(t.next_bids(), {1200.0, 4800.0});
+}
+
 // A pass after the first that did not halve the bracket makes the next one try its midpoint
 // too; one that did does not.
 TEST(BidSearch, APassThatDidNotHalveTheBracketAddsItsMidpoint) {
     const int window = 60;
     const std::vector<BidProbe> top{failed(990.0, 0)};
-    // [50, 980) after [0, 990): not halved; U = 980, L = 50.
+    // [50, 980) after [0, 990): not halved; U = 980, L = 50, 10 % in (b* lay between).
     expect_bids(bids_after(1000.0, window, {top, {held(50.0, 1e6), failed(980.0, 0)}}),
-                {96.5, 515.0, 933.5});
+                {143.0, 515.0, 887.0});
     // [400, 500) after [0, 990): halved; U = 500, L = 400.
     expect_bids(bids_after(1000.0, window, {top, {held(400.0, 1e6), failed(500.0, 0)}}),
-                {405.0, 495.0});
+                {410.0, 490.0});
 }
 
 // The bids a search over [0, hi) places after `known` was seeded (and after the passes shown).

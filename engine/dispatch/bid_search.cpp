@@ -59,9 +59,10 @@ std::vector<double> BidSearch::next_bids() const {
             const double centre = from_below + span / 2;
             bids = {centre - closing_width(centre) / 2, centre + closing_width(centre) / 2};
         } else if (span < 8 * close) {
-            bids = {from_below + 0.6 * close, from_above - 0.6 * close};
+            const double in = std::max(0.6 * close, inside_ * span);  // never the closing pair
+            bids = {from_below + in, from_above - in};
         } else {
-            bids = {from_below + 0.05 * span, from_above - 0.05 * span};
+            bids = {from_below + inside_ * span, from_above - inside_ * span};
         }
         if (passes_ >= 2 && hi_ - lo_ > 0.5 * width_before_) bids.push_back((lo_ + hi_) / 2);
     }
@@ -97,6 +98,8 @@ void BidSearch::seed(std::span<const BidProbe> known) {
 void BidSearch::record(std::span<const BidProbe> probes) {
     width_before_ = hi_ - lo_;
     ++passes_;
+    const bool between = probes.size() >= 2 && probes.front().held && !probes.back().held;
+    inside_ = between ? std::min(MOST_INSIDE, 2 * inside_) : FIRST_INSIDE;
     for (const BidProbe& p : probes) {
         if (!p.held) {
             hi_ = p.bid;

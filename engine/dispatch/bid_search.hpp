@@ -56,6 +56,13 @@ class BidSearch {
     double guess_, guess_spread_;
     int passes_ = 0;
     bool seeded_ = false;  // seed() moved an end of the bracket
+    // How far into the estimates' span each bid of a pass goes from its end, as a share of the
+    // span: first a bet that the estimates are tight; doubled, to a third at most, after each
+    // pass whose lowest bid held and highest failed (b* lay between them: the estimates were
+    // loose, and a pass of bids near them would shrink the bracket by a tenth only), back to
+    // the first share after any other pass.
+    static constexpr double FIRST_INSIDE = 0.05, MOST_INSIDE = 1.0 / 3.0;
+    double inside_ = FIRST_INSIDE;
     // The bracket's width before the last pass: a pass that did not halve it makes the next
     // one try the midpoint too, so that poor estimates cost about twice a bisection's passes at
     // most.
