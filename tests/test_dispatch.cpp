@@ -398,8 +398,7 @@ BidSearch firm_search(const ControlledFleet& f, const PassPlan& plan, double gue
 // order of docs/model.md §20: direction by direction, the longest window first, each fleet
 // from its own candidates of the direction's longer windows; each sub-fleet's first, against
 // its own base from its own limit, its first pair about the mean of the replicas before it, at
-// 1 -+ s after one (s: the replicas' relative standard deviation of the direction's dispatch
-// before, 1 % for its first) and at 1 -+ their relative standard deviation after two or more;
+// 1 -+ 1 % of it after one and at 1 -+ their relative standard deviation after two or more;
 // then the whole fleet's, its first pass the closing pair about the mean of every G_r.
 void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows) {
     SCOPED_TRACE("windows " + std::to_string(windows[0]) + ", " + std::to_string(windows[1]));
@@ -411,20 +410,14 @@ void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows)
     const SmallFleet whole(s, 19 * 60, reference_kernel());
     ASSERT_EQ(whole.run.dispatches.size(), 4u);
     const std::vector<long> replica_n = replica_heaters(heaters, 3);
-    // Per direction: every fleet's candidates so far (the whole fleet's last), and the spread.
+    // Per direction: every fleet's candidates so far (the whole fleet's last).
     std::map<int, std::vector<std::vector<Tried>>> tried;
-    std::map<int, double> spread_before;
     std::vector<const DispatchResult*> order;
     for (const DispatchResult& d : whole.run.dispatches) order.push_back(&d);
     std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
         if (a->spec.direction != b->spec.direction) return a->spec.direction < b->spec.direction;
         return a->spec.window_min > b->spec.window_min;
     });
-    auto relative_sd = [](const std::vector<double>& g, double mean) {
-        double squares = 0.0;
-        for (double v : g) squares += (v - mean) * (v - mean);
-        return std::sqrt(squares / double(g.size() - 1)) / mean;
-    };
     auto mean_of = [](const std::vector<double>& g) {
         double m = 0.0;
         for (double v : g) m += v / double(g.size());
@@ -448,15 +441,18 @@ void firm_bids_are_the_searches_of_their_fleets(const std::vector<int>& windows)
                     .power_mw;
             const PassPlan part_plan{sign, d.spec.window_min, d.spec.window_min, -1.0, part_base};
             const double mean = before.empty() ? 0.0 : mean_of(before);
-            double spread = spread_before.count(sign) ? spread_before[sign] : 0.01;
-            if (before.size() >= 2 && mean > 0.0) spread = relative_sd(before, mean);
+            double spread = 0.01;
+            if (before.size() >= 2 && mean > 0.0) {
+                double squares = 0.0;
+                for (double v : before) squares += (v - mean) * (v - mean);
+                spread = std::sqrt(squares / double(before.size() - 1)) / mean;
+            }
             const BidSearch g =
                 firm_search(part, part_plan, mean, spread, fleets[std::size_t(rep)]);
             EXPECT_EQ(d.replica_firm_mw[std::size_t(rep)], g.lo())
                 << d.spec.window_min << " sign " << sign << " replica " << rep;
             before.push_back(g.lo());
         }
-        if (mean_of(before) > 0.0) spread_before[sign] = relative_sd(before, mean_of(before));
         const PassPlan plan{sign, d.spec.window_min, d.spec.window_min, -1.0, d.base_mw};
         const BidSearch w = firm_search(whole.fleet, plan, mean_of(before), 0.0, fleets.back());
         EXPECT_EQ(d.firm_mw, w.lo()) << d.spec.window_min << " sign " << sign;

@@ -75,21 +75,19 @@ std::vector<BidProbe> probes_for_window(const ProbeLog& log, int window) {
 }
 
 // What the dispatches of a unit in one direction pass on to the next (docs/model.md §20): every
-// fleet's probes, and the replicas' relative spread, which the second replica's first pair takes.
+// fleet's probes.
 struct DirectionLog {
     ProbeLog whole;
     std::vector<ProbeLog> replicas;
-    double replica_spread = 0.01;
 };
 
 // Where a replica's search starts: the mean of the replicas' firm MW before it, and the spread
-// of its first pair, their relative standard deviation once two are known (`prior` before).
+// of its first pair, their relative standard deviation once two are known (1 % before).
 struct ReplicaGuess {
     double mean = 0.0, spread = 0.01;
 };
-ReplicaGuess replica_guess(const std::vector<double>& before, double prior) {
+ReplicaGuess replica_guess(const std::vector<double>& before) {
     ReplicaGuess g;
-    g.spread = prior;
     if (before.empty()) return g;
     for (double v : before) g.mean += v / double(before.size());
     if (before.size() < 2 || g.mean <= 0.0) return g;
@@ -211,7 +209,7 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
         const SubFleet part = sub_fleet(rep);
         const PassPlan part_plan{sign,      spec.window_min, spec.window_min, spec.rebound_cap,
                                  part.base, c.cancel};
-        const ReplicaGuess guess = replica_guess(r.replica_firm_mw, log.replica_spread);
+        const ReplicaGuess guess = replica_guess(r.replica_firm_mw);
         const FirmBid g =
             firm_bid(part.fleet, part_plan, first_upper_end(part.fleet, part_plan, c.kernel),
                      c.kernel, guess.mean, guess.spread, log.replicas[std::size_t(rep)]);
@@ -219,9 +217,7 @@ DispatchResult dispatch_one(const DispatchContext& c, const MonthFleets& m, cons
     }
 
     // mean(G_r): the whole fleet's guess, and reported (replicas pool less, so it runs low).
-    const ReplicaGuess replicas_seen = replica_guess(r.replica_firm_mw, log.replica_spread);
-    r.replica_mean_mw = replicas_seen.mean;
-    if (replicas >= 2) log.replica_spread = replicas_seen.spread;
+    r.replica_mean_mw = replica_guess(r.replica_firm_mw).mean;
     // Under free release the firm bid's pass of the search is continued through the horizon
     // below, rather than its window stepped again; a rebound cap controls the horizon too.
     PassPlan search_plan = plan;
