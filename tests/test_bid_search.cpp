@@ -280,6 +280,18 @@ TEST(BidSearch, BidsGoFurtherInAfterEachPassThatBStarLayBetween) {
     const BidProbe lowest_failed[] = {failed(5000.0, 0), failed(6000.0, 0)};
     t.record(lowest_failed);
     expect_bids(t.next_bids(), {1200.0, 4800.0});
+    // A pass of three with b* between its second and third bids: 10 %.
+    BidSearch three(10000.0, window);
+    const BidProbe held_held_failed[] = {held(1000.0, 1e9), held(2000.0, 1e9), failed(9000.0, 0)};
+    three.record(held_held_failed);
+    expect_bids(three.next_bids(), {2700.0, 8300.0});
+    // The share in the middle regime too, where it exceeds 0.6w: L = 600 * 50 / 60 = 500,
+    // U = 400 + 108.3, U - L = 8.3 between 2w and 8w (w = 0.99 tol(600)), d = 0.1 * 8.3.
+    BidSearch middle(1000.0, window);
+    const BidProbe pair[] = {held(400.0, 108.3), failed(600.0, 50)};
+    middle.record(pair);
+    ASSERT_GT(0.1 * 8.3, 0.6 * 0.99 * bracket_tolerance(600.0));
+    expect_bids(middle.next_bids(), {500.0 + 0.83, 508.3 - 0.83});
 }
 
 // A pass after the first that did not halve the bracket makes the next one try its midpoint
