@@ -74,25 +74,19 @@ std::vector<double> BidSearch::next_bids() const {
 }
 
 void BidSearch::seed(std::span<const BidProbe> known) {
+    // The probes that read as a pass's would, in bid order: the held bids inside the bracket
+    // below the lowest failing one, then that one.
     const BidProbe* failing = nullptr;
     for (const BidProbe& p : known)
         if (!p.held && p.bid > lo_ && p.bid < (failing ? failing->bid : hi_)) failing = &p;
-    std::vector<BidProbe> held;
+    std::vector<BidProbe> ordered;
     for (const BidProbe& p : known)
-        if (p.held && p.bid > lo_ && p.bid < (failing ? failing->bid : hi_)) held.push_back(p);
-    std::sort(held.begin(), held.end(),
+        if (p.held && p.bid > lo_ && p.bid < (failing ? failing->bid : hi_)) ordered.push_back(p);
+    std::sort(ordered.begin(), ordered.end(),
               [](const BidProbe& a, const BidProbe& b) { return a.bid < b.bid; });
-    for (const BidProbe& p : held) {
-        lo_ = p.bid;
-        top_held_[1] = top_held_[0];
-        top_held_[0] = p;
-        ++held_seen_;
-    }
-    if (failing) {
-        hi_ = failing->bid;
-        from_failures_ = std::max(from_failures_, failing->bid * failing->held_minutes / window_);
-    }
-    seeded_ = seeded_ || failing || !held.empty();
+    if (failing) ordered.push_back(*failing);
+    take(ordered);
+    seeded_ = seeded_ || !ordered.empty();
 }
 
 void BidSearch::record(std::span<const BidProbe> probes) {
@@ -100,6 +94,10 @@ void BidSearch::record(std::span<const BidProbe> probes) {
     ++passes_;
     const bool between = probes.size() >= 2 && probes.front().held && !probes.back().held;
     inside_ = between ? std::min(MOST_INSIDE, 2 * inside_) : FIRST_INSIDE;
+    take(probes);
+}
+
+void BidSearch::take(std::span<const BidProbe> probes) {
     for (const BidProbe& p : probes) {
         if (!p.held) {
             hi_ = p.bid;

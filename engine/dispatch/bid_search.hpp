@@ -51,6 +51,10 @@ class BidSearch {
     int passes() const { return passes_; }
 
   private:
+    // Probes in bid order: the held ones raise lo, the first failing one is the new hi, the
+    // rest are not read.
+    void take(std::span<const BidProbe> probes);
+
     double lo_ = 0.0, hi_;
     int window_;
     double guess_, guess_spread_;
