@@ -60,17 +60,17 @@ struct LoggedProbe {
 };
 using ProbeLog = std::vector<LoggedProbe>;
 
-// The logged probes as they read for a window of `window` minutes.
+// A logged probe as it reads for a window of `window` minutes: held with its margin over the
+// window's minutes, or failed after the minutes it held. The one reading of a candidate, for
+// the pass that ran it and for the searches it seeds.
+BidProbe probe_for_window(const LoggedProbe& p, int window) {
+    if (p.held_minutes < window) return {p.bid, false, 0.0, p.held_minutes};
+    const auto first = p.limit_mw.begin();
+    return {p.bid, true, *std::min_element(first, first + window) - p.bid, 0};
+}
 std::vector<BidProbe> probes_for_window(const ProbeLog& log, int window) {
     std::vector<BidProbe> out;
-    for (const LoggedProbe& p : log) {
-        if (p.held_minutes < window) {
-            out.push_back({p.bid, false, 0.0, p.held_minutes});
-            continue;
-        }
-        const auto first = p.limit_mw.begin();
-        out.push_back({p.bid, true, *std::min_element(first, first + window) - p.bid, 0});
-    }
+    for (const LoggedProbe& p : log) out.push_back(probe_for_window(p, window));
     return out;
 }
 
@@ -117,15 +117,8 @@ FirmBid firm_bid(const ControlledFleet& f, const PassPlan& window_plan, double h
         std::vector<BidProbe> probes;
         std::vector<CandidateTrace> traces = run_pass(f, window_plan, bids, true, kernel);
         for (const CandidateTrace& t : traces) {
-            BidProbe p{t.bid, t.failed_at < 0};
-            if (p.held)
-                p.margin_mw =
-                    *std::min_element(t.limit_mw.begin(), t.limit_mw.begin() + window_plan.window) -
-                    t.bid;
-            else
-                p.held_minutes = t.failed_at;
-            probes.push_back(p);
-            log.push_back({t.bid, p.held ? window_plan.window : t.failed_at, t.limit_mw});
+            log.push_back({t.bid, t.failed_at < 0 ? window_plan.window : t.failed_at, t.limit_mw});
+            probes.push_back(probe_for_window(log.back(), window_plan.window));
         }
         search.record(probes);
         for (CandidateTrace& t : traces)
@@ -350,13 +343,15 @@ void dispatch_unit(const DispatchContext& c, const MonthFleets& m, const StartSt
         if (x.direction != y.direction) return int(x.direction) < int(y.direction);
         return x.window_min > y.window_min;
     });
+    const std::size_t replicas = std::size_t(replicas_used(c.scenario.run()));
     std::map<int, DirectionLog> logs;
     std::vector<DispatchResult> results(u.specs.size());
     int done = int(out.size());
     for (std::size_t k : order) {
         const DispatchSpec& spec = specs[u.specs[k]];
-        DirectionLog& log = logs[int(spec.direction)];
-        log.replicas.resize(std::size_t(replicas_used(c.scenario.run())));
+        const auto [entry, fresh] = logs.try_emplace(int(spec.direction));
+        DirectionLog& log = entry->second;
+        if (fresh) log.replicas.resize(replicas);
         results[k] = dispatch_one(c, m, st, u.area, u.month_index, spec, log);
         results[k].measured_day = u.day;
         if (c.on_done) c.on_done(++done, total);
